@@ -15,6 +15,7 @@ pub mod distribution;
 pub mod effectiveness;
 mod linalg;
 pub mod ndi;
+pub mod reconfiguration;
 
 pub use effectiveness::{Effectiveness, FlightCondition, AXES};
 
