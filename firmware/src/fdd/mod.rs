@@ -1,0 +1,31 @@
+//! Fault detection and diagnosis (FDD): the fault monitoring chain of the source document's
+//! section 2 and Fig. 2, at component level (one channel per monitored actuator).
+//!
+//! Per channel, each FCC step runs:
+//! 1. [`residual`]: the input nonlinearity F of eq. (8), the first-order actuator model of
+//!    eq. (7) discretised by zero-order hold, and the residual r = u_ac − G_u ũ of eq. (9);
+//! 2. [`evaluation`]: the evaluation signal θ, as the sliding window of eq. (1–2) or the
+//!    Narendra signal of eq. (3–4);
+//! 3. [`decision`]: i = 1 where θ ≥ J_th (eq. 5–6), and isolation, strong (the vector i itself)
+//!    or weak (matching i against the columns of a fault signature matrix);
+//! 4. [`supervision`]: confirmation, latch and fault-cleared logic around the decision, which
+//!    gives the event times of the source document's Fig. 7;
+//! 5. [`identification`]: the fault's type and size from window statistics (section 2.3).
+//!
+//! [`config`] declares the whole bank from one value, and [`system`] builds and runs it.
+
+pub mod config;
+pub mod decision;
+pub mod evaluation;
+pub mod identification;
+pub mod residual;
+pub mod supervision;
+pub mod system;
+
+pub use config::{ChannelConfig, ConfigError, EvaluatorConfig, FddConfig, ImageError};
+pub use identification::{FaultType, IdentifiedFault};
+pub use supervision::ChannelState;
+pub use system::{ChannelSample, ChannelStatus, FddSystem};
+
+/// Most channels one FDD system monitors (one per aircraft input).
+pub const MAX_CHANNELS: usize = crate::inputs::INPUT_COUNT;

@@ -1,0 +1,270 @@
+//! Supervision of one channel's decision: what turns the raw i_k of eq. (5) into the event
+//! times of the source document's Fig. 7.
+//!
+//! - **Detection** (t_f,det): the first sample with the fault indicated.
+//! - **Confirmation**: the indication must persist for the confirmation time before the fault
+//!   is declared and the channel isolated (t_isolate); an indication that drops sooner was
+//!   transient and the channel returns to where it was. A confirmation time of zero isolates at
+//!   the detecting sample.
+//! - **Latch**: once isolated, the channel stays isolated whatever the residual does, until
+//! - **Clearing** (t_norm): the indication has been absent for the dwell time without a break.
+//!   The channel is then reported cleared, the controller may re-admit it, and a new indication
+//!   starts the cycle again.
+//!
+//! Durations are counted in samples (rounded up from seconds at the configured Ts), so the logic
+//! is exact and cannot drift with time.
+
+use crate::time::Instant;
+
+/// A channel's supervised state, as the fault monitoring display shows it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ChannelState {
+    /// No fault indicated.
+    #[default]
+    Healthy,
+    /// The fault is indicated but not yet confirmed.
+    Detected,
+    /// The fault is confirmed and latched: the device must be excluded.
+    Isolated,
+    /// Isolated, and the fault's type and size are known: it may be compensated.
+    Identified,
+    /// A fault that was isolated has gone for the dwell time: the device may be re-admitted.
+    Cleared,
+}
+
+impl ChannelState {
+    /// True while the device must get no command (isolated or identified).
+    pub const fn excluded(self) -> bool {
+        matches!(self, ChannelState::Isolated | ChannelState::Identified)
+    }
+
+    /// The state's name in logs and displays.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ChannelState::Healthy => "healthy",
+            ChannelState::Detected => "detected",
+            ChannelState::Isolated => "isolated",
+            ChannelState::Identified => "identified",
+            ChannelState::Cleared => "cleared",
+        }
+    }
+}
+
+/// What changed at one supervision step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Transitions {
+    /// A fault was first indicated at this sample.
+    pub detected: bool,
+    /// An unconfirmed indication dropped at this sample.
+    pub transient: bool,
+    /// The fault was confirmed and isolated at this sample.
+    pub isolated: bool,
+    /// The fault was reported cleared at this sample.
+    pub cleared: bool,
+}
+
+/// The supervision of one channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Supervisor {
+    confirm_samples: u32,
+    clear_samples: u32,
+    state: ChannelState,
+    before_detection: ChannelState,
+    run: u32,
+    t_detected: Option<Instant>,
+    t_isolated: Option<Instant>,
+    t_cleared: Option<Instant>,
+}
+
+/// Samples in `seconds` at sample time `ts_s`, rounded up; at most `u32::MAX`.
+pub fn samples_in(seconds: f32, ts_s: f32) -> u32 {
+    let samples = libm::ceilf(seconds / ts_s - 1e-4);
+    if samples.is_nan() || samples <= 0.0 {
+        0
+    } else if samples >= u32::MAX as f32 {
+        u32::MAX
+    } else {
+        samples as u32
+    }
+}
+
+impl Supervisor {
+    /// A healthy channel confirming over `confirm_samples` samples of indication (0: at once)
+    /// and clearing after `clear_samples` samples without (at least 1).
+    pub fn new(confirm_samples: u32, clear_samples: u32) -> Self {
+        Self {
+            confirm_samples,
+            clear_samples: clear_samples.max(1),
+            state: ChannelState::Healthy,
+            before_detection: ChannelState::Healthy,
+            run: 0,
+            t_detected: None,
+            t_isolated: None,
+            t_cleared: None,
+        }
+    }
+
+    /// The current state.
+    pub fn state(&self) -> ChannelState {
+        self.state
+    }
+
+    /// When the current or last fault was first indicated.
+    pub fn t_detected(&self) -> Option<Instant> {
+        self.t_detected
+    }
+
+    /// When the current or last fault was isolated.
+    pub fn t_isolated(&self) -> Option<Instant> {
+        self.t_isolated
+    }
+
+    /// When the last fault was reported cleared (None while a fault is active).
+    pub fn t_cleared(&self) -> Option<Instant> {
+        self.t_cleared
+    }
+
+    /// Marks an isolated channel as identified; no effect in any other state.
+    pub fn identified(&mut self) {
+        if self.state == ChannelState::Isolated {
+            self.state = ChannelState::Identified;
+        }
+    }
+
+    /// One sample with the fault indicated or not.
+    pub fn update(&mut self, now: Instant, indicated: bool) -> Transitions {
+        let mut changes = Transitions::default();
+        match self.state {
+            ChannelState::Healthy | ChannelState::Cleared => {
+                if indicated {
+                    self.before_detection = self.state;
+                    self.state = ChannelState::Detected;
+                    self.t_detected = Some(now);
+                    self.t_isolated = None;
+                    self.t_cleared = None;
+                    self.run = 1;
+                    changes.detected = true;
+                    self.confirm(now, &mut changes);
+                }
+            }
+            ChannelState::Detected => {
+                if indicated {
+                    self.run = self.run.saturating_add(1);
+                    self.confirm(now, &mut changes);
+                } else {
+                    self.state = self.before_detection;
+                    self.run = 0;
+                    changes.transient = true;
+                }
+            }
+            ChannelState::Isolated | ChannelState::Identified => {
+                if indicated {
+                    self.run = 0;
+                } else {
+                    self.run = self.run.saturating_add(1);
+                    if self.run >= self.clear_samples {
+                        self.state = ChannelState::Cleared;
+                        self.t_cleared = Some(now);
+                        self.run = 0;
+                        changes.cleared = true;
+                    }
+                }
+            }
+        }
+        changes
+    }
+
+    fn confirm(&mut self, now: Instant, changes: &mut Transitions) {
+        // `run` counts the indicated samples including the first, so a confirmation time of
+        // n samples isolates at the (n+1)-th: the indication has then lasted n sample periods.
+        if self.run > self.confirm_samples {
+            self.state = ChannelState::Isolated;
+            self.t_isolated = Some(now);
+            self.run = 0;
+            changes.isolated = true;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(k: u64) -> Instant {
+        Instant::of_step(k, 10_000)
+    }
+
+    #[test]
+    fn samples_round_up_and_saturate() {
+        assert_eq!(samples_in(0.05, 0.01), 5);
+        assert_eq!(samples_in(0.051, 0.01), 6);
+        assert_eq!(samples_in(0.0, 0.01), 0);
+        assert_eq!(samples_in(-1.0, 0.01), 0);
+        assert_eq!(samples_in(f32::NAN, 0.01), 0);
+        assert_eq!(samples_in(1e30, 0.01), u32::MAX);
+    }
+
+    #[test]
+    fn fig7_sequence_detect_confirm_latch_clear() {
+        // Confirm over 3 samples (30 ms), clear after 5 samples (50 ms) without indication.
+        let mut s = Supervisor::new(3, 5);
+        let mut k = 0;
+        let mut step = |s: &mut Supervisor, i: bool| {
+            let t = s.update(at(k), i);
+            k += 1;
+            t
+        };
+        for _ in 0..10 {
+            assert_eq!(step(&mut s, false), Transitions::default());
+        }
+        // k = 10: detection.
+        assert!(step(&mut s, true).detected);
+        assert_eq!(s.state(), ChannelState::Detected);
+        assert_eq!(s.t_detected(), Some(at(10)));
+        assert!(!step(&mut s, true).isolated);
+        assert!(!step(&mut s, true).isolated);
+        // k = 13: the indication has lasted 3 periods.
+        assert!(step(&mut s, true).isolated);
+        assert_eq!(s.state(), ChannelState::Isolated);
+        assert_eq!(s.t_isolated(), Some(at(13)));
+        s.identified();
+        assert_eq!(s.state(), ChannelState::Identified);
+        // Latched: short drops do not clear.
+        for _ in 0..4 {
+            step(&mut s, false);
+        }
+        step(&mut s, true);
+        assert_eq!(s.state(), ChannelState::Identified);
+        // Five clean samples: k = 19..23, cleared at k = 23.
+        for _ in 0..4 {
+            assert!(!step(&mut s, false).cleared);
+        }
+        assert!(step(&mut s, false).cleared);
+        assert_eq!(s.state(), ChannelState::Cleared);
+        assert_eq!(s.t_cleared(), Some(at(23)));
+        assert!(!s.state().excluded());
+    }
+
+    #[test]
+    fn transient_indication_is_not_a_fault() {
+        let mut s = Supervisor::new(3, 5);
+        assert!(s.update(at(0), true).detected);
+        assert!(s.update(at(1), true) == Transitions::default());
+        let t = s.update(at(2), false);
+        assert!(t.transient);
+        assert_eq!(s.state(), ChannelState::Healthy);
+        assert_eq!(s.t_isolated(), None);
+    }
+
+    #[test]
+    fn zero_confirmation_isolates_at_detection() {
+        let mut s = Supervisor::new(0, 1);
+        let t = s.update(at(7), true);
+        assert!(t.detected && t.isolated);
+        assert_eq!(s.t_isolated(), Some(at(7)));
+        assert!(s.update(at(8), false).cleared);
+        // A new fault after clearing starts again from Cleared.
+        assert!(s.update(at(9), true).detected);
+        assert_eq!(s.t_cleared(), None);
+    }
+}
