@@ -11,6 +11,7 @@
 //!
 //! All of it is fixed-size and allocation-free, with bounded loops.
 
+pub mod autopilot;
 pub mod distribution;
 pub mod effectiveness;
 mod linalg;
