@@ -1,0 +1,32 @@
+//! The actuator bus between the FCC core and the simulated aircraft.
+//!
+//! The FCC core and the plant meet only through this crate's frames, whether both run in one
+//! process (an in-memory bus) or in two processes over SocketCAN or UDP.
+//!
+//! - [`wire`]: the frame format (CANaerospace 1.7 with one documented deviation), the message
+//!   table, scaling and bus load. no_std, no I/O, no panics.
+//! - [`sequence`]: the rolling-counter checks (lost, repeated, out-of-order, stale).
+//! - [`cycle`]: a whole cycle's encoders and the assemblers that collect a cycle's frames.
+//! - [`transport`]: the receive queue, the in-memory bus, bounded-time sending over any
+//!   `embedded_can::nb::Can`, and (std) UDP and SocketCAN.
+//! - [`inject`]: a fault injector around any transport, for tests.
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+#[cfg(any(feature = "std", test))]
+extern crate std;
+
+pub mod cycle;
+pub mod inject;
+pub mod sequence;
+pub mod transport;
+pub mod wire;
+
+pub use cycle::{
+    encode_commands, encode_heartbeat, encode_measurements, encode_positions, encode_sensors,
+    encode_status, AcceptError, CommandAssembler, CommandCycle, FccStatus, MeasurementAssembler,
+    MeasurementCycle, MessageMask, RejectCounters,
+};
+pub use sequence::{Continuity, SequenceCounters, SequenceError, SequenceTracker};
+pub use wire::{bus_load, BusLoad, Frame, Message, Repr};

@@ -1,0 +1,975 @@
+//! The message table of the bus, and each message's [`Repr`]: the one definition both ends
+//! (and the DBC file) use.
+//!
+//! Identifiers (11-bit, lower wins arbitration), all from CANaerospace 1.7's ranges:
+//!
+//! | id        | message                     | producer | class     | layout              |
+//! |-----------|-----------------------------|----------|-----------|---------------------|
+//! | 300–307   | actuator commands, 3 inputs each | FCC | command   | packed SHORT3       |
+//! | 310–317   | actuator positions u_ac, 3 each  | ACE1–4 | feedback | packed SHORT3     |
+//! | 320       | body rates p, q, r          | ADIRU    | sensor    | packed SHORT3       |
+//! | 321       | specific force x, y, z      | ADIRU    | sensor    | packed SHORT3       |
+//! | 322       | roll, pitch, true heading   | ADIRU    | sensor    | packed SHORT3       |
+//! | 323       | TAS, CAS, Mach              | ADIRU    | sensor    | packed SHORT3       |
+//! | 324       | α, β, vertical speed        | ADIRU    | sensor    | packed SHORT3       |
+//! | 325       | pressure altitude           | ADIRU    | sensor    | standard FLOAT      |
+//! | 330       | per-channel fault states    | FCC      | status    | packed 24 × 2 bits  |
+//! | 331       | reconfiguration stage, cycle counter | FCC | status | standard, user type 102 |
+//! | 2000–2005 | heartbeats FCC, ACE1–4, ADIRU | each node | heartbeat | standard UCHAR4 |
+//!
+//! Commands, positions and sensors are normal-operation data (300–1799), commands first so they
+//! win arbitration; the heartbeats are low-priority node service (2000–2031) so that they never
+//! delay control data. The numbers inside the ranges are this project's assignment: they are
+//! not CANaerospace's predefined identifier list, and a tool that assumes that list will
+//! misname them (the DBC file names them right).
+//!
+//! Actuator inputs go three to a frame in [`fcc::inputs::Input::ALL`] order (frame k carries
+//! inputs 3k, 3k+1, 3k+2). Actuator control electronics node ACE*n* (n = 1..4) drives the
+//! inputs of command frames 2(n−1) and 2(n−1)+1 and reports their positions.
+
+use core::fmt;
+
+use fcc::inputs::{Input, INPUT_COUNT};
+
+use super::canas::{DataType, Packet};
+use super::frame::{Frame, MAX_DLC};
+use super::scaling::{self, Scaling};
+
+/// A node of the bus, with its CANaerospace node ID.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Node {
+    /// The flight control computer.
+    Fcc = 1,
+    /// Actuator control electronics 1 (inputs 0–5).
+    Ace1 = 2,
+    /// Actuator control electronics 2 (inputs 6–11).
+    Ace2 = 3,
+    /// Actuator control electronics 3 (inputs 12–17).
+    Ace3 = 4,
+    /// Actuator control electronics 4 (inputs 18–23).
+    Ace4 = 5,
+    /// Air data and inertial reference unit (every sensor frame).
+    Adiru = 6,
+}
+
+impl Node {
+    /// Every node, in node-ID order.
+    pub const ALL: [Node; 6] = [
+        Node::Fcc,
+        Node::Ace1,
+        Node::Ace2,
+        Node::Ace3,
+        Node::Ace4,
+        Node::Adiru,
+    ];
+
+    /// The CANaerospace node ID.
+    pub const fn id(self) -> u8 {
+        self as u8
+    }
+
+    /// The node's name as the DBC file writes it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Node::Fcc => "FCC",
+            Node::Ace1 => "ACE1",
+            Node::Ace2 => "ACE2",
+            Node::Ace3 => "ACE3",
+            Node::Ace4 => "ACE4",
+            Node::Adiru => "ADIRU",
+        }
+    }
+
+    /// The actuator node that drives command frame `group` (0..8).
+    pub const fn ace_of_group(group: usize) -> Node {
+        match group / 2 {
+            0 => Node::Ace1,
+            1 => Node::Ace2,
+            2 => Node::Ace3,
+            _ => Node::Ace4,
+        }
+    }
+
+    const fn index(self) -> usize {
+        (self as usize).saturating_sub(1)
+    }
+}
+
+/// What a message is for; the bus-load budget is kept per class.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MessageClass {
+    /// Actuator commands, FCC to actuators.
+    Command,
+    /// Measured actuator positions u_ac, actuators to FCC.
+    Feedback,
+    /// Inertial and air data, sensor node to FCC.
+    Sensor,
+    /// FCC status and health.
+    Status,
+    /// Node heartbeats.
+    Heartbeat,
+}
+
+impl MessageClass {
+    /// Every class, in the order the bus-load report lists them.
+    pub const ALL: [MessageClass; 5] = [
+        MessageClass::Command,
+        MessageClass::Feedback,
+        MessageClass::Sensor,
+        MessageClass::Status,
+        MessageClass::Heartbeat,
+    ];
+
+    /// Lower-case name for reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            MessageClass::Command => "command",
+            MessageClass::Feedback => "feedback",
+            MessageClass::Sensor => "sensor",
+            MessageClass::Status => "status",
+            MessageClass::Heartbeat => "heartbeat",
+        }
+    }
+}
+
+/// How a signal's bits are read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SignalKind {
+    /// Unsigned integer.
+    Unsigned,
+    /// Two's-complement integer.
+    Signed,
+    /// IEEE 754 single precision (32 bits).
+    Float,
+}
+
+/// One signal of a message: its place in the data bytes and its scaling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Signal {
+    /// Name, unique within its message (the DBC signal name).
+    pub name: &'static str,
+    /// Position of the signal's most significant bit, counted from bit 7 of byte 0 as 0
+    /// (big-endian bit order: bit 8 is bit 7 of byte 1).
+    pub msb: u8,
+    /// Width in bits.
+    pub bits: u8,
+    /// Integer or float.
+    pub kind: SignalKind,
+    /// Physical value per raw step.
+    pub factor: f32,
+    /// Physical value of raw 0.
+    pub offset: f32,
+    /// Unit (DBC).
+    pub unit: &'static str,
+}
+
+impl Signal {
+    const fn raw(name: &'static str, msb: u8, bits: u8) -> Signal {
+        Signal {
+            name,
+            msb,
+            bits,
+            kind: SignalKind::Unsigned,
+            factor: 1.0,
+            offset: 0.0,
+            unit: "",
+        }
+    }
+
+    const fn scaled(name: &'static str, msb: u8, scaling: Scaling) -> Signal {
+        Signal {
+            name,
+            msb,
+            bits: 16,
+            kind: SignalKind::Signed,
+            factor: scaling.factor,
+            offset: scaling.offset,
+            unit: scaling.unit,
+        }
+    }
+
+    /// The scaling of a 16-bit signal.
+    pub const fn scaling(&self) -> Scaling {
+        Scaling::new(self.factor, self.offset, self.unit)
+    }
+
+    /// The signal's raw bits in `data` (big-endian), or `None` if they lie past the data.
+    pub fn extract(&self, data: &[u8; MAX_DLC]) -> Option<u64> {
+        let end = usize::from(self.msb).checked_add(usize::from(self.bits))?;
+        if end > 64 || self.bits == 0 {
+            return None;
+        }
+        let word = u64::from_be_bytes(*data);
+        let shift = 64usize.checked_sub(end)?;
+        let mask = u64::MAX
+            .checked_shr(64u32.checked_sub(u32::from(self.bits))?)
+            .unwrap_or(0);
+        Some((word >> shift) & mask)
+    }
+}
+
+/// One row of the message table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MessageSpec {
+    /// The 11-bit identifier.
+    pub id: u16,
+    /// Name (the DBC message name).
+    pub name: &'static str,
+    /// Class for the bus-load budget.
+    pub class: MessageClass,
+    /// The one node that sends it.
+    pub producer: Node,
+    /// The data type in byte 1.
+    pub data_type: DataType,
+    /// Every signal, header bytes included, in bit order.
+    pub signals: &'static [Signal],
+}
+
+/// First identifier of the actuator command frames.
+pub const COMMAND_BASE_ID: u16 = 300;
+/// First identifier of the actuator position frames.
+pub const FEEDBACK_BASE_ID: u16 = 310;
+/// First identifier of the sensor frames.
+pub const SENSOR_BASE_ID: u16 = 320;
+/// Identifier of the per-channel fault state frame.
+pub const FAULT_STATES_ID: u16 = 330;
+/// Identifier of the FCC status frame.
+pub const FCC_STATUS_ID: u16 = 331;
+/// First heartbeat identifier (FCC); node n's is this plus its index in [`Node::ALL`].
+pub const HEARTBEAT_BASE_ID: u16 = 2000;
+
+/// Actuator inputs per packed frame.
+pub const VALUES_PER_FRAME: usize = 3;
+/// Command frames a cycle (24 inputs, three a frame).
+pub const COMMAND_FRAMES: usize = INPUT_COUNT / VALUES_PER_FRAME;
+/// Actuator position frames a cycle.
+pub const FEEDBACK_FRAMES: usize = COMMAND_FRAMES;
+/// Sensor frames a cycle.
+pub const SENSOR_FRAMES: usize = 6;
+/// Status frames a cycle.
+pub const STATUS_FRAMES: usize = 2;
+/// Heartbeat frames a cycle (one per node).
+pub const HEARTBEAT_FRAMES: usize = Node::ALL.len();
+/// Rows of the message table.
+pub const MESSAGE_COUNT: usize =
+    COMMAND_FRAMES + FEEDBACK_FRAMES + SENSOR_FRAMES + STATUS_FRAMES + HEARTBEAT_FRAMES;
+
+const COUNTER: Signal = Signal::raw("message_code", 0, 8);
+const DATA_TYPE: Signal = Signal::raw("data_type", 8, 8);
+const NODE_ID: Signal = Signal::raw("node_id", 0, 8);
+const SERVICE_CODE: Signal = Signal::raw("service_code", 16, 8);
+const STANDARD_COUNTER: Signal = Signal::raw("message_code", 24, 8);
+
+// Evaluated only at compile time (it builds a `static`): an index out of range fails the
+// build, it cannot panic at run time.
+#[allow(clippy::indexing_slicing)]
+const fn actuator_group(group: usize) -> [Signal; 5] {
+    let base = group * VALUES_PER_FRAME;
+    let a = Input::ALL[base];
+    let b = Input::ALL[base + 1];
+    let c = Input::ALL[base + 2];
+    [
+        COUNTER,
+        DATA_TYPE,
+        Signal::scaled(a.name(), 16, scaling::actuator(a)),
+        Signal::scaled(b.name(), 32, scaling::actuator(b)),
+        Signal::scaled(c.name(), 48, scaling::actuator(c)),
+    ]
+}
+
+// Evaluated only at compile time (it builds a `static`): an index out of range fails the
+// build, it cannot panic at run time.
+#[allow(clippy::indexing_slicing)]
+const fn actuator_groups() -> [[Signal; 5]; COMMAND_FRAMES] {
+    let mut groups = [[COUNTER; 5]; COMMAND_FRAMES];
+    let mut group = 0;
+    while group < COMMAND_FRAMES {
+        groups[group] = actuator_group(group);
+        group += 1;
+    }
+    groups
+}
+
+static ACTUATOR_SIGNALS: [[Signal; 5]; COMMAND_FRAMES] = actuator_groups();
+
+const fn short3(names: [&'static str; 3], scalings: [Scaling; 3]) -> [Signal; 5] {
+    [
+        COUNTER,
+        DATA_TYPE,
+        Signal::scaled(names[0], 16, scalings[0]),
+        Signal::scaled(names[1], 32, scalings[1]),
+        Signal::scaled(names[2], 48, scalings[2]),
+    ]
+}
+
+static BODY_RATES: [Signal; 5] = short3(["p", "q", "r"], [scaling::BODY_RATE; 3]);
+static SPECIFIC_FORCE: [Signal; 5] = short3(["fx", "fy", "fz"], [scaling::SPECIFIC_FORCE; 3]);
+static ATTITUDE: [Signal; 5] = short3(
+    ["roll", "pitch", "heading"],
+    [scaling::EULER_ANGLE, scaling::EULER_ANGLE, scaling::HEADING],
+);
+static AIR_SPEEDS: [Signal; 5] = short3(
+    ["true_airspeed", "calibrated_airspeed", "mach"],
+    [scaling::AIRSPEED, scaling::AIRSPEED, scaling::MACH],
+);
+static AIR_FLOW: [Signal; 5] = short3(
+    ["alpha", "beta", "vertical_speed"],
+    [
+        scaling::FLOW_ANGLE,
+        scaling::FLOW_ANGLE,
+        scaling::VERTICAL_SPEED,
+    ],
+);
+static ALTITUDE: [Signal; 5] = [
+    NODE_ID,
+    DATA_TYPE,
+    SERVICE_CODE,
+    STANDARD_COUNTER,
+    Signal {
+        name: "altitude",
+        msb: 32,
+        bits: 32,
+        kind: SignalKind::Float,
+        factor: 1.0,
+        offset: 0.0,
+        unit: "m",
+    },
+];
+
+// Evaluated only at compile time (it builds a `static`): an index out of range fails the
+// build, it cannot panic at run time.
+#[allow(clippy::indexing_slicing)]
+const fn fault_state_signals() -> [Signal; 2 + INPUT_COUNT] {
+    let mut signals = [COUNTER; 2 + INPUT_COUNT];
+    signals[1] = DATA_TYPE;
+    let mut index = 0;
+    while index < INPUT_COUNT {
+        signals[2 + index] = Signal::raw(Input::ALL[index].name(), 16 + 2 * index as u8, 2);
+        index += 1;
+    }
+    signals
+}
+
+static FAULT_STATES: [Signal; 2 + INPUT_COUNT] = fault_state_signals();
+static FCC_STATUS: [Signal; 5] = [
+    NODE_ID,
+    DATA_TYPE,
+    Signal::raw("reconfiguration_stage", 16, 8),
+    STANDARD_COUNTER,
+    Signal::raw("cycle_counter", 32, 32),
+];
+static HEARTBEAT: [Signal; 5] = [
+    NODE_ID,
+    DATA_TYPE,
+    SERVICE_CODE,
+    STANDARD_COUNTER,
+    Signal::raw("node_state", 32, 8),
+];
+
+const fn packed(
+    id: u16,
+    name: &'static str,
+    class: MessageClass,
+    producer: Node,
+    signals: &'static [Signal],
+) -> MessageSpec {
+    MessageSpec {
+        id,
+        name,
+        class,
+        producer,
+        data_type: DataType::Short3,
+        signals,
+    }
+}
+
+const fn heartbeat(node: Node, name: &'static str) -> MessageSpec {
+    MessageSpec {
+        id: HEARTBEAT_BASE_ID + node.index() as u16,
+        name,
+        class: MessageClass::Heartbeat,
+        producer: node,
+        data_type: DataType::Uchar4,
+        signals: &HEARTBEAT,
+    }
+}
+
+const CMD: MessageClass = MessageClass::Command;
+const FBK: MessageClass = MessageClass::Feedback;
+const SNS: MessageClass = MessageClass::Sensor;
+
+/// The message table: every frame the bus carries, in identifier order.
+pub static MESSAGES: [MessageSpec; MESSAGE_COUNT] = [
+    packed(300, "ACT_CMD_0", CMD, Node::Fcc, &ACTUATOR_SIGNALS[0]),
+    packed(301, "ACT_CMD_1", CMD, Node::Fcc, &ACTUATOR_SIGNALS[1]),
+    packed(302, "ACT_CMD_2", CMD, Node::Fcc, &ACTUATOR_SIGNALS[2]),
+    packed(303, "ACT_CMD_3", CMD, Node::Fcc, &ACTUATOR_SIGNALS[3]),
+    packed(304, "ACT_CMD_4", CMD, Node::Fcc, &ACTUATOR_SIGNALS[4]),
+    packed(305, "ACT_CMD_5", CMD, Node::Fcc, &ACTUATOR_SIGNALS[5]),
+    packed(306, "ACT_CMD_6", CMD, Node::Fcc, &ACTUATOR_SIGNALS[6]),
+    packed(307, "ACT_CMD_7", CMD, Node::Fcc, &ACTUATOR_SIGNALS[7]),
+    packed(
+        310,
+        "ACT_POS_0",
+        FBK,
+        Node::ace_of_group(0),
+        &ACTUATOR_SIGNALS[0],
+    ),
+    packed(
+        311,
+        "ACT_POS_1",
+        FBK,
+        Node::ace_of_group(1),
+        &ACTUATOR_SIGNALS[1],
+    ),
+    packed(
+        312,
+        "ACT_POS_2",
+        FBK,
+        Node::ace_of_group(2),
+        &ACTUATOR_SIGNALS[2],
+    ),
+    packed(
+        313,
+        "ACT_POS_3",
+        FBK,
+        Node::ace_of_group(3),
+        &ACTUATOR_SIGNALS[3],
+    ),
+    packed(
+        314,
+        "ACT_POS_4",
+        FBK,
+        Node::ace_of_group(4),
+        &ACTUATOR_SIGNALS[4],
+    ),
+    packed(
+        315,
+        "ACT_POS_5",
+        FBK,
+        Node::ace_of_group(5),
+        &ACTUATOR_SIGNALS[5],
+    ),
+    packed(
+        316,
+        "ACT_POS_6",
+        FBK,
+        Node::ace_of_group(6),
+        &ACTUATOR_SIGNALS[6],
+    ),
+    packed(
+        317,
+        "ACT_POS_7",
+        FBK,
+        Node::ace_of_group(7),
+        &ACTUATOR_SIGNALS[7],
+    ),
+    packed(320, "BODY_RATES", SNS, Node::Adiru, &BODY_RATES),
+    packed(321, "SPECIFIC_FORCE", SNS, Node::Adiru, &SPECIFIC_FORCE),
+    packed(322, "ATTITUDE", SNS, Node::Adiru, &ATTITUDE),
+    packed(323, "AIR_SPEEDS", SNS, Node::Adiru, &AIR_SPEEDS),
+    packed(324, "AIR_FLOW", SNS, Node::Adiru, &AIR_FLOW),
+    MessageSpec {
+        id: 325,
+        name: "ALTITUDE",
+        class: SNS,
+        producer: Node::Adiru,
+        data_type: DataType::Float,
+        signals: &ALTITUDE,
+    },
+    MessageSpec {
+        id: FAULT_STATES_ID,
+        name: "FCC_FAULT_STATES",
+        class: MessageClass::Status,
+        producer: Node::Fcc,
+        data_type: DataType::ChannelStates,
+        signals: &FAULT_STATES,
+    },
+    MessageSpec {
+        id: FCC_STATUS_ID,
+        name: "FCC_STATUS",
+        class: MessageClass::Status,
+        producer: Node::Fcc,
+        data_type: DataType::FccStatus,
+        signals: &FCC_STATUS,
+    },
+    heartbeat(Node::Fcc, "HEARTBEAT_FCC"),
+    heartbeat(Node::Ace1, "HEARTBEAT_ACE1"),
+    heartbeat(Node::Ace2, "HEARTBEAT_ACE2"),
+    heartbeat(Node::Ace3, "HEARTBEAT_ACE3"),
+    heartbeat(Node::Ace4, "HEARTBEAT_ACE4"),
+    heartbeat(Node::Adiru, "HEARTBEAT_ADIRU"),
+];
+
+/// A row of [`MESSAGES`], by position: a cheap, always-valid handle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Message(u8);
+
+impl Message {
+    /// Actuator command frame `group` (0..8).
+    pub const fn command(group: usize) -> Option<Message> {
+        if group < COMMAND_FRAMES {
+            Some(Message(group as u8))
+        } else {
+            None
+        }
+    }
+
+    /// Actuator position frame `group` (0..8).
+    pub const fn feedback(group: usize) -> Option<Message> {
+        if group < FEEDBACK_FRAMES {
+            Some(Message((COMMAND_FRAMES + group) as u8))
+        } else {
+            None
+        }
+    }
+
+    /// Sensor frame `index` (0..6: rates, specific force, attitude, speeds, flow, altitude).
+    pub const fn sensor(index: usize) -> Option<Message> {
+        if index < SENSOR_FRAMES {
+            Some(Message((COMMAND_FRAMES + FEEDBACK_FRAMES + index) as u8))
+        } else {
+            None
+        }
+    }
+
+    /// The per-channel fault state frame.
+    pub const FAULT_STATES: Message = Message(22);
+    /// The FCC status frame.
+    pub const FCC_STATUS: Message = Message(23);
+
+    /// The heartbeat of `node`.
+    pub const fn heartbeat(node: Node) -> Message {
+        Message(24 + node.index() as u8)
+    }
+
+    /// The message with identifier `id`, if the table has one.
+    pub const fn from_id(id: u16) -> Option<Message> {
+        let index = match id {
+            300..=307 => id - 300,
+            310..=317 => id - 310 + 8,
+            320..=325 => id - 320 + 16,
+            330..=331 => id - 330 + 22,
+            2000..=2005 => id - 2000 + 24,
+            _ => return None,
+        };
+        Some(Message(index as u8))
+    }
+
+    /// The row at `index` of [`MESSAGES`].
+    pub const fn from_index(index: usize) -> Option<Message> {
+        if index < MESSAGE_COUNT {
+            Some(Message(index as u8))
+        } else {
+            None
+        }
+    }
+
+    /// Position in [`MESSAGES`].
+    pub const fn index(self) -> usize {
+        self.0 as usize
+    }
+
+    /// The table row.
+    pub fn spec(self) -> &'static MessageSpec {
+        // Every `Message` is built from an index below MESSAGE_COUNT.
+        MESSAGES.get(self.index()).unwrap_or(&MESSAGES[0])
+    }
+
+    /// The identifier.
+    pub fn id(self) -> u16 {
+        self.spec().id
+    }
+}
+
+/// State of one input's channel in the FCC's fault monitoring (two bits on the bus).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[repr(u8)]
+pub enum ChannelState {
+    /// No fault indicated.
+    #[default]
+    Healthy = 0,
+    /// A fault is detected but not yet confirmed.
+    Suspected = 1,
+    /// The fault is confirmed and the input is out of the control distribution.
+    Failed = 2,
+    /// The channel is not monitored (its feedback is missing or stale).
+    Unmonitored = 3,
+}
+
+impl ChannelState {
+    const fn from_bits(bits: u64) -> ChannelState {
+        match bits & 0b11 {
+            0 => ChannelState::Healthy,
+            1 => ChannelState::Suspected,
+            2 => ChannelState::Failed,
+            _ => ChannelState::Unmonitored,
+        }
+    }
+}
+
+/// A node's own state, as its heartbeat reports it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum NodeState {
+    /// Starting up; its data is not yet valid.
+    Initialising = 0,
+    /// Running normally.
+    Operational = 1,
+    /// Running with a fault of its own.
+    Degraded = 2,
+    /// Failed; its data must not be used.
+    Failed = 3,
+}
+
+impl NodeState {
+    const fn from_code(code: u8) -> Option<NodeState> {
+        match code {
+            0 => Some(NodeState::Initialising),
+            1 => Some(NodeState::Operational),
+            2 => Some(NodeState::Degraded),
+            3 => Some(NodeState::Failed),
+            _ => None,
+        }
+    }
+}
+
+/// The meaning of a message's payload.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Body {
+    /// Three raw 16-bit values (scale them with the message's signals).
+    Short3([i16; 3]),
+    /// One IEEE 754 value.
+    Float(f32),
+    /// The fault state of every input channel.
+    ChannelStates([ChannelState; INPUT_COUNT]),
+    /// The FCC's reconfiguration stage and its cycle counter.
+    FccStatus {
+        /// Reconfiguration stage (0 = nominal control law).
+        reconfiguration_stage: u8,
+        /// FCC cycles since start, wrapping at 2³².
+        cycle: u32,
+    },
+    /// A node's heartbeat.
+    Heartbeat(NodeState),
+}
+
+/// A validated message: which it is, its rolling counter and its payload.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Repr {
+    /// The message (and so the identifier and producer).
+    pub message: Message,
+    /// The rolling counter (CANaerospace message code).
+    pub counter: u8,
+    /// The payload.
+    pub body: Body,
+}
+
+/// Why a frame is not a valid message of this bus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParseError {
+    /// The identifier is not in the message table.
+    UnknownId(u16),
+    /// The frame is not eight bytes long.
+    Length {
+        /// Identifier of the frame.
+        id: u16,
+        /// Its data length.
+        len: usize,
+    },
+    /// Byte 1 is not the message's data type.
+    DataType {
+        /// Identifier of the frame.
+        id: u16,
+        /// The data type code found.
+        found: u8,
+    },
+    /// Byte 0 of a standard-layout frame is not the producer's node ID.
+    Node {
+        /// Identifier of the frame.
+        id: u16,
+        /// The node ID found.
+        found: u8,
+    },
+    /// An enumerated field holds a value with no meaning.
+    Value {
+        /// Identifier of the frame.
+        id: u16,
+    },
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParseError::UnknownId(id) => write!(f, "identifier {id} is not in the message table"),
+            ParseError::Length { id, len } => write!(f, "frame {id} has {len} data bytes, not 8"),
+            ParseError::DataType { id, found } => write!(f, "frame {id} has data type {found}"),
+            ParseError::Node { id, found } => write!(f, "frame {id} comes from node {found}"),
+            ParseError::Value { id } => write!(f, "frame {id} holds an undefined value"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for ParseError {}
+
+impl Repr {
+    /// The message `frame` carries, validated against the table.
+    pub fn parse(frame: &Frame) -> Result<Repr, ParseError> {
+        let id = frame.id();
+        let message = Message::from_id(id).ok_or(ParseError::UnknownId(id))?;
+        let spec = message.spec();
+        let packet = Packet::new_checked(frame.data()).map_err(|_| ParseError::Length {
+            id,
+            len: frame.len(),
+        })?;
+        if packet.data_type() != spec.data_type.code() {
+            return Err(ParseError::DataType {
+                id,
+                found: packet.data_type(),
+            });
+        }
+        if !spec.data_type.is_packed() && packet.node_id() != spec.producer.id() {
+            return Err(ParseError::Node {
+                id,
+                found: packet.node_id(),
+            });
+        }
+        let body = match spec.data_type {
+            DataType::Short3 => Body::Short3(packet.packed_i16()),
+            DataType::Float => Body::Float(f32::from_bits(packet.payload_u32())),
+            DataType::ChannelStates => {
+                let word = packet.packed_u48();
+                let mut states = [ChannelState::Healthy; INPUT_COUNT];
+                for (index, state) in states.iter_mut().enumerate() {
+                    // Input 0 sits in the two most significant bits of the 48.
+                    let shift = 46usize.saturating_sub(index.saturating_mul(2));
+                    *state = ChannelState::from_bits(word >> shift);
+                }
+                Body::ChannelStates(states)
+            }
+            DataType::FccStatus => Body::FccStatus {
+                reconfiguration_stage: packet.service_code(),
+                cycle: packet.payload_u32(),
+            },
+            DataType::Uchar4 => {
+                let code = packet.payload_u32().to_be_bytes()[0];
+                Body::Heartbeat(NodeState::from_code(code).ok_or(ParseError::Value { id })?)
+            }
+        };
+        Ok(Repr {
+            message,
+            counter: packet.message_code(),
+            body,
+        })
+    }
+
+    /// The frame of this message. A body of another layout than the message's (a caller's
+    /// mistake) is written as its own layout, and the receiver will reject it.
+    pub fn emit(&self) -> Frame {
+        let spec = self.message.spec();
+        let mut data = [0u8; MAX_DLC];
+        if let Ok(mut packet) = Packet::new_checked(&mut data[..]) {
+            let node = spec.producer.id();
+            match self.body {
+                Body::Short3(values) => {
+                    packet.set_packed_header(DataType::Short3, self.counter);
+                    packet.set_packed_i16(values);
+                }
+                Body::Float(value) => {
+                    packet.set_standard_header(node, DataType::Float, 0, self.counter);
+                    packet.set_payload_u32(value.to_bits());
+                }
+                Body::ChannelStates(states) => {
+                    let mut word = 0u64;
+                    for state in states {
+                        word = (word << 2) | u64::from(state as u8);
+                    }
+                    packet.set_packed_header(DataType::ChannelStates, self.counter);
+                    packet.set_packed_u48(word);
+                }
+                Body::FccStatus {
+                    reconfiguration_stage,
+                    cycle,
+                } => {
+                    packet.set_standard_header(
+                        node,
+                        DataType::FccStatus,
+                        reconfiguration_stage,
+                        self.counter,
+                    );
+                    packet.set_payload_u32(cycle);
+                }
+                Body::Heartbeat(state) => {
+                    packet.set_standard_header(node, DataType::Uchar4, 0, self.counter);
+                    packet.set_payload_u32(u32::from_be_bytes([state as u8, 0, 0, 0]));
+                }
+            }
+        }
+        Frame::full(spec.id, data)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(id: u16, data: [u8; 8]) -> Frame {
+        Frame::new(id, &data).unwrap()
+    }
+
+    #[test]
+    fn table_is_consistent() {
+        for (index, spec) in MESSAGES.iter().enumerate() {
+            let message = Message::from_id(spec.id).unwrap();
+            assert_eq!(message.index(), index, "{}", spec.name);
+            assert!(spec.id <= 0x7FF);
+            let mut end = 0u8;
+            for signal in spec.signals {
+                assert!(signal.msb >= end, "{}.{} overlaps", spec.name, signal.name);
+                end = signal.msb + signal.bits;
+                assert!(end <= 64, "{}.{}", spec.name, signal.name);
+            }
+            let in_range = match spec.class {
+                MessageClass::Heartbeat => (2000..=2031).contains(&spec.id),
+                _ => (300..=1799).contains(&spec.id),
+            };
+            assert!(in_range, "{}", spec.name);
+        }
+        for id in 0..=0x7FFu16 {
+            if let Some(message) = Message::from_id(id) {
+                assert_eq!(message.id(), id);
+            }
+        }
+        assert_eq!(Message::heartbeat(Node::Adiru).id(), 2005);
+        assert_eq!(Message::FAULT_STATES.id(), FAULT_STATES_ID);
+        assert_eq!(Message::FCC_STATUS.id(), FCC_STATUS_ID);
+        assert_eq!(Message::sensor(5).unwrap().spec().name, "ALTITUDE");
+    }
+
+    // ACT_CMD_0 (id 300 = 0x12C), counter 7: aileron_outer_left = -0.25 rad (raw -8333 =
+    // 0xDF73), aileron_outer_right = 0 (raw 0), aileron_inner_left = missing (0x8000).
+    static COMMAND: [u8; 8] = [0x07, 0x64, 0xDF, 0x73, 0x00, 0x00, 0x80, 0x00];
+
+    #[test]
+    fn command_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(300, COMMAND)).unwrap();
+        assert_eq!(repr.message, Message::command(0).unwrap());
+        assert_eq!(repr.counter, 7);
+        assert_eq!(repr.body, Body::Short3([-8333, 0, i16::MIN]));
+        assert_eq!(repr.emit(), frame(300, COMMAND));
+        let signals = repr.message.spec().signals;
+        assert_eq!(signals[2].name, "aileron_outer_left");
+        assert!((signals[2].scaling().decode(-8333) + 0.25).abs() < 1.5e-5);
+    }
+
+    // ACT_POS_7 (id 317, ACE4): throttle_2, 3, 4 = 1.0, 0.5, 0.0 (raw 20000, 10000, 0).
+    static FEEDBACK: [u8; 8] = [0x00, 0x64, 0x4E, 0x20, 0x27, 0x10, 0x00, 0x00];
+
+    #[test]
+    fn feedback_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(317, FEEDBACK)).unwrap();
+        assert_eq!(repr.body, Body::Short3([20_000, 10_000, 0]));
+        assert_eq!(repr.message.spec().producer, Node::Ace4);
+        assert_eq!(repr.message.spec().signals[2].name, "throttle_2");
+        assert_eq!(repr.emit(), frame(317, FEEDBACK));
+    }
+
+    // ALTITUDE (325) from ADIRU (node 6), counter 0xFE: 10 000 m = 0x461C4000.
+    static ALTITUDE_FRAME: [u8; 8] = [0x06, 0x02, 0x00, 0xFE, 0x46, 0x1C, 0x40, 0x00];
+
+    #[test]
+    fn altitude_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(325, ALTITUDE_FRAME)).unwrap();
+        assert_eq!(repr.counter, 0xFE);
+        assert_eq!(repr.body, Body::Float(10_000.0));
+        assert_eq!(repr.emit(), frame(325, ALTITUDE_FRAME));
+        let mut wrong_node = ALTITUDE_FRAME;
+        wrong_node[0] = 1;
+        assert_eq!(
+            Repr::parse(&frame(325, wrong_node)),
+            Err(ParseError::Node { id: 325, found: 1 })
+        );
+    }
+
+    // FCC_FAULT_STATES (330), counter 1: input 0 Failed (10), input 1 Suspected (01), input 23
+    // Unmonitored (11): bits 10 01 00.. 11 = 0x90 0x00 0x00 0x00 0x00 0x03.
+    static FAULT_FRAME: [u8; 8] = [0x01, 0x65, 0x90, 0x00, 0x00, 0x00, 0x00, 0x03];
+
+    #[test]
+    fn fault_state_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(330, FAULT_FRAME)).unwrap();
+        let mut states = [ChannelState::Healthy; INPUT_COUNT];
+        states[0] = ChannelState::Failed;
+        states[1] = ChannelState::Suspected;
+        states[23] = ChannelState::Unmonitored;
+        assert_eq!(repr.body, Body::ChannelStates(states));
+        assert_eq!(repr.emit(), frame(330, FAULT_FRAME));
+    }
+
+    // FCC_STATUS (331), node 1, type 102, stage 2, counter 0x10, cycle 0x00012345.
+    static STATUS_FRAME: [u8; 8] = [0x01, 0x66, 0x02, 0x10, 0x00, 0x01, 0x23, 0x45];
+
+    #[test]
+    fn fcc_status_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(331, STATUS_FRAME)).unwrap();
+        assert_eq!(repr.counter, 0x10);
+        assert_eq!(
+            repr.body,
+            Body::FccStatus {
+                reconfiguration_stage: 2,
+                cycle: 0x12345
+            }
+        );
+        assert_eq!(repr.emit(), frame(331, STATUS_FRAME));
+    }
+
+    // HEARTBEAT_ACE2 (2002), node 3, UCHAR4, counter 0x80, state Degraded.
+    static HEARTBEAT_FRAME: [u8; 8] = [0x03, 0x10, 0x00, 0x80, 0x02, 0x00, 0x00, 0x00];
+
+    #[test]
+    fn heartbeat_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(2002, HEARTBEAT_FRAME)).unwrap();
+        assert_eq!(repr.message, Message::heartbeat(Node::Ace2));
+        assert_eq!(repr.body, Body::Heartbeat(NodeState::Degraded));
+        assert_eq!(repr.emit(), frame(2002, HEARTBEAT_FRAME));
+        let mut bad = HEARTBEAT_FRAME;
+        bad[4] = 9;
+        assert_eq!(
+            Repr::parse(&frame(2002, bad)),
+            Err(ParseError::Value { id: 2002 })
+        );
+    }
+
+    #[test]
+    fn malformed_frames_are_rejected_with_their_reason() {
+        assert_eq!(
+            Repr::parse(&frame(0x7FF, COMMAND)),
+            Err(ParseError::UnknownId(0x7FF))
+        );
+        let short = Frame::new(300, &COMMAND[..7]).unwrap();
+        assert_eq!(
+            Repr::parse(&short),
+            Err(ParseError::Length { id: 300, len: 7 })
+        );
+        assert_eq!(
+            Repr::parse(&frame(300, ALTITUDE_FRAME)),
+            Err(ParseError::DataType { id: 300, found: 2 })
+        );
+    }
+
+    #[test]
+    fn signal_extraction_follows_the_byte_layout() {
+        let data = COMMAND;
+        let signals = MESSAGES[0].signals;
+        assert_eq!(signals[0].extract(&data), Some(7));
+        assert_eq!(signals[1].extract(&data), Some(100));
+        assert_eq!(signals[2].extract(&data), Some(0xDF73));
+        assert_eq!(signals[4].extract(&data), Some(0x8000));
+        let faults = MESSAGES[22].signals;
+        assert_eq!(faults[2].extract(&FAULT_FRAME), Some(2));
+        assert_eq!(faults[3].extract(&FAULT_FRAME), Some(1));
+        assert_eq!(faults[25].extract(&FAULT_FRAME), Some(3));
+    }
+}
