@@ -10,6 +10,7 @@
 //! - [`transport`]: the receive queue, the in-memory bus, bounded-time sending over any
 //!   `embedded_can::nb::Can`, and (std) UDP and SocketCAN.
 //! - [`inject`]: a fault injector around any transport, for tests.
+//! - [`dbc`] (std): the DBC file generated from the message table.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -18,6 +19,8 @@
 extern crate std;
 
 pub mod cycle;
+#[cfg(feature = "std")]
+pub mod dbc;
 pub mod inject;
 pub mod sequence;
 pub mod transport;
