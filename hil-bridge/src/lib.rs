@@ -10,6 +10,7 @@
 //! - [`transport`]: the receive queue, the in-memory bus, bounded-time sending over any
 //!   `embedded_can::nb::Can`, and (std) UDP and SocketCAN.
 //! - [`inject`]: a fault injector around any transport, for tests.
+//! - [`candump`] (std): can-utils' `candump -l` log format.
 //! - [`dbc`] (std): the DBC file generated from the message table.
 #![no_std]
 #![forbid(unsafe_code)]
@@ -18,6 +19,8 @@
 #[cfg(any(feature = "std", test))]
 extern crate std;
 
+#[cfg(feature = "std")]
+pub mod candump;
 pub mod cycle;
 #[cfg(feature = "std")]
 pub mod dbc;

@@ -21,6 +21,11 @@ use heapless::Deque;
 
 use crate::wire::Frame;
 
+#[cfg(feature = "socketcan")]
+pub mod socketcan;
+#[cfg(feature = "std")]
+pub mod udp;
+
 #[derive(Debug)]
 struct QueueState<const N: usize> {
     frames: Deque<Frame, N>,
