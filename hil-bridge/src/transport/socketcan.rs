@@ -77,15 +77,27 @@ impl SocketCanTransport {
         }
     }
 
-    /// Waits at most `timeout` for a frame.
+    /// Waits at most `timeout` for a frame, sleeping in `poll(2)` rather than spinning.
     pub fn receive_within(&mut self, timeout: Duration) -> Result<Option<Frame>, SocketCanError> {
         let deadline = Instant::now() + timeout;
         loop {
             match self.receive() {
                 Ok(frame) => return Ok(Some(frame)),
                 Err(nb::Error::Other(error)) => return Err(error),
-                Err(nb::Error::WouldBlock) if Instant::now() >= deadline => return Ok(None),
-                Err(nb::Error::WouldBlock) => std::thread::yield_now(),
+                Err(nb::Error::WouldBlock) => {}
+            }
+            let remaining = deadline.saturating_duration_since(Instant::now());
+            if remaining.is_zero() {
+                return Ok(None);
+            }
+            match self.socket.read_frame_timeout(remaining) {
+                Ok(can_frame) => match Frame::from_frame(&can_frame) {
+                    Ok(frame) if matches!(can_frame, CanFrame::Data(_)) => return Ok(Some(frame)),
+                    _ => self.skipped = self.skipped.saturating_add(1),
+                },
+                Err(error) if error.kind() == io::ErrorKind::TimedOut => return Ok(None),
+                Err(error) if error.should_retry() => {}
+                Err(error) => return Err(SocketCanError(error.kind())),
             }
         }
     }
