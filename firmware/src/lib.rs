@@ -26,6 +26,8 @@
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod control;
+pub mod fcc;
 pub mod fdd;
 pub mod inputs;
 pub mod io;
