@@ -1,0 +1,504 @@
+//! The 24 actuators of eq. (7)–(8) with their fault models, and the engines' spool dynamics.
+//!
+//! Owns, for each input: the applied input ũ (eq. 8: position limits, then the rate limit over
+//! one command period), the first-order state x_act (eq. 7, τ from `fcc::inputs::ACTUATORS`),
+//! the true surface position (after faults, what the position sensor sees) and the aerodynamic
+//! effective position (after loss of efficiency, what the aerodynamics see).
+//!
+//! Guarantees:
+//! - The command is sampled once per command period Ts and held (zero-order hold), as the FCC
+//!   holds it; x_act is then advanced by the exact solution of eq. (7) over each plant step,
+//!   x ← x + (1 − e^(−h/τ))·(ũ − x), so for a healthy surface actuator the plant reproduces the
+//!   FCC's discrete model ŷ_{k+1} = a·ŷ_k + (1 − a)·ũ_k, a = e^(−Ts/τ), to rounding.
+//! - The throttle channel's state is the engine's N1 fraction (0 idle, 1 maximum). Its spool
+//!   time constant depends on power, τ(n) = τ_idle + (τ_max − τ_idle)·n, equal to the
+//!   ACTUATORS table's 1.5 s at mid power (so the FCC's fixed-τ throttle model is exact only
+//!   there).
+//! - A fault acts from t_on to t_off; afterwards the actuator follows its command again from
+//!   where the fault left it.
+
+use super::aircraft::AircraftData;
+use super::faults::{is_active, ActuatorFault, ActuatorFaultKind, OscillationMode};
+use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT, SURFACE_COUNT};
+
+/// Time constant with which a disconnected surface settles at its float angle (s): an
+/// undamped surface would flutter, but the actuator's damping orifices keep it a lag. [E]
+pub const FLOAT_TAU_S: f64 = 0.3;
+
+/// Per-input runtime of a fault: what it captured at activation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FaultRuntime {
+    active: bool,
+    captured: f64,
+}
+
+/// The actuators of all 24 inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActuatorBank {
+    applied: [Option<f64>; INPUT_COUNT],
+    state: [f64; INPUT_COUNT],
+    position: [f64; INPUT_COUNT],
+    effective: [f64; INPUT_COUNT],
+    flamed_out: [bool; 4],
+    efficiency: [f64; INPUT_COUNT],
+    surface_gain: [f64; INPUT_COUNT],
+    faults: Vec<ActuatorFault>,
+    runtime: Vec<FaultRuntime>,
+    spool_tau_idle_s: f64,
+    spool_tau_max_s: f64,
+    spool_down_tau_s: f64,
+    windmill_fraction: f64,
+    float_per_alpha: [f64; SURFACE_COUNT],
+}
+
+fn limits(input: Input) -> (f64, f64) {
+    let spec = input.actuator();
+    (f64::from(spec.min), f64::from(spec.max))
+}
+
+impl ActuatorBank {
+    /// Actuators at rest at `positions` (a trimmed state), plant step `step_s`.
+    pub fn new(
+        aircraft: &AircraftData,
+        positions: &[f64; INPUT_COUNT],
+        faults: Vec<ActuatorFault>,
+        step_s: f64,
+    ) -> Self {
+        let mut surface_gain = [0.0; INPUT_COUNT];
+        for (gain, spec) in surface_gain.iter_mut().zip(ACTUATORS.iter()) {
+            *gain = 1.0 - libm::exp(-step_s / f64::from(spec.tau_s));
+        }
+        let e = &aircraft.engines;
+        let windmill_fraction =
+            (e.n1_windmill_pct - e.n1_idle_pct) / (e.n1_max_pct - e.n1_idle_pct);
+        let mut float_per_alpha = [0.0; SURFACE_COUNT];
+        for (f, s) in float_per_alpha.iter_mut().zip(aircraft.surface.iter()) {
+            *f = s.float_per_alpha;
+        }
+        let runtime = vec![
+            FaultRuntime {
+                active: false,
+                captured: 0.0
+            };
+            faults.len()
+        ];
+        Self {
+            applied: [None; INPUT_COUNT],
+            state: *positions,
+            position: *positions,
+            effective: *positions,
+            flamed_out: [false; 4],
+            efficiency: [1.0; INPUT_COUNT],
+            surface_gain,
+            faults,
+            runtime,
+            spool_tau_idle_s: e.spool_tau_idle_s,
+            spool_tau_max_s: e.spool_tau_max_s,
+            spool_down_tau_s: e.spool_down_tau_s,
+            windmill_fraction,
+            float_per_alpha,
+        }
+    }
+
+    /// Sample the FCC's commands (eq. 8): clamp to the position limits, then limit the change
+    /// from the previous ũ to u̇_max·Ts. A command that is not a number holds the previous ũ
+    /// (or the middle of the range before any), as the FCC's own model does.
+    pub fn latch_commands(&mut self, commands: &[f64; INPUT_COUNT], period_s: f64) {
+        for (i, input) in Input::ALL.iter().enumerate() {
+            let (min, max) = limits(*input);
+            let step = f64::from(input.actuator().rate_max) * period_s;
+            let (Some(slot), Some(&u)) = (self.applied.get_mut(i), commands.get(i)) else {
+                continue;
+            };
+            let limited = if u.is_nan() {
+                slot.unwrap_or(0.5 * (min + max))
+            } else {
+                u.clamp(min, max)
+            };
+            *slot = Some(match *slot {
+                None => limited,
+                Some(previous) => limited.clamp(previous - step, previous + step),
+            });
+        }
+    }
+
+    /// The applied inputs ũ (the trimmed positions before any command).
+    pub fn applied(&self) -> [f64; INPUT_COUNT] {
+        let mut out = self.state;
+        for (o, a) in out.iter_mut().zip(self.applied.iter()) {
+            if let Some(a) = a {
+                *o = *a;
+            }
+        }
+        out
+    }
+
+    /// Advance every actuator over one plant step of `step_s` ending at time `t_end_s`, with
+    /// the aircraft at angle of attack `alpha_rad` and sideslip `beta_rad` (for floating
+    /// surfaces).
+    pub fn advance(&mut self, step_s: f64, t_end_s: f64, alpha_rad: f64, beta_rad: f64) {
+        let applied = self.applied();
+        let mut loe = [1.0; INPUT_COUNT];
+        let mut kind_now: [Option<(usize, ActuatorFaultKind)>; INPUT_COUNT] = [None; INPUT_COUNT];
+        for (k, (fault, rt)) in self.faults.iter().zip(self.runtime.iter_mut()).enumerate() {
+            let i = fault.input.index();
+            let active = is_active(t_end_s, fault.t_on_s, fault.t_off_s);
+            if active && !rt.active {
+                rt.captured = match fault.kind {
+                    ActuatorFaultKind::ThrottleStuck => applied.get(i).copied().unwrap_or(0.0),
+                    _ => self.position.get(i).copied().unwrap_or(0.0),
+                };
+            }
+            rt.active = active;
+            if active {
+                if let ActuatorFaultKind::LossOfEfficiency { factor } = fault.kind {
+                    if let Some(l) = loe.get_mut(i) {
+                        *l *= factor;
+                    }
+                } else if let Some(slot) = kind_now.get_mut(i) {
+                    // The first scheduled active fault on an input decides its motion.
+                    if slot.is_none() {
+                        *slot = Some((k, fault.kind));
+                    }
+                }
+            }
+        }
+        self.efficiency = loe;
+        for (i, input) in Input::ALL.iter().enumerate() {
+            let (min, max) = limits(*input);
+            let throttle = input.kind() == InputKind::Throttle;
+            let (Some(x), Some(pos), Some(&u_tilde)) =
+                (self.state.get(i), self.position.get(i), applied.get(i))
+            else {
+                continue;
+            };
+            let (mut x, pos_prev) = (*x, *pos);
+            let healthy_gain = if throttle {
+                let n = x.clamp(0.0, 1.0);
+                let tau =
+                    self.spool_tau_idle_s + (self.spool_tau_max_s - self.spool_tau_idle_s) * n;
+                1.0 - libm::exp(-step_s / tau)
+            } else {
+                self.surface_gain.get(i).copied().unwrap_or(1.0)
+            };
+            let fault = kind_now.get(i).copied().flatten();
+            let captured = fault
+                .and_then(|(k, _)| self.runtime.get(k))
+                .map_or(0.0, |r| r.captured);
+            let t_on = fault
+                .and_then(|(k, _)| self.faults.get(k))
+                .map_or(0.0, |f| f.t_on_s);
+            let mut flamed = false;
+            let position = match fault.map(|(_, kind)| kind) {
+                None | Some(ActuatorFaultKind::LossOfEfficiency { .. }) => {
+                    x += healthy_gain * (u_tilde - x);
+                    x
+                }
+                Some(ActuatorFaultKind::StuckCurrent) => {
+                    x = captured;
+                    x
+                }
+                Some(ActuatorFaultKind::StuckAt { position }) => {
+                    x = position.clamp(min, max);
+                    x
+                }
+                Some(ActuatorFaultKind::Runaway { rate }) => {
+                    x = (pos_prev + rate * step_s).clamp(min, max);
+                    x
+                }
+                Some(ActuatorFaultKind::Oscillatory {
+                    mode,
+                    amplitude,
+                    frequency_hz,
+                }) => {
+                    x += healthy_gain * (u_tilde - x);
+                    let phase = 2.0 * core::f64::consts::PI * frequency_hz * (t_end_s - t_on);
+                    let oscillation = amplitude * libm::sin(phase);
+                    match mode {
+                        OscillationMode::Liquid => (x + oscillation).clamp(min, max),
+                        OscillationMode::Solid => oscillation.clamp(min, max),
+                    }
+                }
+                Some(ActuatorFaultKind::Disconnected) => {
+                    let angle = if *input == Input::Rudder {
+                        beta_rad
+                    } else {
+                        alpha_rad
+                    };
+                    let target = self.float_per_alpha.get(i).copied().unwrap_or(0.0) * angle;
+                    x += (1.0 - libm::exp(-step_s / FLOAT_TAU_S)) * (target.clamp(min, max) - x);
+                    x
+                }
+                Some(ActuatorFaultKind::FlameOut) => {
+                    flamed = true;
+                    x += (1.0 - libm::exp(-step_s / self.spool_down_tau_s))
+                        * (self.windmill_fraction - x);
+                    x
+                }
+                Some(ActuatorFaultKind::ThrottleStuck) => {
+                    x += healthy_gain * (captured - x);
+                    x
+                }
+            };
+            if let Some(s) = self.state.get_mut(i) {
+                *s = x;
+            }
+            if let Some(p) = self.position.get_mut(i) {
+                *p = position;
+            }
+            if let Some(e) = self.effective.get_mut(i) {
+                *e = position * loe.get(i).copied().unwrap_or(1.0);
+            }
+            if throttle {
+                if let Some(f) = self.flamed_out.get_mut(i - SURFACE_COUNT) {
+                    *f = flamed;
+                }
+            }
+        }
+    }
+
+    /// True positions u_ac (rad; throttles as N1 fraction), what the position sensors see.
+    pub fn positions(&self) -> &[f64; INPUT_COUNT] {
+        &self.position
+    }
+
+    /// Aerodynamically effective positions (true position times any loss of efficiency); for
+    /// throttles the N1 fraction times the thrust efficiency.
+    pub fn effective(&self) -> &[f64; INPUT_COUNT] {
+        &self.effective
+    }
+
+    /// Loss-of-efficiency factor of each input (1 = healthy).
+    pub fn efficiency(&self) -> &[f64; INPUT_COUNT] {
+        &self.efficiency
+    }
+
+    /// Which engines are flamed out.
+    pub fn flamed_out(&self) -> [bool; 4] {
+        self.flamed_out
+    }
+
+    /// Raw states for hashing: ũ (NaN before the first command), x_act, position, effective.
+    pub fn push_bits(&self, out: &mut Vec<u64>) {
+        out.extend(self.applied.iter().map(|a| a.unwrap_or(f64::NAN).to_bits()));
+        out.extend(self.state.iter().map(|x| x.to_bits()));
+        out.extend(self.position.iter().map(|x| x.to_bits()));
+        out.extend(self.effective.iter().map(|x| x.to_bits()));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const H: f64 = 0.001;
+    const TS: f64 = 0.01;
+
+    fn bank(faults: Vec<ActuatorFault>) -> ActuatorBank {
+        let data = AircraftData::b747().expect("data");
+        let mut rest = [0.0; INPUT_COUNT];
+        rest[Input::Throttle1.index()..].fill(0.5);
+        ActuatorBank::new(&data, &rest, faults, H)
+    }
+
+    /// Run `periods` FCC periods of 10 plant steps with the command of `command(k)`.
+    fn run(
+        bank: &mut ActuatorBank,
+        t0: f64,
+        periods: usize,
+        command: impl Fn(usize) -> [f64; 24],
+    ) -> f64 {
+        let mut t = t0;
+        for k in 0..periods {
+            bank.latch_commands(&command(k), TS);
+            for _ in 0..10 {
+                t += H;
+                bank.advance(H, t, 0.05, 0.0);
+            }
+        }
+        t
+    }
+
+    #[test]
+    fn healthy_actuator_reproduces_the_fccs_zero_order_hold_model() {
+        // Source document eq. (7) discretised by ZOH: ŷ_{k+1} = a·ŷ_k + (1 − a)·ũ_k.
+        let mut b = bank(vec![]);
+        let i = Input::ElevatorLeft.index();
+        let tau = f64::from(Input::ElevatorLeft.actuator().tau_s);
+        let a = libm::exp(-TS / tau);
+        let command = |k: usize| {
+            let mut u = [0.0; 24];
+            u[i] = 0.2 * libm::sin(0.3 * k as f64) - 0.05;
+            u[20..].fill(0.5);
+            u
+        };
+        let (mut y_hat, mut u_prev): (f64, Option<f64>) = (0.0, None);
+        let mut t = 0.0;
+        let step_max = f64::from(Input::ElevatorLeft.actuator().rate_max) * TS;
+        let (min, max) = limits(Input::ElevatorLeft);
+        for k in 0..300 {
+            let u = command(k)[i].clamp(min, max);
+            let u_tilde = u_prev.map_or(u, |p| u.clamp(p - step_max, p + step_max));
+            u_prev = Some(u_tilde);
+            t = run(&mut b, t, 1, |_| command(k));
+            y_hat = a * y_hat + (1.0 - a) * u_tilde;
+            assert!((b.positions()[i] - y_hat).abs() < 1e-9, "step {k}");
+        }
+    }
+
+    #[test]
+    fn rate_limit_and_position_limit_apply_to_the_command() {
+        let mut b = bank(vec![]);
+        let i = Input::Rudder.index();
+        let mut u = [0.0; 24];
+        u[20..].fill(0.5);
+        b.latch_commands(&u, TS);
+        u[i] = 1.0; // beyond the 30° stop
+        b.latch_commands(&u, TS);
+        // One period: 50°/s · 0.01 s = 0.5° of ũ.
+        assert!((b.applied()[i] - 0.5_f64.to_radians()).abs() < 1e-6);
+        for _ in 0..200 {
+            b.latch_commands(&u, TS);
+        }
+        assert!((b.applied()[i] - 30.0_f64.to_radians()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn stuck_holds_runaway_stops_at_the_limit_and_both_end_at_t_off() {
+        let i = Input::AileronInnerRight.index();
+        let faults = vec![
+            ActuatorFault {
+                input: Input::AileronInnerRight,
+                kind: ActuatorFaultKind::StuckCurrent,
+                t_on_s: 0.5,
+                t_off_s: Some(1.5),
+            },
+            ActuatorFault {
+                input: Input::Rudder,
+                kind: ActuatorFaultKind::Runaway { rate: 0.1 },
+                t_on_s: 0.0,
+                t_off_s: Some(8.0),
+            },
+        ];
+        let mut b = bank(faults);
+        let command = |k: usize| {
+            let mut u = [0.0; 24];
+            u[i] = 0.01 * k as f64; // a ramp the stuck surface ignores
+            u[20..].fill(0.5);
+            u
+        };
+        let t = run(&mut b, 0.0, 50, command);
+        let held = b.positions()[i];
+        let t = run(&mut b, t, 50, |k| command(k + 50));
+        assert_eq!(b.positions()[i], held, "stuck surface moved");
+        // Runaway: 0.1 rad/s for 1 s from 0.
+        let r = Input::Rudder.index();
+        assert!(
+            (b.positions()[r] - 0.1).abs() < 1e-9,
+            "{}",
+            b.positions()[r]
+        );
+        let t = run(&mut b, t, 500, |k| command(k + 100));
+        assert!(
+            (b.positions()[r] - 30.0_f64.to_radians()).abs() < 1e-6,
+            "stopped at the stop"
+        );
+        // After t_off both follow their commands again (here: ramp held, rudder 0).
+        let _ = run(&mut b, t, 300, |_| command(200));
+        assert!((b.positions()[i] - command(200)[i].min(20.0_f64.to_radians())).abs() < 1e-3);
+        assert!(b.positions()[r].abs() < 1e-3);
+    }
+
+    #[test]
+    fn loss_of_efficiency_scales_the_effect_but_not_the_position() {
+        let i = Input::ElevatorRight.index();
+        let mut healthy = bank(vec![]);
+        let mut faulty = bank(vec![ActuatorFault {
+            input: Input::ElevatorRight,
+            kind: ActuatorFaultKind::LossOfEfficiency { factor: 0.4 },
+            t_on_s: 0.0,
+            t_off_s: None,
+        }]);
+        let mut u = [0.0; 24];
+        u[i] = 0.1;
+        u[20..].fill(0.5);
+        run(&mut healthy, 0.0, 100, |_| u);
+        run(&mut faulty, 0.0, 100, |_| u);
+        assert_eq!(healthy.positions()[i], faulty.positions()[i]);
+        assert!((faulty.effective()[i] - 0.4 * faulty.positions()[i]).abs() < 1e-15);
+    }
+
+    #[test]
+    fn oscillatory_failures_add_or_replace_at_their_amplitude_and_frequency() {
+        let i = Input::AileronOuterLeft.index();
+        for mode in [OscillationMode::Liquid, OscillationMode::Solid] {
+            let mut b = bank(vec![ActuatorFault {
+                input: Input::AileronOuterLeft,
+                kind: ActuatorFaultKind::Oscillatory {
+                    mode,
+                    amplitude: 0.02,
+                    frequency_hz: 2.0,
+                },
+                t_on_s: 0.0,
+                t_off_s: None,
+            }]);
+            let mut u = [0.0; 24];
+            u[i] = 0.1;
+            u[20..].fill(0.5);
+            // 2.125 s: a quarter period after a whole number of periods: sin = 1.
+            run(&mut b, 0.0, 212, |_| u);
+            let mut t = 2.12;
+            for _ in 0..5 {
+                t += H;
+                b.advance(H, t, 0.05, 0.0);
+            }
+            let expected = match mode {
+                OscillationMode::Liquid => 0.1 + 0.02,
+                OscillationMode::Solid => 0.02,
+            };
+            assert!(
+                (b.positions()[i] - expected).abs() < 1e-6,
+                "{mode:?}: {}",
+                b.positions()[i]
+            );
+        }
+    }
+
+    #[test]
+    fn disconnected_surface_floats_with_alpha_and_flamed_out_engine_spools_down() {
+        let i = Input::ElevatorLeft.index();
+        let e = Input::Throttle4.index();
+        let mut b = bank(vec![
+            ActuatorFault {
+                input: Input::ElevatorLeft,
+                kind: ActuatorFaultKind::Disconnected,
+                t_on_s: 0.0,
+                t_off_s: None,
+            },
+            ActuatorFault {
+                input: Input::Throttle4,
+                kind: ActuatorFaultKind::FlameOut,
+                t_on_s: 0.0,
+                t_off_s: None,
+            },
+        ]);
+        let mut u = [0.0; 24];
+        u[i] = 0.1;
+        u[20..].fill(0.5);
+        run(&mut b, 0.0, 300, |_| u); // 3 s = 10 float lags, 1 spool-down τ
+                                      // Float: −0.6 per rad of α = 0.05 → −0.03 rad (data file), to e^−10.
+        assert!(
+            (b.positions()[i] + 0.03).abs() < 1e-5,
+            "{}",
+            b.positions()[i]
+        );
+        // N1: windmill fraction (8 − 25)/(105 − 25) = −0.2125; after one τ: e^−1 of the way left.
+        let expected = -0.2125 + (0.5 + 0.2125) * libm::exp(-1.0);
+        assert!(
+            (b.positions()[e] - expected).abs() < 1e-6,
+            "{}",
+            b.positions()[e]
+        );
+        assert_eq!(b.flamed_out(), [false, false, false, true]);
+    }
+}

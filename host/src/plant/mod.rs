@@ -1,0 +1,572 @@
+//! The host simulator plant: a flexible 747-class transport with its actuators, engines,
+//! sensors and environment (source document section 3.1, Fig. 1: actuators block, aircraft
+//! block, sensors block).
+//!
+//! Owns the whole simulated aircraft between the FCC's commands u and its measurements y:
+//! - [`actuators`]: eq. (7)–(8) with the fault inputs f; [`faults`]: the fault schedule;
+//! - [`dynamics`]: rigid body in six degrees of freedom (quaternion attitude, latitude,
+//!   longitude, altitude over a spherical earth) with four elastic modes in mean axes, and RK4;
+//! - [`aircraft`]: the data file with every number's source; [`atmosphere`]: ISA;
+//!   [`turbulence`]: wind, Dryden turbulence, 1−cosine gusts; [`sensors`]; [`trim`]; [`modes`].
+//!
+//! Guarantees:
+//! - Time advances only through [`Plant::step`] / [`Plant::advance`], by a fixed step
+//!   (1 kHz by default): the plant reads no clock.
+//! - Commands are sampled every command period (the FCC's, 10 ms by default) and held: a
+//!   healthy actuator reproduces the FCC's discrete actuator model exactly.
+//! - Deterministic to the bit for a configuration and seed: [`Plant::state_bits`] lists the raw
+//!   bits of every state for hashing.
+
+pub mod actuators;
+pub mod aircraft;
+pub mod atmosphere;
+pub mod dynamics;
+pub mod faults;
+pub mod modes;
+pub mod rng;
+pub mod sensors;
+pub mod trim;
+pub mod turbulence;
+
+pub use aircraft::{AircraftData, AircraftError};
+pub use faults::{
+    ActuatorFault, ActuatorFaultKind, FaultError, OscillationMode, SensorChannel, SensorFault,
+    SensorFaultKind,
+};
+pub use sensors::{SensorConfig, SensorOutputs};
+pub use trim::{Trim, TrimConditions, TrimError};
+pub use turbulence::{DiscreteGust, EnvironmentConfig, TurbulenceSeverity};
+
+use actuators::ActuatorBank;
+use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
+use dynamics::{euler_from_quaternion, ix, Aux, Loads, Model, StateVector, MODE_COUNT};
+use faults::CHANNEL_COUNT;
+use fcc::inputs::INPUT_COUNT;
+use sensors::Sensors;
+use serde::{Deserialize, Serialize};
+use turbulence::Turbulence;
+
+/// Everything a run of the plant is built from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantConfig {
+    /// The aircraft.
+    pub aircraft: AircraftData,
+    /// The trimmed starting point (state, inputs, weight, flaps).
+    pub initial: Trim,
+    /// Air, wind, turbulence, gusts, seed.
+    pub environment: EnvironmentConfig,
+    /// Scheduled actuator faults.
+    #[serde(default)]
+    pub actuator_faults: Vec<ActuatorFault>,
+    /// Scheduled sensor faults.
+    #[serde(default)]
+    pub sensor_faults: Vec<SensorFault>,
+    /// Sensor models.
+    #[serde(default)]
+    pub sensors: SensorConfig,
+    /// Plant integration rate (Hz).
+    pub plant_rate_hz: f64,
+    /// The FCC's command period Ts (s): commands are sampled and held at this period.
+    pub command_period_s: f64,
+}
+
+/// Default plant rate (Hz).
+pub const DEFAULT_PLANT_RATE_HZ: f64 = 1000.0;
+/// Default command period: the FCC at 100 Hz (s).
+pub const DEFAULT_COMMAND_PERIOD_S: f64 = 0.01;
+
+impl PlantConfig {
+    /// The embedded 747 trimmed at `conditions`, calm air seeded `seed`, no faults, default
+    /// sensors and rates.
+    pub fn trimmed(conditions: &TrimConditions, seed: u64) -> Result<PlantConfig, PlantError> {
+        let aircraft = AircraftData::b747()?;
+        let initial = Trim::solve(&aircraft, conditions)?;
+        Ok(PlantConfig {
+            aircraft,
+            initial,
+            environment: EnvironmentConfig {
+                seed,
+                temperature_offset_k: conditions.temperature_offset_k,
+                ..EnvironmentConfig::default()
+            },
+            actuator_faults: Vec::new(),
+            sensor_faults: Vec::new(),
+            sensors: SensorConfig::default(),
+            plant_rate_hz: DEFAULT_PLANT_RATE_HZ,
+            command_period_s: DEFAULT_COMMAND_PERIOD_S,
+        })
+    }
+}
+
+/// Why a plant could not be built.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlantError {
+    /// The aircraft data are invalid.
+    #[error(transparent)]
+    Aircraft(#[from] AircraftError),
+    /// The initial trim failed.
+    #[error(transparent)]
+    Trim(#[from] TrimError),
+    /// A scheduled fault is invalid.
+    #[error(transparent)]
+    Fault(#[from] FaultError),
+    /// The plant rate is not positive, or the command period is not a whole number of plant
+    /// steps.
+    #[error("plant rate {plant_rate_hz} Hz and command period {command_period_s} s must be positive, the period a whole number of plant steps")]
+    Rates {
+        /// The rate given.
+        plant_rate_hz: f64,
+        /// The period given.
+        command_period_s: f64,
+    },
+    /// The sensor configuration does not have one valid spec per channel.
+    #[error("sensor configuration needs {CHANNEL_COUNT} channels with non-negative values and positive rates")]
+    Sensors,
+    /// The initial state is not finite.
+    #[error("initial state is not finite")]
+    InitialState,
+}
+
+/// A report of the plant's state, in physical units.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantState {
+    /// Simulated time (s).
+    pub time_s: f64,
+    /// Latitude (rad).
+    pub latitude_rad: f64,
+    /// Longitude (rad).
+    pub longitude_rad: f64,
+    /// Geometric altitude (m).
+    pub altitude_m: f64,
+    /// Body velocity over the earth u, v, w (m/s).
+    pub velocity_body_mps: [f64; 3],
+    /// Velocity over the earth, north, east, down (m/s).
+    pub velocity_ned_mps: [f64; 3],
+    /// Attitude quaternion, body relative to NED, scalar first.
+    pub quaternion: [f64; 4],
+    /// Roll, pitch, yaw (rad).
+    pub euler_rad: [f64; 3],
+    /// Body rates p, q, r at the centre of gravity (rad/s).
+    pub body_rates_rad_s: [f64; 3],
+    /// Angle of attack (rad).
+    pub alpha_rad: f64,
+    /// Sideslip (rad).
+    pub beta_rad: f64,
+    /// True airspeed (m/s).
+    pub true_airspeed_mps: f64,
+    /// Calibrated airspeed (m/s).
+    pub calibrated_airspeed_mps: f64,
+    /// Mach number.
+    pub mach: f64,
+    /// Elastic mode coordinates η.
+    pub eta: [f64; MODE_COUNT],
+    /// Elastic mode rates η̇.
+    pub eta_dot: [f64; MODE_COUNT],
+    /// True actuator positions (rad; throttles N1 fraction).
+    pub actuator_positions: [f64; INPUT_COUNT],
+    /// Aerodynamically effective positions (after loss of efficiency).
+    pub actuator_effective: [f64; INPUT_COUNT],
+    /// Engine N1 (% of rated).
+    pub n1_pct: [f64; 4],
+    /// Engine thrust (N).
+    pub thrust_n: [f64; 4],
+}
+
+/// The simulated aircraft.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    model: Model,
+    atmosphere: Atmosphere,
+    environment: EnvironmentConfig,
+    turbulence: Turbulence,
+    actuators: ActuatorBank,
+    sensors: Sensors,
+    x: StateVector,
+    aux: Aux,
+    thrust_n: [f64; 4],
+    step_s: f64,
+    steps_per_command: u64,
+    command_period_s: f64,
+    step_index: u64,
+}
+
+impl Plant {
+    /// Build a plant at its trimmed initial state.
+    pub fn new(config: PlantConfig) -> Result<Plant, PlantError> {
+        config.aircraft.check()?;
+        let rate_ok = config.plant_rate_hz.is_finite() && config.plant_rate_hz > 0.0;
+        let steps = config.command_period_s * config.plant_rate_hz;
+        let steps_per_command = libm::round(steps);
+        if !(rate_ok && steps_per_command >= 1.0 && (steps - steps_per_command).abs() < 1e-9) {
+            return Err(PlantError::Rates {
+                plant_rate_hz: config.plant_rate_hz,
+                command_period_s: config.command_period_s,
+            });
+        }
+        for (i, f) in config.actuator_faults.iter().enumerate() {
+            f.check(i, config.plant_rate_hz)?;
+        }
+        for (i, f) in config.sensor_faults.iter().enumerate() {
+            f.check(i)?;
+        }
+        if !config.sensors.is_valid() {
+            return Err(PlantError::Sensors);
+        }
+        let x = config.initial.state_vector();
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(PlantError::InitialState);
+        }
+        let step_s = 1.0 / config.plant_rate_hz;
+        let model = Model::new(
+            &config.aircraft,
+            config.initial.conditions.weight_kg,
+            config.initial.conditions.flaps_deg,
+        );
+        let atmosphere = Atmosphere {
+            temperature_offset_k: config.environment.temperature_offset_k,
+        };
+        let actuators = ActuatorBank::new(
+            &config.aircraft,
+            &config.initial.inputs,
+            config.actuator_faults.clone(),
+            step_s,
+        );
+        let turbulence = Turbulence::new(config.environment.turbulence, config.environment.seed);
+        let mut plant = Plant {
+            model,
+            atmosphere,
+            environment: config.environment.clone(),
+            turbulence,
+            actuators,
+            sensors: Sensors::new(
+                config.sensors.clone(),
+                config.sensor_faults.clone(),
+                config.environment.seed,
+                &[0.0; CHANNEL_COUNT],
+            ),
+            x,
+            aux: Aux::default(),
+            thrust_n: [0.0; 4],
+            step_s,
+            steps_per_command: steps_per_command as u64,
+            command_period_s: config.command_period_s,
+            step_index: 0,
+        };
+        let (frozen, loads) = plant.freeze();
+        let (_, aux) = plant.model.derivative(&frozen, &loads, &plant.x);
+        plant.aux = aux;
+        plant.thrust_n = frozen.thrust_n;
+        let truth = plant.truth();
+        plant.sensors = Sensors::new(
+            config.sensors,
+            config.sensor_faults,
+            config.environment.seed,
+            &truth,
+        );
+        Ok(plant)
+    }
+
+    /// Trim the embedded 747 at `conditions`.
+    pub fn trim(conditions: &TrimConditions) -> Result<Trim, TrimError> {
+        let aircraft = AircraftData::b747().map_err(|_| TrimError::AircraftData)?;
+        Trim::solve(&aircraft, conditions)
+    }
+
+    /// Simulated time (s).
+    pub fn time_s(&self) -> f64 {
+        self.step_index as f64 * self.step_s
+    }
+
+    /// Plant step (s).
+    pub fn step_s(&self) -> f64 {
+        self.step_s
+    }
+
+    /// The flight mechanics model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    fn wind_and_gusts(&self) -> ([f64; 3], [f64; 3]) {
+        let mut gust = self.turbulence.velocity_mps();
+        let t = self.time_s();
+        for g in &self.environment.gusts {
+            let distance = self.aux.airspeed_mps * (t - g.t_start_s);
+            let v = g.velocity_mps(distance);
+            for k in 0..3 {
+                gust[k] += v[k];
+            }
+        }
+        (self.environment.wind_ned_mps, gust)
+    }
+
+    fn freeze(&self) -> (dynamics::Frozen, Loads) {
+        let (wind, gust) = self.wind_and_gusts();
+        let frozen = self.model.freeze(
+            &self.atmosphere,
+            &self.x,
+            wind,
+            gust,
+            self.actuators.positions(),
+            self.actuators.efficiency(),
+            self.actuators.flamed_out(),
+        );
+        let loads = self.model.loads(&frozen, self.actuators.effective());
+        (frozen, loads)
+    }
+
+    /// Advance one plant step with the FCC's commands `commands` (held: they are sampled only
+    /// at the start of each command period).
+    pub fn step(&mut self, commands: &[f64; INPUT_COUNT]) {
+        if self.step_index % self.steps_per_command == 0 {
+            self.actuators
+                .latch_commands(commands, self.command_period_s);
+        }
+        let h = self.step_s;
+        self.turbulence
+            .advance(h, self.aux.airspeed_mps, self.x[ix::ALT]);
+        let (frozen, start) = self.freeze();
+        let t_end = (self.step_index + 1) as f64 * h;
+        self.actuators
+            .advance(h, t_end, self.aux.alpha_rad, self.aux.beta_rad);
+        let end = self.model.loads(&frozen, self.actuators.effective());
+        let (x, aux) = self.model.rk4(&frozen, &start, &end, &self.x, h);
+        self.x = x;
+        self.aux = aux;
+        self.thrust_n = frozen.thrust_n;
+        self.step_index += 1;
+        let truth = self.truth();
+        self.sensors.advance(h, &truth);
+    }
+
+    /// Advance by `dt_total_s` (rounded to whole plant steps) with `commands` held.
+    pub fn advance(&mut self, dt_total_s: f64, commands: &[f64; INPUT_COUNT]) {
+        let steps = libm::round(dt_total_s / self.step_s).max(0.0) as u64;
+        for _ in 0..steps {
+            self.step(commands);
+        }
+    }
+
+    /// True values of every sensor channel now (from the derivative at the step's start).
+    fn truth(&self) -> [f64; CHANNEL_COUNT] {
+        let mut t = [0.0; CHANNEL_COUNT];
+        let r = self.model.sensor_station;
+        let r = [r.x_m, r.y_m, r.z_m];
+        let omega = [self.x[ix::P], self.x[ix::Q], self.x[ix::R]];
+        let wd = self.aux.omega_dot_rad_s2;
+        let mut rates = omega;
+        let mut accel = self.aux.specific_force_mps2;
+        // Lever arm: ω̇ × r + ω × (ω × r).
+        let wxr = [
+            omega[1] * r[2] - omega[2] * r[1],
+            omega[2] * r[0] - omega[0] * r[2],
+            omega[0] * r[1] - omega[1] * r[0],
+        ];
+        let lever = [
+            wd[1] * r[2] - wd[2] * r[1] + omega[1] * wxr[2] - omega[2] * wxr[1],
+            wd[2] * r[0] - wd[0] * r[2] + omega[2] * wxr[0] - omega[0] * wxr[2],
+            wd[0] * r[1] - wd[1] * r[0] + omega[0] * wxr[1] - omega[1] * wxr[0],
+        ];
+        for k in 0..3 {
+            accel[k] += lever[k];
+        }
+        for (k, shape) in self.model.sensor_shapes.iter().enumerate() {
+            let eta_dot = self.x[ix::ETA_DOT + k];
+            accel[2] += shape[0] * self.aux.eta_ddot[k];
+            rates[1] += shape[1] * eta_dot;
+            rates[0] += shape[2] * eta_dot;
+        }
+        let euler = euler_from_quaternion(self.quaternion());
+        let air = self.atmosphere.air(geopotential_m(self.x[ix::ALT]));
+        t[0..3].copy_from_slice(&rates);
+        t[3..6].copy_from_slice(&accel);
+        t[6] = euler[0];
+        t[7] = euler[1];
+        t[8] = euler[2].rem_euclid(2.0 * core::f64::consts::PI);
+        t[9] = self.aux.airspeed_mps;
+        t[10] = calibrated_airspeed_mps(self.aux.mach, air.pressure_pa);
+        t[11] = self.aux.mach;
+        t[12] = Atmosphere::pressure_altitude_m(air.pressure_pa);
+        t[13] = -self.aux.velocity_ned_mps[2];
+        t[14] = self.aux.alpha_rad;
+        t[15] = self.aux.beta_rad;
+        t[16..].copy_from_slice(self.actuators.positions());
+        t
+    }
+
+    /// The sensors' reading at the current time.
+    pub fn sensors(&mut self) -> SensorOutputs {
+        let t = self.time_s();
+        self.sensors.read(t)
+    }
+
+    fn quaternion(&self) -> [f64; 4] {
+        [
+            self.x[ix::Q0],
+            self.x[ix::Q1],
+            self.x[ix::Q2],
+            self.x[ix::Q3],
+        ]
+    }
+
+    /// The state now, in physical units. Air data, velocity over the earth and thrust are
+    /// those computed at the start of the last step's integration.
+    pub fn state(&self) -> PlantState {
+        let air = self.atmosphere.air(geopotential_m(self.x[ix::ALT]));
+        let e = &self.model.aircraft().engines;
+        let positions = *self.actuators.positions();
+        PlantState {
+            time_s: self.time_s(),
+            latitude_rad: self.x[ix::LAT],
+            longitude_rad: self.x[ix::LON],
+            altitude_m: self.x[ix::ALT],
+            velocity_body_mps: [self.x[ix::U], self.x[ix::V], self.x[ix::W]],
+            velocity_ned_mps: self.aux.velocity_ned_mps,
+            quaternion: self.quaternion(),
+            euler_rad: euler_from_quaternion(self.quaternion()),
+            body_rates_rad_s: [self.x[ix::P], self.x[ix::Q], self.x[ix::R]],
+            alpha_rad: self.aux.alpha_rad,
+            beta_rad: self.aux.beta_rad,
+            true_airspeed_mps: self.aux.airspeed_mps,
+            calibrated_airspeed_mps: calibrated_airspeed_mps(self.aux.mach, air.pressure_pa),
+            mach: self.aux.mach,
+            eta: core::array::from_fn(|k| self.x[ix::ETA + k]),
+            eta_dot: core::array::from_fn(|k| self.x[ix::ETA_DOT + k]),
+            actuator_positions: positions,
+            actuator_effective: *self.actuators.effective(),
+            n1_pct: core::array::from_fn(|k| {
+                e.n1_idle_pct
+                    + positions[fcc::inputs::SURFACE_COUNT + k] * (e.n1_max_pct - e.n1_idle_pct)
+            }),
+            thrust_n: self.thrust_n,
+        }
+    }
+
+    /// The raw bits of every state of the plant (integrator, actuators, turbulence filters,
+    /// sensor filters and holds), for hashing determinism.
+    pub fn state_bits(&self) -> Vec<u64> {
+        let mut out = Vec::with_capacity(256);
+        out.push(self.step_index);
+        out.extend(self.x.iter().map(|v| v.to_bits()));
+        self.actuators.push_bits(&mut out);
+        self.turbulence.push_bits(&mut out);
+        self.sensors.push_bits(&mut out);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fcc::inputs::Input;
+
+    fn cruise(seed: u64, turbulence: TurbulenceSeverity) -> (PlantConfig, [f64; INPUT_COUNT]) {
+        let mut config =
+            PlantConfig::trimmed(&TrimConditions::new(5_000.0, 200.0), seed).expect("trims");
+        config.environment.turbulence = turbulence;
+        let commands = config.initial.inputs;
+        (config, commands)
+    }
+
+    #[test]
+    fn same_seed_same_bits_different_seed_different_bits() {
+        let run = |seed| {
+            let (config, mut commands) = cruise(seed, TurbulenceSeverity::Moderate);
+            let mut plant = Plant::new(config).expect("plant");
+            commands[Input::AileronInnerLeft.index()] = 0.05;
+            let mut readings = Vec::new();
+            for _ in 0..200 {
+                plant.advance(0.01, &commands);
+                readings.push(plant.sensors().body_rates_rad_s[0].to_bits());
+            }
+            (plant.state_bits(), readings)
+        };
+        let (a, ra) = run(7);
+        let (b, rb) = run(7);
+        let (c, rc) = run(8);
+        assert_eq!(a, b);
+        assert_eq!(ra, rb);
+        assert_ne!(a, c);
+        assert_ne!(ra, rc);
+    }
+
+    #[test]
+    fn loss_of_efficiency_scales_the_rudders_yaw_but_not_its_sensor() {
+        let yaw = |factor: Option<f64>| {
+            let (mut config, mut commands) = cruise(1, TurbulenceSeverity::None);
+            config.sensors = SensorConfig::ideal(100.0);
+            if let Some(factor) = factor {
+                config.actuator_faults.push(ActuatorFault {
+                    input: Input::Rudder,
+                    kind: ActuatorFaultKind::LossOfEfficiency { factor },
+                    t_on_s: 0.0,
+                    t_off_s: None,
+                });
+            }
+            let mut plant = Plant::new(config).expect("plant");
+            commands[Input::Rudder.index()] = 0.05;
+            plant.advance(0.3, &commands);
+            let measured = plant.sensors().actuator_positions[Input::Rudder.index()];
+            (plant.state().body_rates_rad_s[2], measured)
+        };
+        let (r_healthy, pos_healthy) = yaw(None);
+        let (r_faulty, pos_faulty) = yaw(Some(0.5));
+        assert_eq!(
+            pos_healthy, pos_faulty,
+            "the position sensor sees no loss of efficiency"
+        );
+        // Within 0.3 s the yaw rate response is linear in the rudder's effect.
+        assert!(
+            (r_faulty / r_healthy - 0.5).abs() < 0.02,
+            "{r_faulty} vs {r_healthy}"
+        );
+    }
+
+    #[test]
+    fn engine_flame_out_yaws_toward_the_dead_engine() {
+        let (mut config, commands) = cruise(1, TurbulenceSeverity::None);
+        config.actuator_faults.push(ActuatorFault {
+            input: Input::Throttle1,
+            kind: ActuatorFaultKind::FlameOut,
+            t_on_s: 0.5,
+            t_off_s: None,
+        });
+        let mut plant = Plant::new(config).expect("plant");
+        plant.advance(0.5, &commands);
+        let n1_start = plant.state().n1_pct[0];
+        plant.advance(4.5, &commands);
+        let s = plant.state();
+        assert!(s.thrust_n[0] < 0.0, "windmill drag only: {}", s.thrust_n[0]);
+        // Spool-down to the 8 % windmill N1 with τ = 3 s (data file): 8 + (N1₀ − 8)·e^(−4.5/3).
+        let expected = 8.0 + (n1_start - 8.0) * libm::exp(-4.5 / 3.0);
+        assert!(
+            (s.n1_pct[0] - expected).abs() < 0.05,
+            "N1 {} vs {expected}",
+            s.n1_pct[0]
+        );
+        // Engine 1 is the left outboard one: the aircraft yaws left (r < 0).
+        assert!(
+            s.body_rates_rad_s[2] < -1e-3,
+            "yaw rate {}",
+            s.body_rates_rad_s[2]
+        );
+    }
+
+    #[test]
+    fn bad_rates_and_faults_are_refused() {
+        let (mut config, _) = cruise(1, TurbulenceSeverity::None);
+        config.command_period_s = 0.0105;
+        assert!(matches!(
+            Plant::new(config.clone()),
+            Err(PlantError::Rates { .. })
+        ));
+        config.command_period_s = 0.01;
+        config.actuator_faults.push(ActuatorFault {
+            input: Input::Rudder,
+            kind: ActuatorFaultKind::FlameOut,
+            t_on_s: 0.0,
+            t_off_s: None,
+        });
+        assert!(matches!(Plant::new(config), Err(PlantError::Fault(_))));
+    }
+}
