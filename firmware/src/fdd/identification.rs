@@ -183,19 +183,18 @@ impl Identifier {
             measured,
             predicted,
         });
-        if self.samples.len() < self.window {
+        if self.samples.len() < self.window || self.result.is_some_and(|r| r.confident) {
             return None;
         }
-        if let Some(result) = self.result {
-            if result.confident {
-                return None;
-            }
+        // The first evaluation at the sample that fills the window, then every
+        // REEVALUATE_SAMPLES, whether or not the last one found a class.
+        if self.since_evaluation > 0 {
             self.since_evaluation = self.since_evaluation.saturating_add(1);
-            if self.since_evaluation < REEVALUATE_SAMPLES {
+            if self.since_evaluation <= REEVALUATE_SAMPLES {
                 return None;
             }
         }
-        self.since_evaluation = 0;
+        self.since_evaluation = 1;
         let (fault_type, value, frequency_hz) = self.classify()?;
         let confident = self.result.is_some_and(|previous| {
             previous.fault_type == fault_type && self.agrees(fault_type, previous.value, value)

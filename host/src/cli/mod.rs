@@ -1,0 +1,34 @@
+//! The `ftc` command line: one module per subcommand, each with its arguments and its `run`.
+
+pub mod fdd;
+pub mod trim;
+
+use clap::{Parser, Subcommand};
+
+/// Fault tolerant flight control: FCC core, simulator and HIL tools for a large transport
+/// aircraft.
+#[derive(Debug, Parser)]
+#[command(name = "ftc", version, about, long_about = None)]
+pub struct Cli {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Fault detection and diagnosis tools.
+    #[command(subcommand)]
+    Fdd(fdd::FddCommand),
+    /// Trims the simulated aircraft for steady level flight and prints the state and inputs.
+    Trim(trim::TrimArgs),
+}
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Fdd(command) => fdd::run(command),
+        Command::Trim(args) => trim::run(&args),
+    }
+}
