@@ -17,7 +17,10 @@ fuzz_target!(|data: &[u8]| {
             [a, b, ..] => u16::from_be_bytes([*a, *b]) & 0x7FF,
             _ => 0,
         };
-        let len = head.get(2).map_or(0, |l| usize::from(*l % 9)).min(body.len());
+        let len = head
+            .get(2)
+            .map_or(0, |l| usize::from(*l % 9))
+            .min(body.len());
         if let Ok(frame) = Frame::new(id, &body[..len]) {
             let _ = Repr::parse(&frame);
             let _ = commands.accept(&frame);
@@ -26,7 +29,8 @@ fuzz_target!(|data: &[u8]| {
                 assert_eq!(Repr::parse(&repr.emit()).map(|r| r.emit()), Ok(repr.emit()));
             }
         }
-        let _ = Packet::new_checked(body).map(|p| (p.message_code(), p.packed_i16(), p.payload_u32()));
+        let _ =
+            Packet::new_checked(body).map(|p| (p.message_code(), p.packed_i16(), p.payload_u32()));
     }
     let _ = commands.finish_cycle();
     let _ = measurements.finish_cycle();
