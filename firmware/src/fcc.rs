@@ -735,3 +735,117 @@ pub mod replay {
         }
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)] // tests may index
+mod tests {
+    use super::*;
+
+    fn cruise_inputs() -> FccInputs {
+        let mut positions = [0.0; INPUT_COUNT];
+        for input in [
+            Input::Throttle1,
+            Input::Throttle2,
+            Input::Throttle3,
+            Input::Throttle4,
+        ] {
+            positions[input.index()] = 0.6;
+        }
+        FccInputs {
+            measurements: Measurements {
+                body_rates_rad_s: [0.0; 3],
+                specific_force_m_s2: [0.0, 0.0, -9.81],
+                attitude_rad: [0.0, 0.04, 1.0],
+                true_airspeed_m_s: 205.0,
+                calibrated_airspeed_m_s: 150.0,
+                mach: 0.65,
+                altitude_m: 6_096.0,
+                vertical_speed_m_s: 0.0,
+                alpha_rad: 0.04,
+                beta_rad: 0.0,
+                actuator_positions: positions,
+            },
+            pilot: PilotInputs {
+                throttle_levers: [0.6, 0.6],
+                ..PilotInputs::default()
+            },
+            modes: ModeSelection::default(),
+        }
+    }
+
+    #[test]
+    fn the_rate_is_validated_from_50_to_400_hz() {
+        for rate in [50, 100, 400] {
+            assert!(
+                FlightControlComputer::new(&FccConfig::standard(rate)).is_ok(),
+                "{rate}"
+            );
+        }
+        for rate in [0, 49, 401] {
+            let result = FlightControlComputer::new(&FccConfig::standard(rate)).map(|_| ());
+            assert!(result.is_err(), "{rate}");
+        }
+        let mut config = FccConfig::standard(100);
+        config.rate_hz = 200;
+        assert_eq!(
+            FlightControlComputer::new(&config).map(|_| ()),
+            Err(FccConfigError::FddSampleTime)
+        );
+    }
+
+    #[test]
+    fn stale_data_is_held_then_degrades_and_garbage_never_panics() {
+        let Ok(mut fcc) = FlightControlComputer::new(&FccConfig::default()) else {
+            return;
+        };
+        let good = cruise_inputs();
+        let mut k = 0_u64;
+        let mut step = |fcc: &mut FlightControlComputer, inputs: &FccInputs| {
+            k += 1;
+            *fcc.step(Instant::of_step(k, 10_000), inputs)
+        };
+        for _ in 0..50 {
+            assert!(!step(&mut fcc, &good).status.degraded);
+        }
+        // Rates lost: held for max_stale_cycles (20 at 100 Hz), then degraded.
+        let mut lost = good;
+        lost.measurements.body_rates_rad_s = [f32::NAN; 3];
+        for n in 1..=25_u32 {
+            let out = step(&mut fcc, &lost);
+            assert_eq!(out.status.quality.rates.stale_cycles, n);
+            assert_eq!(out.status.degraded, n > 20, "{n}");
+            assert!(out.commands.iter().all(|u| u.is_finite()));
+        }
+        assert!(!step(&mut fcc, &good).status.degraded);
+        // Random bit patterns in every field, a xorshift so the test is reproducible.
+        let mut seed = 0x9e37_79b9_u32;
+        let mut random = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            f32::from_bits(seed)
+        };
+        for _ in 0..2_000 {
+            let mut garbage = good;
+            let m = &mut garbage.measurements;
+            for v in m
+                .body_rates_rad_s
+                .iter_mut()
+                .chain(m.attitude_rad.iter_mut())
+            {
+                *v = random();
+            }
+            for v in m.actuator_positions.iter_mut() {
+                *v = random();
+            }
+            m.mach = random();
+            m.true_airspeed_m_s = random();
+            garbage.pilot.stick_roll = random();
+            garbage.pilot.throttle_levers = [random(), random()];
+            let out = step(&mut fcc, &garbage);
+            for (u, spec) in out.commands.iter().zip(ACTUATORS.iter()) {
+                assert!(u.is_finite() && *u >= spec.min && *u <= spec.max);
+            }
+        }
+    }
+}

@@ -23,7 +23,8 @@ use fcc::time::Instant;
 static RECORDING: &[u8] = include_bytes!("../recording.bin");
 const RATE_HZ: u32 = 100;
 const PERIOD_US: u64 = 10_000;
-/// SysTick reload: QEMU's mps2 SysTick runs from a 25 MHz reference clock.
+/// SysTick reload: the mps2-an386 core clock is 25 MHz (its external SysTick reference is
+/// only 1 MHz in QEMU).
 const TICK_RELOAD: u32 = 25_000_000 / RATE_HZ;
 
 /// Cycles released by SysTick and not yet run.
@@ -56,7 +57,7 @@ fn main() -> ! {
         debug::exit(debug::EXIT_FAILURE);
         loop {}
     };
-    core.SYST.set_clock_source(SystClkSource::External);
+    core.SYST.set_clock_source(SystClkSource::Core);
     core.SYST.set_reload(TICK_RELOAD - 1);
     core.SYST.clear_current();
     core.SYST.enable_interrupt();
