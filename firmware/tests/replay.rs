@@ -7,7 +7,11 @@
 //! test -p fcc --test replay` rewrites `mps2/recording.bin` and `mps2/expected-digest.txt`.
 
 // A test: a failed step is meant to stop it, and indexing a fixed recording is plain.
-#![allow(clippy::panic, clippy::indexing_slicing, clippy::arithmetic_side_effects)]
+#![allow(
+    clippy::panic,
+    clippy::indexing_slicing,
+    clippy::arithmetic_side_effects
+)]
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
 use fcc::control::effectiveness::{aero_moments_nm, Effectiveness, FlightCondition, INERTIA_747};
