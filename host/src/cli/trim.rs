@@ -109,7 +109,7 @@ mod tests {
             temperature_offset_k: 0.0,
             json: false,
         };
-        let error = run(&args).err().expect("refused");
+        let error = run(&args).expect_err("refused");
         assert!(error.downcast_ref::<InputError>().is_some());
         assert!(error.to_string().contains("too slow"), "{error}");
     }

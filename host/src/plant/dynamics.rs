@@ -142,6 +142,8 @@ pub struct Frozen {
     thrust_modal_n: [f64; MODE_COUNT],
     /// Thrust of each engine (N).
     pub thrust_n: [f64; 4],
+    /// Sine and cosine of the latitude at the step's start.
+    sin_cos_lat: (f64, f64),
 }
 
 /// Quantities computed with the state derivative, for sensors and the state report.
@@ -401,6 +403,22 @@ impl Model {
         qbar_pa: f64,
         flamed_out: bool,
     ) -> f64 {
+        let density_lapse = libm::pow(
+            air.density_kgpm3 / RHO0_KGPM3,
+            self.engines.density_exponent,
+        );
+        self.thrust_with_lapse(n1, efficiency, mach, density_lapse, qbar_pa, flamed_out)
+    }
+
+    fn thrust_with_lapse(
+        &self,
+        n1: f64,
+        efficiency: f64,
+        mach: f64,
+        density_lapse: f64,
+        qbar_pa: f64,
+        flamed_out: bool,
+    ) -> f64 {
         let e = &self.engines;
         if flamed_out {
             return -e.windmill_drag_n * qbar_pa / 20_000.0;
@@ -412,8 +430,7 @@ impl Model {
         } else {
             libm::pow(span.max(0.0), e.thrust_exponent)
         };
-        let lapse = libm::pow(air.density_kgpm3 / RHO0_KGPM3, e.density_exponent)
-            * (1.0 - e.mach_lapse * mach);
+        let lapse = density_lapse * (1.0 - e.mach_lapse * mach);
         efficiency * e.static_thrust_n * fraction * lapse
     }
 
@@ -451,13 +468,17 @@ impl Model {
         let mut force = 0.0;
         let mut moment = [0.0; 3];
         let mut modal = [0.0; MODE_COUNT];
+        let density_lapse = libm::pow(
+            air.density_kgpm3 / RHO0_KGPM3,
+            self.engines.density_exponent,
+        );
         for k in 0..4 {
             let input = SURFACE_COUNT + k;
-            let t = self.engine_thrust_n(
+            let t = self.thrust_with_lapse(
                 positions[input],
                 efficiency[input],
                 mach,
-                &air,
+                density_lapse,
                 qbar,
                 flamed_out[k],
             );
@@ -489,6 +510,7 @@ impl Model {
             thrust_moment_nm: moment,
             thrust_modal_n: modal,
             thrust_n,
+            sin_cos_lat: libm::sincos(x[ix::LAT]),
         }
     }
 
@@ -544,7 +566,9 @@ impl Model {
         let cl = a.cl0 + a.cl_alpha * alpha + a.cl_q * q_hat + l[0] + cl_eta;
         let cd = a.cd0 + a.k_induced * cl * cl + a.cd_beta2 * beta * beta + l[1];
         let cy = a.cy_beta * beta + a.cy_p * p_hat + a.cy_r * r_hat + l[2];
-        let (sa, ca) = libm::sincos(alpha);
+        // sin α and cos α from the velocity itself: no trigonometry on the hot path.
+        let v_xz = libm::sqrt(ua * ua + wa * wa).max(1e-9);
+        let (sa, ca) = (wa / v_xz, ua / v_xz);
         let aero_force = [
             qs * (-cd * ca + cl * sa),
             qs * cy,
@@ -601,9 +625,8 @@ impl Model {
         ];
 
         let v_ned = mat_vec(&c_nb, vel);
-        let lat = x[ix::LAT];
         let radius = EARTH_RADIUS_M + x[ix::ALT];
-        let (slat, clat) = libm::sincos(lat);
+        let (slat, clat) = frozen.sin_cos_lat;
         let lat_dot = v_ned[0] / radius;
         let lon_dot = v_ned[1] / (radius * clat.max(1e-9));
         let omega_en = [lon_dot * clat, -lat_dot, -lon_dot * slat];
@@ -713,6 +736,7 @@ mod tests {
             thrust_moment_nm: [0.0; 3],
             thrust_modal_n: [0.0; MODE_COUNT],
             thrust_n: [0.0; 4],
+            sin_cos_lat: (0.0, 1.0),
         };
         (model, frozen)
     }

@@ -335,8 +335,13 @@ impl Plant {
         self.aux = aux;
         self.thrust_n = frozen.thrust_n;
         self.step_index += 1;
-        let truth = self.truth();
-        self.sensors.advance(h, &truth);
+        // The sensor lags see the truth once per command period (held between): the air data
+        // lags are 50 ms and slower, so this costs nothing in accuracy and saves the air-data
+        // computations on nine steps in ten.
+        if self.step_index % self.steps_per_command == 0 {
+            let truth = self.truth();
+            self.sensors.advance(self.command_period_s, &truth);
+        }
     }
 
     /// Advance by `dt_total_s` (rounded to whole plant steps) with `commands` held.

@@ -1,0 +1,38 @@
+//! Cost of one plant step (1 kHz, RK4, four elastic modes, moderate turbulence) and of one
+//! FCC period (ten steps and a sensor reading).
+//!
+//! `cargo bench -p ftc-host --bench plant`
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use ftc_host::plant::{Plant, PlantConfig, TrimConditions, TurbulenceSeverity};
+use std::hint::black_box;
+
+fn plant() -> (Plant, [f64; 24]) {
+    let conditions = TrimConditions::new(10_000.0, 240.0);
+    let Ok(mut config) = PlantConfig::trimmed(&conditions, 1) else {
+        panic!("the benchmark condition trims");
+    };
+    config.environment.turbulence = TurbulenceSeverity::Moderate;
+    let commands = config.initial.inputs;
+    let Ok(plant) = Plant::new(config) else {
+        panic!("the benchmark plant builds");
+    };
+    (plant, commands)
+}
+
+fn bench(c: &mut Criterion) {
+    let (mut p, commands) = plant();
+    c.bench_function("plant_step_1khz", |b| {
+        b.iter(|| p.step(black_box(&commands)))
+    });
+    let (mut p, commands) = plant();
+    c.bench_function("fcc_period_10_steps_and_sensors", |b| {
+        b.iter(|| {
+            p.advance(0.01, black_box(&commands));
+            black_box(p.sensors())
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
