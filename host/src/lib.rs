@@ -9,3 +9,4 @@ pub mod error;
 pub mod fdd_file;
 pub mod plant;
 pub mod replay;
+pub mod sim;

@@ -1,0 +1,224 @@
+//! The closed loop in one process: the aircraft node and the FCC node exchanging their frames
+//! over `hil-bridge`'s in-memory bus, one FCC cycle at a time, deterministically.
+//!
+//! [`Simulation::step`] runs one cycle; [`Simulation::record`] is what the cycle produced (for
+//! logs, plots, the visualisation); [`Assessment`] accumulates what `summary.json` reports.
+
+use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
+use fcc::fcc::{FccConfig, FccOutputs};
+use fcc::inputs::INPUT_COUNT;
+use hil_bridge::transport::MemoryBus;
+use hil_bridge::Frame;
+
+use crate::error::InputError;
+use crate::plant::{Plant, PlantConfig, PlantState, SensorConfig};
+use crate::sim::nodes::{AircraftNode, CockpitInputs, FccNode};
+use crate::sim::scenario::LoadedScenario;
+
+/// Frames one direction of the bus holds: more than a cycle's worth either way.
+const BUS_CAPACITY: usize = 32;
+
+/// One cycle's result.
+#[derive(Clone, Copy, Debug)]
+pub struct CycleRecord {
+    /// Time of the cycle's measurements (s).
+    pub t_s: f64,
+    /// The aircraft at that time.
+    pub plant: PlantState,
+    /// What the FCC read (as assembled from the bus) and did.
+    pub fcc: FccOutputs,
+    /// Measured actuator positions as the FCC received them.
+    pub measured_positions: [f32; INPUT_COUNT],
+    /// The pilot inputs and modes of the cycle.
+    pub cockpit: CockpitInputs,
+}
+
+/// A closed-loop run in progress.
+pub struct Simulation {
+    loaded: LoadedScenario,
+    aircraft: AircraftNode,
+    fcc: FccNode,
+    bus: MemoryBus<BUS_CAPACITY>,
+    cycle: u64,
+    cycles: u64,
+    initial_modes: ModeSelection,
+    initial_levers: [f32; 2],
+    override_cockpit: Option<CockpitInputs>,
+    record: Option<CycleRecord>,
+    frames_exchanged: u64,
+}
+
+impl std::fmt::Debug for Simulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulation")
+            .field("scenario", &self.loaded.scenario.name)
+            .field("cycle", &self.cycle)
+            .finish()
+    }
+}
+
+impl Simulation {
+    /// Trims the aircraft and builds both nodes.
+    pub fn new(loaded: &LoadedScenario) -> Result<Simulation, InputError> {
+        let scenario = &loaded.scenario;
+        let origin = &scenario.name;
+        let mut config = PlantConfig::trimmed(&scenario.trim_conditions(), scenario.seed)
+            .map_err(|e| InputError::new(format!("{origin}: initial condition: {e}")))?;
+        config.environment = scenario.environment_config();
+        config.actuator_faults = scenario.actuator_fault.clone();
+        config.sensor_faults = scenario.sensor_fault.clone();
+        config.sensors = SensorConfig::default();
+        config.plant_rate_hz = scenario.plant_rate_hz;
+        config.command_period_s = scenario.fcc_period_s();
+        let initial_commands = config.initial.inputs;
+        let trimmed = config.initial;
+        let plant = Plant::new(config).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        let mut fcc_config = FccConfig::standard(scenario.fcc_rate_hz);
+        fcc_config.fdd = loaded.fdd.clone();
+        let fcc = FccNode::new(&fcc_config)
+            .map_err(|e| InputError::new(format!("{origin}: FCC configuration: {e:?}")))?;
+        let throttle = initial_commands[fcc::inputs::Input::Throttle1.index()] as f32;
+        // Until the mission says otherwise the autopilot holds the trimmed condition.
+        let initial_modes = ModeSelection {
+            lateral: LateralMode::HeadingHold {
+                heading_rad: scenario
+                    .initial
+                    .heading_deg
+                    .to_radians()
+                    .rem_euclid(std::f64::consts::TAU) as f32,
+            },
+            longitudinal: LongitudinalMode::AltitudeHold {
+                altitude_m: pressure_altitude_m(scenario.initial.altitude_m) as f32,
+            },
+            thrust: ThrustMode::AirspeedHold {
+                airspeed_m_s: trimmed.calibrated_airspeed_mps as f32,
+            },
+        };
+        let cycles = (scenario.duration_s / scenario.fcc_period_s()).round() as u64;
+        Ok(Simulation {
+            loaded: loaded.clone(),
+            aircraft: AircraftNode::new(plant, scenario.fcc_period_s(), initial_commands),
+            fcc,
+            bus: MemoryBus::new(),
+            cycle: 0,
+            cycles,
+            initial_modes,
+            initial_levers: [throttle; 2],
+            override_cockpit: None,
+            record: None,
+            frames_exchanged: 0,
+        })
+    }
+
+    /// The scenario being run.
+    pub fn loaded(&self) -> &LoadedScenario {
+        &self.loaded
+    }
+
+    /// Cycles in the whole run.
+    pub fn total_cycles(&self) -> u64 {
+        self.cycles
+    }
+
+    /// Cycles run so far.
+    pub fn cycle(&self) -> u64 {
+        self.cycle
+    }
+
+    /// True once the scenario's duration has been flown.
+    pub fn finished(&self) -> bool {
+        self.cycle >= self.cycles
+    }
+
+    /// The aircraft node (to inject faults at run time, or read the plant).
+    pub fn aircraft_mut(&mut self) -> &mut AircraftNode {
+        &mut self.aircraft
+    }
+
+    /// The plant.
+    pub fn plant(&self) -> &Plant {
+        self.aircraft.plant()
+    }
+
+    /// The last cycle's record.
+    pub fn record(&self) -> Option<&CycleRecord> {
+        self.record.as_ref()
+    }
+
+    /// Frames that crossed the bus so far.
+    pub fn frames_exchanged(&self) -> u64 {
+        self.frames_exchanged
+    }
+
+    /// Replaces the scripted pilot and mission by live inputs (manual flying); `None` returns to
+    /// the script.
+    pub fn set_cockpit(&mut self, cockpit: Option<CockpitInputs>) {
+        self.override_cockpit = cockpit;
+    }
+
+    /// The pilot inputs and modes the script gives at time `t_s`.
+    pub fn scripted_cockpit(&self, t_s: f64) -> CockpitInputs {
+        let scenario = &self.loaded.scenario;
+        CockpitInputs {
+            pilot: scenario.pilot_at(t_s, self.initial_levers),
+            modes: scenario.modes_at(t_s, self.initial_modes),
+        }
+    }
+
+    /// Runs one FCC cycle; returns its record.
+    pub fn step(&mut self) -> &CycleRecord {
+        use embedded_can::nb::Can;
+        let t_s = self.aircraft.plant().time_s();
+        let plant_state = self.aircraft.plant().state();
+        let cockpit = self
+            .override_cockpit
+            .unwrap_or_else(|| self.scripted_cockpit(t_s));
+        let (mut aircraft_port, mut fcc_port) = self.bus.split();
+        let mut exchanged = 0u64;
+
+        for frame in self.aircraft.transmit() {
+            // The bus holds more than a cycle: a full queue would be a bug, not a bus fault.
+            let _ = aircraft_port.transmit(&frame);
+        }
+        while let Ok(frame) = fcc_port.receive() {
+            let _ = self.fcc.receive(&frame);
+            exchanged += 1;
+        }
+        let (outputs, frames) = self.fcc.step(&cockpit);
+        let outputs = *outputs;
+        for frame in frames {
+            let _ = fcc_port.transmit(&frame);
+        }
+        while let Ok(frame) = aircraft_port.receive() {
+            let frame: Frame = frame;
+            let _ = self.aircraft.receive(&frame);
+            exchanged += 1;
+        }
+        self.aircraft.advance();
+        self.frames_exchanged += exchanged;
+        let measured_positions = self
+            .fcc
+            .last_measurements()
+            .map(|m| m.measurements.actuator_positions)
+            .unwrap_or([f32::NAN; INPUT_COUNT]);
+        self.cycle += 1;
+        self.record.insert(CycleRecord {
+            t_s,
+            plant: plant_state,
+            fcc: outputs,
+            measured_positions,
+            cockpit,
+        })
+    }
+}
+
+/// The pressure altitude the air-data sensor reports at geometric altitude `altitude_m` (the
+/// ISA pressure profile does not depend on the temperature offset).
+fn pressure_altitude_m(altitude_m: f64) -> f64 {
+    use crate::plant::atmosphere::{geopotential_m, Atmosphere};
+    Atmosphere::pressure_altitude_m(
+        Atmosphere::STANDARD
+            .air(geopotential_m(altitude_m))
+            .pressure_pa,
+    )
+}

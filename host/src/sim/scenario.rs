@@ -1,0 +1,395 @@
+//! Scenario files (TOML): everything a closed-loop run is made of.
+//!
+//! ```toml
+//! name = "cruise-stuck-aileron"
+//! seed = 7
+//! duration_s = 60.0
+//! fcc_rate_hz = 100              # 50..400, default 100
+//! # plant_rate_hz = 1000         # default 1000; a whole multiple of the FCC rate
+//! # fdd = "fdd.toml"             # an FDD file, relative to this one; default: the standard bank
+//!
+//! [initial]
+//! altitude_m = 10000.0
+//! airspeed_mps = 240.0           # true airspeed
+//! heading_deg = 0.0
+//! weight_kg = 288773.0           # default: the heavier tabulated weight
+//! flaps_deg = 0.0
+//!
+//! [environment]
+//! turbulence = "moderate"        # none | light | moderate | severe
+//! wind_ned_mps = [0.0, 5.0, 0.0]
+//! temperature_offset_k = 0.0
+//! # [[environment.gusts]] t_start_s = 20.0, half_length_m = 60.0, amplitude_mps = [0, 0, 8]
+//!
+//! [[mission]]                    # autopilot targets from t_s on (all optional)
+//! t_s = 0.0
+//! heading_deg = 0.0
+//! altitude_m = 10000.0
+//! airspeed_mps = 150.0           # calibrated airspeed for the autothrottle
+//!
+//! [[mission]]
+//! t_s = 20.0
+//! heading_deg = 30.0
+//!
+//! [[pilot]]                      # scripted pilot input over [t_s, t_end_s)
+//! t_s = 5.0
+//! t_end_s = 8.0
+//! stick_roll = 0.5               # sidestick roll -1..1 (flies in manual lateral mode)
+//!
+//! [[actuator_fault]]
+//! input = "aileron_inner_left"
+//! kind = "stuck_at"              # stuck_current | stuck_at | runaway | loss_of_efficiency |
+//! position = 0.07                # oscillatory | disconnected | flame_out | throttle_stuck
+//! t_on_s = 30.0
+//! t_off_s = 45.0
+//! ```
+//!
+//! Angles in the actuator and sensor faults are radians (as the plant and the FCC use them);
+//! the initial condition and mission use degrees where the key says `_deg`. Unknown keys,
+//! unknown input names, missing keys, and negative or inverted times are errors that name what
+//! is wrong and where.
+
+use std::path::{Path, PathBuf};
+
+use fcc::control::autopilot::{
+    LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
+};
+use fcc::fdd::FddConfig;
+use serde::{Deserialize, Serialize};
+
+use crate::error::InputError;
+use crate::plant::{
+    ActuatorFault, EnvironmentConfig, SensorFault, TrimConditions, TurbulenceSeverity,
+};
+
+/// The initial, trimmed flight condition.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Initial {
+    /// Altitude (m).
+    pub altitude_m: f64,
+    /// True airspeed (m/s).
+    pub airspeed_mps: f64,
+    /// True heading (deg).
+    #[serde(default)]
+    pub heading_deg: f64,
+    /// Mass (kg).
+    #[serde(default = "default_weight")]
+    pub weight_kg: f64,
+    /// Flap angle (deg).
+    #[serde(default)]
+    pub flaps_deg: f64,
+}
+
+fn default_weight() -> f64 {
+    crate::plant::trim::DEFAULT_WEIGHT_KG
+}
+
+/// Environment of the run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// Dryden turbulence severity.
+    #[serde(default)]
+    pub turbulence: TurbulenceSeverity,
+    /// Steady wind (m/s, north, east, down: the air's velocity).
+    #[serde(default)]
+    pub wind_ned_mps: [f64; 3],
+    /// ISA temperature offset (K).
+    #[serde(default)]
+    pub temperature_offset_k: f64,
+    /// Discrete 1−cosine gusts.
+    #[serde(default)]
+    pub gusts: Vec<crate::plant::DiscreteGust>,
+}
+
+/// Autopilot targets from `t_s` on; an absent target leaves that axis as it was.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MissionStep {
+    /// When the targets take effect (s).
+    pub t_s: f64,
+    /// Heading hold target (deg); absent: unchanged.
+    pub heading_deg: Option<f64>,
+    /// Altitude hold target (m).
+    pub altitude_m: Option<f64>,
+    /// Autothrottle calibrated airspeed target (m/s).
+    pub airspeed_mps: Option<f64>,
+    /// Lateral axis to manual (rate command, bank hold) from `t_s`.
+    #[serde(default)]
+    pub manual_lateral: bool,
+    /// Longitudinal axis to manual (rate command, attitude hold) from `t_s`.
+    #[serde(default)]
+    pub manual_longitudinal: bool,
+}
+
+/// A scripted pilot input held over `[t_s, t_end_s)`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PilotSegment {
+    /// Start (s).
+    pub t_s: f64,
+    /// End (s).
+    pub t_end_s: f64,
+    /// Sidestick roll, −1..1.
+    #[serde(default)]
+    pub stick_roll: f64,
+    /// Sidestick pitch, −1..1.
+    #[serde(default)]
+    pub stick_pitch: f64,
+    /// Pedals, −1..1.
+    #[serde(default)]
+    pub pedals: f64,
+}
+
+/// A scenario file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// A name for logs and summaries.
+    pub name: String,
+    /// Seed of every random process.
+    pub seed: u64,
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// FCC rate (Hz).
+    #[serde(default = "default_fcc_rate")]
+    pub fcc_rate_hz: u32,
+    /// Plant integration rate (Hz).
+    #[serde(default = "default_plant_rate")]
+    pub plant_rate_hz: f64,
+    /// FDD configuration file, relative to the scenario file.
+    #[serde(default)]
+    pub fdd: Option<PathBuf>,
+    /// Initial condition.
+    pub initial: Initial,
+    /// Environment.
+    #[serde(default)]
+    pub environment: Environment,
+    /// Autopilot targets.
+    #[serde(default)]
+    pub mission: Vec<MissionStep>,
+    /// Scripted pilot inputs.
+    #[serde(default)]
+    pub pilot: Vec<PilotSegment>,
+    /// Actuator faults.
+    #[serde(default)]
+    pub actuator_fault: Vec<ActuatorFault>,
+    /// Sensor faults.
+    #[serde(default)]
+    pub sensor_fault: Vec<SensorFault>,
+}
+
+fn default_fcc_rate() -> u32 {
+    100
+}
+
+fn default_plant_rate() -> f64 {
+    crate::plant::DEFAULT_PLANT_RATE_HZ
+}
+
+/// A scenario with its FDD configuration resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadedScenario {
+    /// The scenario as written.
+    pub scenario: Scenario,
+    /// The FDD bank the FCC runs.
+    pub fdd: FddConfig,
+}
+
+impl Scenario {
+    /// Parses a scenario's text; `origin` names it in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Scenario, InputError> {
+        let scenario: Scenario =
+            toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        scenario.check(origin)?;
+        Ok(scenario)
+    }
+
+    /// Checks values that parse but cannot run.
+    pub fn check(&self, origin: &str) -> Result<(), InputError> {
+        let bad = |what: String| Err(InputError::new(format!("{origin}: {what}")));
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+            return bad(format!("duration_s = {} must be positive", self.duration_s));
+        }
+        if !(fcc::fcc::MIN_RATE_HZ..=fcc::fcc::MAX_RATE_HZ).contains(&self.fcc_rate_hz) {
+            return bad(format!(
+                "fcc_rate_hz = {} must be between {} and {}",
+                self.fcc_rate_hz,
+                fcc::fcc::MIN_RATE_HZ,
+                fcc::fcc::MAX_RATE_HZ
+            ));
+        }
+        let ratio = self.plant_rate_hz / f64::from(self.fcc_rate_hz);
+        if !(ratio >= 1.0 && (ratio - ratio.round()).abs() < 1e-9) {
+            return bad(format!(
+                "plant_rate_hz = {} must be a whole multiple of fcc_rate_hz = {}",
+                self.plant_rate_hz, self.fcc_rate_hz
+            ));
+        }
+        for (k, step) in self.mission.iter().enumerate() {
+            if !(step.t_s.is_finite() && step.t_s >= 0.0) {
+                return bad(format!(
+                    "mission {}: t_s = {} must be non-negative",
+                    k + 1,
+                    step.t_s
+                ));
+            }
+            if k > 0 && step.t_s < self.mission[k - 1].t_s {
+                return bad(format!(
+                    "mission {}: t_s = {} is before the previous step",
+                    k + 1,
+                    step.t_s
+                ));
+            }
+        }
+        for (k, segment) in self.pilot.iter().enumerate() {
+            if !(segment.t_s.is_finite() && segment.t_s >= 0.0 && segment.t_end_s > segment.t_s) {
+                return bad(format!(
+                    "pilot {}: needs 0 <= t_s < t_end_s (got {} .. {})",
+                    k + 1,
+                    segment.t_s,
+                    segment.t_end_s
+                ));
+            }
+            for (name, v) in [
+                ("stick_roll", segment.stick_roll),
+                ("stick_pitch", segment.stick_pitch),
+                ("pedals", segment.pedals),
+            ] {
+                if !(-1.0..=1.0).contains(&v) {
+                    return bad(format!(
+                        "pilot {}: {name} = {v} must be within -1..1",
+                        k + 1
+                    ));
+                }
+            }
+        }
+        for (k, fault) in self.actuator_fault.iter().enumerate() {
+            fault.check(k, self.plant_rate_hz).map_err(|e| {
+                InputError::new(format!(
+                    "{origin}: actuator_fault {} ({}): {e}",
+                    k + 1,
+                    fault.input.name()
+                ))
+            })?;
+        }
+        for (k, fault) in self.sensor_fault.iter().enumerate() {
+            fault
+                .check(k)
+                .map_err(|e| InputError::new(format!("{origin}: sensor_fault {}: {e}", k + 1)))?;
+        }
+        Ok(())
+    }
+
+    /// The FCC period (s).
+    pub fn fcc_period_s(&self) -> f64 {
+        1.0 / f64::from(self.fcc_rate_hz)
+    }
+
+    /// The trim conditions of the initial state.
+    pub fn trim_conditions(&self) -> TrimConditions {
+        TrimConditions {
+            altitude_m: self.initial.altitude_m,
+            airspeed_mps: self.initial.airspeed_mps,
+            weight_kg: self.initial.weight_kg,
+            flaps_deg: self.initial.flaps_deg,
+            temperature_offset_k: self.environment.temperature_offset_k,
+            latitude_rad: 0.0,
+            longitude_rad: 0.0,
+            heading_rad: self.initial.heading_deg.to_radians(),
+        }
+    }
+
+    /// The plant's environment.
+    pub fn environment_config(&self) -> EnvironmentConfig {
+        EnvironmentConfig {
+            seed: self.seed,
+            temperature_offset_k: self.environment.temperature_offset_k,
+            wind_ned_mps: self.environment.wind_ned_mps,
+            turbulence: self.environment.turbulence,
+            gusts: self.environment.gusts.clone(),
+        }
+    }
+
+    /// The modes and targets in force at `t_s`, starting from `initial`.
+    pub fn modes_at(&self, t_s: f64, initial: ModeSelection) -> ModeSelection {
+        let mut modes = initial;
+        for step in self.mission.iter().filter(|s| s.t_s <= t_s) {
+            if let Some(heading) = step.heading_deg {
+                modes.lateral = LateralMode::HeadingHold {
+                    heading_rad: heading.to_radians().rem_euclid(std::f64::consts::TAU) as f32,
+                };
+            }
+            if step.manual_lateral {
+                modes.lateral = LateralMode::RateCommandBankHold;
+            }
+            if let Some(altitude) = step.altitude_m {
+                modes.longitudinal = LongitudinalMode::AltitudeHold {
+                    altitude_m: altitude as f32,
+                };
+            }
+            if step.manual_longitudinal {
+                modes.longitudinal = LongitudinalMode::RateCommandAttitudeHold;
+            }
+            if let Some(airspeed) = step.airspeed_mps {
+                modes.thrust = ThrustMode::AirspeedHold {
+                    airspeed_m_s: airspeed as f32,
+                };
+            }
+        }
+        modes
+    }
+
+    /// The scripted pilot input at `t_s` (the throttle levers at `levers`).
+    pub fn pilot_at(&self, t_s: f64, levers: [f32; 2]) -> PilotInputs {
+        let mut pilot = PilotInputs {
+            throttle_levers: levers,
+            ..PilotInputs::default()
+        };
+        for segment in self
+            .pilot
+            .iter()
+            .filter(|s| s.t_s <= t_s && t_s < s.t_end_s)
+        {
+            pilot.stick_roll = segment.stick_roll as f32;
+            pilot.stick_pitch = segment.stick_pitch as f32;
+            pilot.pedals = segment.pedals as f32;
+        }
+        pilot
+    }
+}
+
+/// Reads a scenario file and the FDD file it names.
+pub fn load(path: &Path) -> Result<LoadedScenario, InputError> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
+    let scenario = Scenario::parse(&text, &origin)?;
+    let fdd = match &scenario.fdd {
+        Some(file) => {
+            let resolved = path.parent().unwrap_or(Path::new(".")).join(file);
+            crate::fdd_file::load(&resolved)?
+        }
+        None => FddConfig::standard(scenario.fcc_period_s() as f32),
+    };
+    if (f64::from(fdd.ts_s) - scenario.fcc_period_s()).abs() > 1e-7 {
+        return Err(InputError::new(format!(
+            "{origin}: the FDD file's ts_s = {} does not match fcc_rate_hz = {}",
+            fdd.ts_s, scenario.fcc_rate_hz
+        )));
+    }
+    Ok(LoadedScenario { scenario, fdd })
+}
+
+/// A scenario from its text, with the standard FDD bank (for built-in scenarios and tests).
+pub fn from_text(text: &str, origin: &str) -> Result<LoadedScenario, InputError> {
+    let scenario = Scenario::parse(text, origin)?;
+    if scenario.fdd.is_some() {
+        return Err(InputError::new(format!(
+            "{origin}: a scenario given as text cannot name an FDD file"
+        )));
+    }
+    let fdd = FddConfig::standard(scenario.fcc_period_s() as f32);
+    Ok(LoadedScenario { scenario, fdd })
+}
