@@ -10,3 +10,4 @@ pub mod fdd_file;
 pub mod plant;
 pub mod replay;
 pub mod sim;
+pub mod viz;

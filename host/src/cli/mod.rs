@@ -1,5 +1,6 @@
 //! The `ftc` command line: one module per subcommand, each with its arguments and its `run`.
 
+pub mod fault;
 pub mod fdd;
 pub mod trim;
 
@@ -18,6 +19,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Injects or clears an actuator fault in a running `--viz` simulation, over the network.
+    #[command(subcommand)]
+    Fault(fault::FaultCommand),
     /// Fault detection and diagnosis tools.
     #[command(subcommand)]
     Fdd(fdd::FddCommand),
@@ -28,6 +32,7 @@ pub enum Command {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Fault(command) => fault::run(command),
         Command::Fdd(command) => fdd::run(command),
         Command::Trim(args) => trim::run(&args),
     }

@@ -1,0 +1,348 @@
+//! What the visualisation shows of one instant of the closed loop: the [`Snapshot`], and the
+//! [`Layout`] that does not change during a run (input names, kinds and travel).
+//!
+//! Both are built from the plant's true state and the FCC's outputs, in display units
+//! (degrees, knots, metres, N1 percent), so the browser does no unit conversion. Surfaces are in
+//! degrees with the project's signs (trailing edge down, rudder trailing edge left, spoiler panel
+//! up); throttles as a fraction of full thrust. The sent JSON is what [`Snapshot`]'s serde
+//! derive writes, wrapped as `{"type": "state", ...}` (see `server`).
+
+use fcc::control::autopilot::{
+    LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
+};
+use fcc::control::reconfiguration::Stage;
+use fcc::fcc::FccOutputs;
+use fcc::fdd::FaultType;
+use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
+use serde::Serialize;
+
+use crate::plant::dynamics::MODE_COUNT;
+use crate::plant::{ActuatorFault, ActuatorFaultKind, PlantState};
+
+const MPS_TO_KT: f64 = 3600.0 / 1852.0;
+
+/// The aircraft's geodetic position.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Position {
+    /// Latitude (deg).
+    pub latitude_deg: f64,
+    /// Longitude (deg).
+    pub longitude_deg: f64,
+    /// Geometric altitude (m).
+    pub altitude_m: f64,
+}
+
+/// A fault identified by the FCC's monitoring.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct IdentifiedView {
+    /// `stuck`, `runaway`, `loss_of_efficiency` or `oscillatory`.
+    pub kind: &'static str,
+    /// The identified value: position (deg) for stuck, rate (deg/s) for runaway, remaining
+    /// effectiveness for loss of efficiency, amplitude (deg) for oscillatory; throttles in
+    /// their own fraction.
+    pub value: f32,
+    /// Oscillation frequency (Hz), 0 otherwise.
+    pub frequency_hz: f32,
+    /// The identification's fit passed its confidence test.
+    pub confident: bool,
+}
+
+/// One input's position, command and monitoring.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct InputView {
+    /// True position (deg; throttles N1 fraction).
+    pub position: f32,
+    /// The FCC's command (deg; throttles fraction).
+    pub command: f32,
+    /// Aerodynamically effective position (after a loss of efficiency).
+    pub effective: f32,
+    /// The monitoring's state: `healthy`, `detected`, `isolated`, `identified`, `cleared`,
+    /// or `unmonitored` for an input without a channel.
+    pub fdd: &'static str,
+    /// The evaluation signal θ.
+    pub theta: f32,
+    /// Its threshold J_th.
+    pub threshold: f32,
+    /// The identified fault, once known.
+    pub identified: Option<IdentifiedView>,
+    /// The reconfiguration stage (`nominal`, `excluded`, `compensated`, `awaiting_normal`,
+    /// `readmitting`).
+    pub stage: &'static str,
+    /// At a position or rate limit.
+    pub saturated: bool,
+    /// The fault acting on the device in the simulation (its serde `kind`), when the caller
+    /// says so with [`Snapshot::with_faults`]: the truth the FCC does not know.
+    pub injected: Option<&'static str>,
+}
+
+/// The pilot's controls as the FCC received them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PilotView {
+    /// Sidestick roll, −1 (left) to 1 (right).
+    pub stick_roll: f32,
+    /// Sidestick pitch, −1 (push) to 1 (pull).
+    pub stick_pitch: f32,
+    /// Pedals, −1 to 1.
+    pub pedals: f32,
+    /// Throttle levers, left and right pair, 0 to 1.
+    pub throttle_levers: [f32; 2],
+    /// Speed brake lever, 0 to 1.
+    pub speed_brake_lever: f32,
+}
+
+/// The selected modes; `None` is the manual mode of that axis.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ModesView {
+    /// Heading hold target (deg), or manual roll (rate command, bank hold).
+    pub heading_hold_deg: Option<f32>,
+    /// Altitude hold target (m), or manual pitch (rate command, attitude hold).
+    pub altitude_hold_m: Option<f32>,
+    /// Autothrottle airspeed (kt, calibrated), or manual thrust.
+    pub airspeed_hold_kt: Option<f32>,
+}
+
+/// One frame of the visualisation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Snapshot {
+    /// Simulated time (s).
+    pub t_s: f64,
+    /// The run is paused.
+    pub paused: bool,
+    /// Where the aircraft is.
+    pub position: Position,
+    /// Roll, pitch and true heading (deg, heading in [0, 360)).
+    pub attitude_deg: [f32; 3],
+    /// Body rates p, q, r (deg/s).
+    pub body_rates_deg_s: [f32; 3],
+    /// Angle of attack (deg).
+    pub alpha_deg: f32,
+    /// Sideslip (deg).
+    pub beta_deg: f32,
+    /// True airspeed (kt).
+    pub true_airspeed_kt: f32,
+    /// Calibrated airspeed (kt).
+    pub calibrated_airspeed_kt: f32,
+    /// Mach number.
+    pub mach: f32,
+    /// Vertical speed, positive up (m/s).
+    pub vertical_speed_m_s: f32,
+    /// Velocity over the earth, north, east, down (m/s).
+    pub velocity_ned_m_s: [f32; 3],
+    /// Elastic mode coordinates η (wing and tail tip displacement in m, tip twist in rad), in
+    /// the plant's mode order: symmetric wing bending, antisymmetric wing bending, wing
+    /// torsion, fuselage vertical bending.
+    pub eta: [f32; MODE_COUNT],
+    /// Every input, indexed like [`Input::ALL`].
+    pub inputs: [InputView; INPUT_COUNT],
+    /// Engine N1 (%).
+    pub n1_pct: [f32; 4],
+    /// Engine thrust (kN).
+    pub thrust_kn: [f32; 4],
+    /// The pilot's controls.
+    pub pilot: PilotView,
+    /// The selected modes.
+    pub modes: ModesView,
+    /// The most severe reconfiguration stage over all inputs.
+    pub stage: &'static str,
+    /// The FCC holds its commands (stale or no data, failed solve).
+    pub degraded: bool,
+    /// The roll moment the FCC demands (MN·m), positive right wing down.
+    pub roll_demand_mnm: f32,
+}
+
+fn display_value(input: Input, rad_or_fraction: f64) -> f32 {
+    if input.kind() == InputKind::Throttle {
+        rad_or_fraction as f32
+    } else {
+        rad_or_fraction.to_degrees() as f32
+    }
+}
+
+fn fault_type_name(t: FaultType) -> &'static str {
+    match t {
+        FaultType::Stuck => "stuck",
+        FaultType::Runaway => "runaway",
+        FaultType::LossOfEfficiency => "loss_of_efficiency",
+        FaultType::Oscillatory => "oscillatory",
+    }
+}
+
+/// The serde `kind` of an actuator fault (`stuck_at`, `runaway`, ...).
+pub fn fault_kind_name(kind: &ActuatorFaultKind) -> &'static str {
+    match kind {
+        ActuatorFaultKind::StuckCurrent => "stuck_current",
+        ActuatorFaultKind::StuckAt { .. } => "stuck_at",
+        ActuatorFaultKind::Runaway { .. } => "runaway",
+        ActuatorFaultKind::LossOfEfficiency { .. } => "loss_of_efficiency",
+        ActuatorFaultKind::Oscillatory { .. } => "oscillatory",
+        ActuatorFaultKind::Disconnected => "disconnected",
+        ActuatorFaultKind::FlameOut => "flame_out",
+        ActuatorFaultKind::ThrottleStuck => "throttle_stuck",
+    }
+}
+
+impl Snapshot {
+    /// The frame at simulated time `t_s` from the plant's true state, the FCC's last outputs
+    /// and what the FCC was given.
+    pub fn new(
+        t_s: f64,
+        plant: &PlantState,
+        fcc: &FccOutputs,
+        pilot: &PilotInputs,
+        modes: &ModeSelection,
+        paused: bool,
+    ) -> Snapshot {
+        let status = &fcc.status;
+        let inputs = core::array::from_fn(|i| {
+            let input = Input::ALL[i];
+            let channel = status.channels[i];
+            let identified = channel.and_then(|c| c.identified).map(|f| IdentifiedView {
+                kind: fault_type_name(f.fault_type),
+                value: match f.fault_type {
+                    FaultType::LossOfEfficiency => f.value,
+                    _ => display_value(input, f64::from(f.value)),
+                },
+                frequency_hz: f.frequency_hz,
+                confident: f.confident,
+            });
+            InputView {
+                position: display_value(input, plant.actuator_positions[i]),
+                command: display_value(input, f64::from(fcc.commands[i])),
+                effective: display_value(input, plant.actuator_effective[i]),
+                fdd: channel.map_or("unmonitored", |c| c.state.name()),
+                theta: channel.map_or(0.0, |c| c.theta),
+                threshold: channel.map_or(0.0, |c| c.threshold),
+                identified,
+                stage: status.reconfiguration[i].stage.name(),
+                saturated: status.saturated[i],
+                injected: None,
+            }
+        });
+        let [roll, pitch, yaw] = plant.euler_rad;
+        let deg3 = |v: [f64; 3]| v.map(|x| x.to_degrees() as f32);
+        Snapshot {
+            t_s,
+            paused,
+            position: Position {
+                latitude_deg: plant.latitude_rad.to_degrees(),
+                longitude_deg: plant.longitude_rad.to_degrees(),
+                altitude_m: plant.altitude_m,
+            },
+            attitude_deg: [
+                roll.to_degrees() as f32,
+                pitch.to_degrees() as f32,
+                yaw.to_degrees().rem_euclid(360.0) as f32,
+            ],
+            body_rates_deg_s: deg3(plant.body_rates_rad_s),
+            alpha_deg: plant.alpha_rad.to_degrees() as f32,
+            beta_deg: plant.beta_rad.to_degrees() as f32,
+            true_airspeed_kt: (plant.true_airspeed_mps * MPS_TO_KT) as f32,
+            calibrated_airspeed_kt: (plant.calibrated_airspeed_mps * MPS_TO_KT) as f32,
+            mach: plant.mach as f32,
+            vertical_speed_m_s: -plant.velocity_ned_mps[2] as f32,
+            velocity_ned_m_s: plant.velocity_ned_mps.map(|v| v as f32),
+            eta: plant.eta.map(|v| v as f32),
+            inputs,
+            n1_pct: plant.n1_pct.map(|v| v as f32),
+            thrust_kn: plant.thrust_n.map(|v| (v * 1e-3) as f32),
+            pilot: PilotView {
+                stick_roll: pilot.stick_roll,
+                stick_pitch: pilot.stick_pitch,
+                pedals: pilot.pedals,
+                throttle_levers: pilot.throttle_levers,
+                speed_brake_lever: pilot.speed_brake_lever,
+            },
+            modes: ModesView {
+                heading_hold_deg: match modes.lateral {
+                    LateralMode::HeadingHold { heading_rad } => Some(heading_rad.to_degrees()),
+                    LateralMode::RateCommandBankHold => None,
+                },
+                altitude_hold_m: match modes.longitudinal {
+                    LongitudinalMode::AltitudeHold { altitude_m } => Some(altitude_m),
+                    LongitudinalMode::RateCommandAttitudeHold => None,
+                },
+                airspeed_hold_kt: match modes.thrust {
+                    ThrustMode::AirspeedHold { airspeed_m_s } => {
+                        Some((f64::from(airspeed_m_s) * MPS_TO_KT) as f32)
+                    }
+                    ThrustMode::Manual => None,
+                },
+            },
+            stage: status.stage.name(),
+            degraded: status.degraded,
+            roll_demand_mnm: status.demand.roll_nm * 1e-6,
+        }
+    }
+
+    /// The same frame with the faults acting in the simulation marked on their inputs (the
+    /// caller passes the active ones), so the display can show the truth beside the FCC's view.
+    #[must_use]
+    pub fn with_faults(mut self, active: &[ActuatorFault]) -> Snapshot {
+        for f in active {
+            if let Some(view) = self.inputs.get_mut(f.input.index()) {
+                view.injected = Some(fault_kind_name(&f.kind));
+            }
+        }
+        self
+    }
+
+    /// True heading (rad), for engaging heading hold on the present heading.
+    pub(crate) fn heading_rad(&self) -> f32 {
+        self.attitude_deg[2].to_radians()
+    }
+}
+
+/// One input's static description.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct InputLayout {
+    /// The project-wide name (`aileron_inner_left`).
+    pub name: &'static str,
+    /// `aileron`, `spoiler`, `elevator`, `stabilizer`, `rudder` or `throttle`.
+    pub kind: &'static str,
+    /// Lower travel limit (deg; throttles fraction).
+    pub min: f32,
+    /// Upper travel limit (deg; throttles fraction).
+    pub max: f32,
+}
+
+/// What does not change during a run: sent once to each client before the first frame.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Layout {
+    /// The inputs, indexed like [`Input::ALL`].
+    pub inputs: Vec<InputLayout>,
+    /// Reconfiguration stages, least to most severe.
+    pub stages: [&'static str; 5],
+}
+
+impl Layout {
+    /// The project's 24 inputs.
+    pub fn standard() -> Layout {
+        let inputs = Input::ALL
+            .iter()
+            .zip(ACTUATORS.iter())
+            .map(|(&input, spec)| InputLayout {
+                name: input.name(),
+                kind: match input.kind() {
+                    InputKind::Aileron => "aileron",
+                    InputKind::Spoiler => "spoiler",
+                    InputKind::Elevator => "elevator",
+                    InputKind::Stabilizer => "stabilizer",
+                    InputKind::Rudder => "rudder",
+                    InputKind::Throttle => "throttle",
+                },
+                min: display_value(input, f64::from(spec.min)),
+                max: display_value(input, f64::from(spec.max)),
+            })
+            .collect();
+        Layout {
+            inputs,
+            stages: [
+                Stage::Nominal.name(),
+                Stage::Readmitting.name(),
+                Stage::AwaitingNormal.name(),
+                Stage::Compensated.name(),
+                Stage::Excluded.name(),
+            ],
+        }
+    }
+}
