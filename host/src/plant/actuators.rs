@@ -257,6 +257,45 @@ impl ActuatorBank {
         }
     }
 
+    /// Add `fault` at the end of the schedule. The fault must have been checked.
+    pub fn schedule_fault(&mut self, fault: ActuatorFault) {
+        self.faults.push(fault);
+        self.runtime.push(FaultRuntime {
+            active: false,
+            captured: 0.0,
+        });
+    }
+
+    /// End at `now_s` every fault on `input` that acts at `now_s`; faults scheduled to start
+    /// later are kept.
+    pub fn end_faults(&mut self, input: Input, now_s: f64) {
+        for fault in &mut self.faults {
+            if fault.input == input && is_active(now_s, fault.t_on_s, fault.t_off_s) {
+                fault.t_off_s = Some(now_s);
+            }
+        }
+    }
+
+    /// Drop the faults that ended at or before `now_s`: [`advance`](Self::advance) is only
+    /// ever called for times after `now_s`, so they can never act again, and a long run with
+    /// many injections keeps a short schedule.
+    pub fn drop_ended_faults(&mut self, now_s: f64) {
+        let (faults, runtime) = self
+            .faults
+            .iter()
+            .zip(self.runtime.iter())
+            .filter(|(f, _)| f.t_off_s.is_none_or(|off| off > now_s))
+            .map(|(f, r)| (*f, *r))
+            .unzip();
+        self.faults = faults;
+        self.runtime = runtime;
+    }
+
+    /// The fault schedule, in order (the first active fault on an input decides its motion).
+    pub fn faults(&self) -> &[ActuatorFault] {
+        &self.faults
+    }
+
     /// True positions u_ac (rad; throttles as N1 fraction), what the position sensors see.
     pub fn positions(&self) -> &[f64; INPUT_COUNT] {
         &self.position

@@ -41,7 +41,7 @@ use actuators::ActuatorBank;
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
 use dynamics::{euler_from_quaternion, ix, Aux, Loads, Model, StateVector, MODE_COUNT};
 use faults::CHANNEL_COUNT;
-use fcc::inputs::INPUT_COUNT;
+use fcc::inputs::{Input, INPUT_COUNT};
 use sensors::Sensors;
 use serde::{Deserialize, Serialize};
 use turbulence::Turbulence;
@@ -185,6 +185,7 @@ pub struct Plant {
     aux: Aux,
     thrust_n: [f64; 4],
     step_s: f64,
+    plant_rate_hz: f64,
     steps_per_command: u64,
     command_period_s: f64,
     step_index: u64,
@@ -248,6 +249,7 @@ impl Plant {
             aux: Aux::default(),
             thrust_n: [0.0; 4],
             step_s,
+            plant_rate_hz: config.plant_rate_hz,
             steps_per_command: steps_per_command as u64,
             command_period_s: config.command_period_s,
             step_index: 0,
@@ -399,6 +401,53 @@ impl Plant {
         t
     }
 
+    /// Activates `fault` now (its t_on_s is replaced by the current time; t_off_s kept if
+    /// later, else None).
+    ///
+    /// The fault joins the end of the schedule: if a fault scheduled before it already governs
+    /// the input's motion, that one keeps doing so until it ends (loss of efficiency combines
+    /// with any other fault). A stuck fault captures the position the surface has now. The
+    /// fault is refused, with the reason, on the checks of a scheduled one ([`FaultError`],
+    /// its index the fault's position in the schedule of faults not yet ended), or if its
+    /// t_off_s is not a number.
+    pub fn inject_fault(&mut self, fault: ActuatorFault) -> Result<(), FaultError> {
+        let now = self.time_s();
+        self.actuators.drop_ended_faults(now);
+        let index = self.actuators.faults().len();
+        if fault.t_off_s.is_some_and(f64::is_nan) {
+            return Err(FaultError::Times { index });
+        }
+        let fault = ActuatorFault {
+            t_on_s: now,
+            t_off_s: fault.t_off_s.filter(|off| *off > now),
+            ..fault
+        };
+        fault.check(index, self.plant_rate_hz)?;
+        self.actuators.schedule_fault(fault);
+        Ok(())
+    }
+
+    /// Ends every active fault on `input` now (as if its t_off_s were now). Faults scheduled
+    /// to start later stay scheduled. From the next step the actuator follows its command
+    /// again from where the fault left it.
+    pub fn clear_fault(&mut self, input: Input) {
+        let now = self.time_s();
+        self.actuators.end_faults(input, now);
+        self.actuators.drop_ended_faults(now);
+    }
+
+    /// The actuator faults active now, in schedule order, with their activation and
+    /// deactivation times.
+    pub fn active_faults(&self) -> Vec<ActuatorFault> {
+        let now = self.time_s();
+        self.actuators
+            .faults()
+            .iter()
+            .filter(|f| faults::is_active(now, f.t_on_s, f.t_off_s))
+            .copied()
+            .collect()
+    }
+
     /// The sensors' reading at the current time.
     pub fn sensors(&mut self) -> SensorOutputs {
         let t = self.time_s();
@@ -463,7 +512,6 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcc::inputs::Input;
 
     fn cruise(seed: u64, turbulence: TurbulenceSeverity) -> (PlantConfig, [f64; INPUT_COUNT]) {
         let mut config =
@@ -573,5 +621,174 @@ mod tests {
             t_off_s: None,
         });
         assert!(matches!(Plant::new(config), Err(PlantError::Fault(_))));
+    }
+
+    #[test]
+    fn a_stuck_fault_injected_at_run_time_holds_the_surface_until_cleared() {
+        let (config, mut commands) = cruise(1, TurbulenceSeverity::None);
+        let i = Input::AileronInnerLeft.index();
+        let mut plant = Plant::new(config).expect("plant");
+        commands[i] = 0.05;
+        plant.advance(0.5, &commands);
+        let now = plant.time_s();
+        let fault = ActuatorFault {
+            input: Input::AileronInnerLeft,
+            kind: ActuatorFaultKind::StuckCurrent,
+            t_on_s: 123.0,
+            t_off_s: Some(0.1),
+        };
+        assert_eq!(plant.inject_fault(fault), Ok(()));
+        let active = plant.active_faults();
+        assert_eq!(
+            active,
+            vec![ActuatorFault {
+                t_on_s: now,
+                t_off_s: None,
+                ..fault
+            }],
+            "t_on is now, a t_off already past is dropped"
+        );
+        let held = plant.state().actuator_positions[i];
+        assert!((held - 0.05).abs() < 1e-3, "the surface had reached {held}");
+        commands[i] = 0.1;
+        plant.advance(0.5, &commands);
+        assert_eq!(
+            plant.state().actuator_positions[i],
+            held,
+            "stuck surface moved"
+        );
+
+        plant.clear_fault(Input::AileronInnerLeft);
+        assert!(plant.active_faults().is_empty());
+        plant.step(&commands);
+        let first = plant.state().actuator_positions[i];
+        assert!(
+            first > held && first - held < 0.01,
+            "it leaves from where it was held: {held} → {first}"
+        );
+        plant.advance(1.0, &commands);
+        // τ = 60 ms (fcc::inputs::ACTUATORS): 1 s is 17 time constants.
+        let after = plant.state().actuator_positions[i];
+        assert!(
+            (after - 0.1).abs() < 1e-6,
+            "follows its command again: {after}"
+        );
+    }
+
+    #[test]
+    fn an_injected_fault_keeps_a_later_t_off_and_ends_there() {
+        let (config, commands) = cruise(1, TurbulenceSeverity::None);
+        let mut plant = Plant::new(config).expect("plant");
+        plant.advance(0.2, &commands);
+        let off = plant.time_s() + 0.1;
+        let fault = ActuatorFault {
+            input: Input::Rudder,
+            kind: ActuatorFaultKind::Runaway { rate: 0.1 },
+            t_on_s: 0.0,
+            t_off_s: Some(off),
+        };
+        plant.inject_fault(fault).expect("valid");
+        assert_eq!(plant.active_faults()[0].t_off_s, Some(off));
+        let r = Input::Rudder.index();
+        let start = plant.state().actuator_positions[r];
+        plant.advance(0.05, &commands);
+        let moved = plant.state().actuator_positions[r] - start;
+        assert!((moved - 0.005).abs() < 1e-9, "0.1 rad/s for 50 ms: {moved}");
+        plant.advance(0.1, &commands);
+        assert!(plant.active_faults().is_empty(), "ended at its t_off");
+    }
+
+    #[test]
+    fn invalid_injected_faults_are_refused() {
+        let (config, commands) = cruise(1, TurbulenceSeverity::None);
+        let mut plant = Plant::new(config).expect("plant");
+        plant.advance(0.1, &commands);
+        let fault = |input, kind, t_off_s| ActuatorFault {
+            input,
+            kind,
+            t_on_s: 0.0,
+            t_off_s,
+        };
+        let refused = [
+            fault(Input::Rudder, ActuatorFaultKind::FlameOut, None),
+            fault(Input::Throttle2, ActuatorFaultKind::Disconnected, None),
+            fault(
+                Input::ElevatorLeft,
+                ActuatorFaultKind::LossOfEfficiency { factor: 1.5 },
+                None,
+            ),
+            fault(
+                Input::ElevatorLeft,
+                ActuatorFaultKind::Oscillatory {
+                    mode: OscillationMode::Liquid,
+                    amplitude: 0.01,
+                    frequency_hz: 600.0,
+                },
+                None,
+            ),
+            fault(
+                Input::ElevatorLeft,
+                ActuatorFaultKind::StuckAt {
+                    position: f64::INFINITY,
+                },
+                None,
+            ),
+            fault(
+                Input::ElevatorLeft,
+                ActuatorFaultKind::StuckCurrent,
+                Some(f64::NAN),
+            ),
+        ];
+        for f in refused {
+            assert!(plant.inject_fault(f).is_err(), "{f:?} accepted");
+        }
+        assert_eq!(
+            plant.inject_fault(fault(Input::Rudder, ActuatorFaultKind::FlameOut, None)),
+            Err(FaultError::WrongDevice {
+                index: 0,
+                input: "rudder"
+            })
+        );
+        assert!(plant.active_faults().is_empty());
+    }
+
+    #[test]
+    fn injection_at_the_same_time_gives_the_same_bits_as_scheduling_it() {
+        let fault = ActuatorFault {
+            input: Input::ElevatorRight,
+            kind: ActuatorFaultKind::Oscillatory {
+                mode: OscillationMode::Liquid,
+                amplitude: 0.01,
+                frequency_hz: 2.0,
+            },
+            t_on_s: 0.0,
+            t_off_s: None,
+        };
+        let run = |inject_at_step: Option<u64>, scheduled_at_step: Option<u64>| {
+            let (mut config, commands) = cruise(7, TurbulenceSeverity::Moderate);
+            let step_s = 1.0 / config.plant_rate_hz;
+            if let Some(n) = scheduled_at_step {
+                config.actuator_faults.push(ActuatorFault {
+                    t_on_s: n as f64 * step_s,
+                    ..fault
+                });
+            }
+            let mut plant = Plant::new(config).expect("plant");
+            for n in 0..2000 {
+                if inject_at_step == Some(n) {
+                    plant.inject_fault(fault).expect("valid");
+                }
+                plant.step(&commands);
+            }
+            plant.state_bits()
+        };
+        let injected = run(Some(1000), None);
+        assert_eq!(injected, run(Some(1000), None), "same injection, same bits");
+        assert_eq!(
+            injected,
+            run(None, Some(1000)),
+            "injected now acts as if scheduled for now"
+        );
+        assert_ne!(injected, run(Some(1001), None));
     }
 }
