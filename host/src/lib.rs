@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod error;
 pub mod fdd_file;
+pub mod hil;
 pub mod plant;
 pub mod replay;
 pub mod sim;

@@ -2,6 +2,7 @@
 
 pub mod fault;
 pub mod fdd;
+pub mod hil;
 pub mod trim;
 
 use clap::{Parser, Subcommand};
@@ -25,6 +26,8 @@ pub enum Command {
     /// Fault detection and diagnosis tools.
     #[command(subcommand)]
     Fdd(fdd::FddCommand),
+    /// The aircraft side of a hardware-in-the-loop session with `fcc-hil` over CAN or UDP.
+    Hil(hil::HilArgs),
     /// Trims the simulated aircraft for steady level flight and prints the state and inputs.
     Trim(trim::TrimArgs),
 }
@@ -34,6 +37,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Fault(command) => fault::run(command),
         Command::Fdd(command) => fdd::run(command),
+        Command::Hil(args) => hil::run(&args),
         Command::Trim(args) => trim::run(&args),
     }
 }

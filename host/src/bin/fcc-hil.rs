@@ -1,0 +1,125 @@
+//! `fcc-hil`: the FCC core as a Linux target runtime on a CAN or UDP bus, the other end of
+//! `ftc hil`.
+//!
+//! ```text
+//! fcc-hil --scenario S.toml --can vcan0 --mode lockstep [--rate-hz N] [--fdd F.toml] [--report R.json]
+//! fcc-hil --scenario S.toml --udp 127.0.0.1:47002 127.0.0.1:47001 --mode realtime
+//! ```
+//!
+//! The scenario gives the cockpit's script (pilot inputs and modes), the rate and the FDD
+//! bank; the aircraft is on the bus. At the end it prints its timing and writes its report
+//! (JSON) to `--report`. Exit codes: 0, 1 failure (no aircraft on the bus, I/O), 2 bad input,
+//! 3 timing budget exceeded.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Parser;
+use ftc_host::cli::hil::{budget_of, timing_text};
+use ftc_host::error::{InputError, EXIT_BAD_INPUT};
+use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
+use ftc_host::hil::timing::Budget;
+use ftc_host::hil::{session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use ftc_host::sim::scenario;
+
+/// The FCC on the bus.
+#[derive(Debug, Parser)]
+#[command(name = "fcc-hil", version, about, long_about = None)]
+struct Args {
+    /// The scenario file (the cockpit's script, the rate, the FDD bank, the duration).
+    #[arg(long)]
+    scenario: PathBuf,
+    /// The bus.
+    #[command(flatten)]
+    bus: BusArgs,
+    /// Lockstep or real time.
+    #[arg(long, value_enum, default_value_t = Mode::Lockstep)]
+    mode: Mode,
+    /// FCC rate (Hz); default: the scenario's.
+    #[arg(long)]
+    rate_hz: Option<u32>,
+    /// Simulated duration (s); default: the scenario's.
+    #[arg(long)]
+    duration_s: Option<f64>,
+    /// An FDD configuration file (default: the scenario's, or the standard bank).
+    #[arg(long)]
+    fdd: Option<PathBuf>,
+    /// Where to write the report (JSON).
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Seconds to wait for the aircraft's first frame.
+    #[arg(long, default_value_t = 30.0)]
+    start_timeout_s: f64,
+    /// Lockstep: milliseconds to wait for a complete measurement cycle before running on
+    /// what arrived.
+    #[arg(long, default_value_t = 1000.0)]
+    cycle_timeout_ms: f64,
+    /// Real time: release j is this many microseconds after the first frame's arrival plus
+    /// j periods (default: a quarter period).
+    #[arg(long)]
+    phase_us: Option<f64>,
+    /// End the session when nothing has arrived for this many seconds.
+    #[arg(long, default_value_t = 3.0)]
+    idle_timeout_s: f64,
+    /// A TOML file whose `[timing]` table sets the budget.
+    #[arg(long)]
+    budget: Option<PathBuf>,
+    /// Budget limits (override the file's).
+    #[command(flatten)]
+    limits: Budget,
+}
+
+fn ns(seconds: f64) -> u64 {
+    (seconds.max(0.0) * 1e9) as u64
+}
+
+fn run(args: &Args) -> anyhow::Result<bool> {
+    let loaded = scenario::load(&args.scenario)?;
+    let loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, args.fdd.as_ref())?;
+    let period_s = loaded.scenario.fcc_period_s();
+    let config = FccSessionConfig {
+        mode: args.mode,
+        start_timeout_ns: ns(args.start_timeout_s),
+        cycle_timeout_ns: ns(args.cycle_timeout_ms / 1e3),
+        phase_ns: ns(args.phase_us.map_or(period_s / 4.0, |us| us / 1e6)),
+        idle_timeout_ns: ns(args.idle_timeout_s),
+        budget: budget_of(args.budget.as_ref(), &args.limits)?,
+    };
+    let report = with_bus(
+        &args.bus,
+        FccSession {
+            loaded: &loaded,
+            config,
+            bus: args.bus.describe(),
+        },
+    )?;
+    if let Some(path) = &args.report {
+        std::fs::write(path, serde_json::to_string_pretty(&report)? + "\n")?;
+    }
+    println!("outputs_digest {}", report.outputs_digest);
+    print!("{}", timing_text(&report.timing));
+    if report.ended_early {
+        eprintln!("fcc-hil: the aircraft went silent; the session ended early");
+    }
+    Ok(report
+        .timing
+        .budget
+        .as_ref()
+        .is_none_or(|v| v.exceeded.is_empty()))
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(&args) {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(EXIT_BUDGET_EXCEEDED),
+        Err(error) => {
+            eprintln!("fcc-hil: error: {error:#}");
+            if error.downcast_ref::<InputError>().is_some() {
+                ExitCode::from(EXIT_BAD_INPUT)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}

@@ -1,0 +1,160 @@
+//! `ftc hil SCENARIO --can IFACE | --udp LOCAL PEER --mode lockstep|realtime`: the aircraft
+//! side of a hardware-in-the-loop session with `fcc-hil` on the other end of the bus.
+//!
+//! Writes `summary.json` in `--out` (the scenario, the final state's hash, the fault states
+//! the FCC reported on the bus, and the timing report) and prints the timing figures. Exit
+//! codes: 0 within budget, 1 failure (no FCC on the bus, I/O), 2 bad input, 3 the session
+//! exceeded its timing budget (`--budget FILE` with a `[timing]` table, or `--budget-*`
+//! flags, which take precedence).
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
+use crate::hil::timing::{Budget, TimingReport};
+use crate::hil::{load_budget, session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use crate::sim::scenario;
+
+/// Arguments of `ftc hil`.
+#[derive(Debug, Args)]
+pub struct HilArgs {
+    /// The scenario file.
+    pub scenario: PathBuf,
+    /// The bus.
+    #[command(flatten)]
+    pub bus: BusArgs,
+    /// Lockstep (bit-identical to the in-process run) or real time.
+    #[arg(long, value_enum, default_value_t = Mode::Lockstep)]
+    pub mode: Mode,
+    /// FCC rate (Hz); default: the scenario's. fcc-hil must be given the same.
+    #[arg(long)]
+    pub rate_hz: Option<u32>,
+    /// Simulated duration (s); default: the scenario's. fcc-hil must be given the same.
+    #[arg(long)]
+    pub duration_s: Option<f64>,
+    /// Directory for summary.json.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Seconds to wait for the FCC's first frame.
+    #[arg(long, default_value_t = 30.0)]
+    pub start_timeout_s: f64,
+    /// Lockstep: milliseconds to wait for a cycle's commands before counting it missed.
+    #[arg(long, default_value_t = 1000.0)]
+    pub command_timeout_ms: f64,
+    /// Real time: commands count for their cycle if they arrive within this fraction of the
+    /// period after its release; the rest of the period is the plant's.
+    #[arg(long, default_value_t = 0.75)]
+    pub command_window: f64,
+    /// A TOML file whose `[timing]` table sets the budget.
+    #[arg(long)]
+    pub budget: Option<PathBuf>,
+    /// Budget limits (override the file's).
+    #[command(flatten)]
+    pub limits: Budget,
+}
+
+fn ns(seconds: f64) -> u64 {
+    (seconds.max(0.0) * 1e9) as u64
+}
+
+/// The timing figures as a few lines of text.
+pub fn timing_text(t: &TimingReport) -> String {
+    let d = &t.deadlines;
+    let mut out = format!(
+        "{} side, {:?}, {} Hz: {} cycles in {:.2} s\n",
+        t.side, t.mode, t.rate_hz, t.cycles, t.wall_time_s
+    );
+    out += &format!(
+        "  latency (us)   p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
+        t.latency_us.p50_us, t.latency_us.p99_us, t.latency_us.max_us
+    );
+    out += &format!(
+        "  jitter (us)    p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
+        d.jitter_us.p50_us, d.jitter_us.p99_us, d.jitter_us.max_us
+    );
+    out += &format!(
+        "  wake late (us) p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
+        d.wake_lateness_us.p50_us, d.wake_lateness_us.p99_us, d.wake_lateness_us.max_us
+    );
+    out += &format!(
+        "  execution (us) p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
+        d.execution_us.p50_us, d.execution_us.p99_us, d.execution_us.max_us
+    );
+    out += &format!(
+        "  missed deadlines {} (incomplete cycles {}, skipped {}, overruns {})\n",
+        t.missed_deadlines, t.incomplete_cycles, d.skipped_releases, d.overruns
+    );
+    let f = &t.frames;
+    out += &format!(
+        "  frames: lost {} stale {} out-of-order {} repeated {} unknown-id {} malformed {} queue-overflows {}\n",
+        f.lost, f.stale, f.out_of_order, f.repeated, f.unknown_id, f.malformed, f.queue_overflows
+    );
+    out += &format!(
+        "  bus load {:.1} % of 1 Mbit/s measured, {:.1} % by the message table\n",
+        100.0 * t.bus_load.fraction,
+        100.0 * t.bus_load.expected_fraction
+    );
+    if let Some(verdict) = &t.budget {
+        if verdict.exceeded.is_empty() {
+            out += "  budget: met\n";
+        }
+        for line in &verdict.exceeded {
+            out += &format!("  budget exceeded: {line}\n");
+        }
+    }
+    out
+}
+
+/// The budget from a file and flags.
+pub fn budget_of(file: Option<&PathBuf>, flags: &Budget) -> anyhow::Result<Budget> {
+    let base = match file {
+        Some(path) => load_budget(path)?,
+        None => Budget::default(),
+    };
+    Ok(base.overridden_by(flags))
+}
+
+/// Runs the session.
+pub fn run(args: &HilArgs) -> anyhow::Result<()> {
+    let loaded = scenario::load(&args.scenario)?;
+    let loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, None)?;
+    let config = HostSessionConfig {
+        mode: args.mode,
+        start_timeout_ns: ns(args.start_timeout_s),
+        command_timeout_ns: ns(args.command_timeout_ms / 1e3),
+        command_window_ns: ns(
+            args.command_window.clamp(0.0, 1.0) / f64::from(loaded.scenario.fcc_rate_hz)
+        ),
+        budget: budget_of(args.budget.as_ref(), &args.limits)?,
+    };
+    let summary: HilSummary = with_bus(
+        &args.bus,
+        HostSession {
+            loaded: &loaded,
+            config,
+            bus: args.bus.describe(),
+        },
+    )?;
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir)?;
+        std::fs::write(
+            dir.join("summary.json"),
+            serde_json::to_string_pretty(&summary)? + "\n",
+        )?;
+    }
+    match &summary.state_hash {
+        Some(hash) => println!("state_hash {hash}"),
+        None => println!("plant_state_hash {}", summary.plant_state_hash),
+    }
+    print!("{}", timing_text(&summary.timing));
+    if summary
+        .timing
+        .budget
+        .as_ref()
+        .is_some_and(|v| !v.exceeded.is_empty())
+    {
+        std::process::exit(i32::from(EXIT_BUDGET_EXCEEDED));
+    }
+    Ok(())
+}

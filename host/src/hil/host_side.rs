@@ -1,0 +1,373 @@
+//! The aircraft on the bus (`ftc hil`): the plant with its actuator nodes (ACE1–4) and sensor
+//! node (ADIRU), which is the in-process run's own `AircraftNode`, exchanging frames with
+//! `fcc-hil` over SocketCAN or UDP.
+//!
+//! Cycle k:
+//! 1. send the 14 measurement frames of cycle k and the four ACE and the ADIRU heartbeats;
+//! 2. take every frame that arrives until all eight command frames of counter k are in
+//!    (lockstep: or the command timeout passes; real time: or the command window closes),
+//!    handing each to the actuator nodes' assembler, which keeps or rejects it;
+//! 3. the actuator nodes apply the commands and the plant advances one period.
+//!
+//! In lockstep the loop runs as fast as the two processes exchange frames and the result is
+//! the in-process run's to the bit. In real time release k is `start + k·T` and a late cycle
+//! is run at once (the plant cannot skip time), so the schedule never drifts.
+//!
+//! The session watches the FCC's status frames: the fault state of each input as the bus
+//! carries it (`FCC_FAULT_STATES`), with the cycle each change arrived for.
+
+use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::time::Instant;
+use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
+use hil_bridge::{encode_heartbeat, CommandAssembler, Frame, Message, Repr};
+use serde::{Deserialize, Serialize};
+
+use super::clock::{now_ns, sleep_until_ns, Schedule};
+use super::port::{BusPort, Link};
+use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
+use super::{cycles_of, Mode, SessionOnBus};
+use crate::sim::nodes::STALE_AFTER_CYCLES;
+use crate::sim::run::Simulation;
+use crate::sim::scenario::LoadedScenario;
+use crate::sim::summary::fnv1a;
+
+/// The aircraft side's nodes that send a heartbeat.
+const AIRCRAFT_NODES: [Node; 5] = [Node::Ace1, Node::Ace2, Node::Ace3, Node::Ace4, Node::Adiru];
+
+/// All eight command messages (rows 0..8 of the message table).
+const ALL_COMMANDS: u32 = (1 << COMMAND_FRAMES) - 1;
+
+/// A change of an input's fault state as the FCC's status frames carried it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BusFaultEvent {
+    /// The input.
+    pub input: String,
+    /// `healthy`, `suspected`, `failed` or `unmonitored`.
+    pub state: String,
+    /// The FCC cycle the frame belongs to.
+    pub cycle: u64,
+    /// Its time, k·T (s).
+    pub t_s: f64,
+}
+
+fn state_name(state: ChannelState) -> &'static str {
+    match state {
+        ChannelState::Healthy => "healthy",
+        ChannelState::Suspected => "suspected",
+        ChannelState::Failed => "failed",
+        ChannelState::Unmonitored => "unmonitored",
+    }
+}
+
+/// What `ftc hil` writes as `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HilSummary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Seed.
+    pub seed: u64,
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// FCC rate (Hz).
+    pub fcc_rate_hz: u32,
+    /// Lockstep or real time.
+    pub mode: Mode,
+    /// The bus.
+    pub bus: String,
+    /// Cycles run.
+    pub cycles: u64,
+    /// `ftc run`'s hash of the final state (plant state bits and the FCC's last commands),
+    /// hex; present when the FCC's report was given (`--fcc-report`), as only the FCC holds
+    /// its commands unquantised.
+    pub state_hash: Option<String>,
+    /// FNV-1a of the plant's state bits alone, hex.
+    pub plant_state_hash: String,
+    /// The FCC's fault summary, from its report (`--fcc-report`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<Vec<crate::sim::summary::FaultSummary>>,
+    /// Fault states as the FCC reported them on the bus.
+    pub bus_fault_states: Vec<BusFaultEvent>,
+    /// Timing.
+    pub timing: TimingReport,
+    /// The plant's final raw state bits (not written).
+    #[serde(skip)]
+    pub plant_bits: Vec<u64>,
+}
+
+/// How a host session runs.
+#[derive(Clone, Copy, Debug)]
+pub struct HostSessionConfig {
+    /// Lockstep or real time.
+    pub mode: Mode,
+    /// How long to wait for the FCC to announce itself (ns).
+    pub start_timeout_ns: u64,
+    /// Lockstep: how long to wait for a cycle's commands (ns).
+    pub command_timeout_ns: u64,
+    /// Real time: commands count for cycle k if they arrive by release k plus this (ns).
+    pub command_window_ns: u64,
+    /// The limits the session is held to.
+    pub budget: Budget,
+}
+
+/// The aircraft with its bus bookkeeping.
+#[derive(Debug)]
+pub struct HostSide {
+    // The in-process run's construction of the aircraft node; only its node is driven here.
+    simulation: Simulation,
+    shadow: CommandAssembler,
+    meter: BusLoadMeter,
+    period_us: u64,
+    fault_states: [ChannelState; INPUT_COUNT],
+    events: Vec<BusFaultEvent>,
+    cycle: u64,
+}
+
+impl HostSide {
+    /// The aircraft of `loaded`.
+    pub fn new(loaded: &LoadedScenario) -> Result<HostSide, crate::error::InputError> {
+        Ok(HostSide {
+            simulation: Simulation::new(loaded)?,
+            // The node's own assembler does not show its sequence counters; this one takes the
+            // same frames to count them.
+            shadow: CommandAssembler::new(STALE_AFTER_CYCLES),
+            meter: BusLoadMeter::default(),
+            period_us: 1_000_000 / u64::from(loaded.scenario.fcc_rate_hz.max(1)),
+            fault_states: [ChannelState::Healthy; INPUT_COUNT],
+            events: Vec::new(),
+            cycle: 0,
+        })
+    }
+
+    /// Step 1 of cycle k: the frames to send.
+    pub fn transmit(&mut self) -> Vec<Frame> {
+        let counter = self.cycle as u8;
+        let mut frames: Vec<Frame> = self.simulation.aircraft_mut().transmit().to_vec();
+        frames.extend(
+            AIRCRAFT_NODES
+                .iter()
+                .map(|&node| encode_heartbeat(node, NodeState::Operational, counter)),
+        );
+        for frame in &frames {
+            self.meter.count(frame);
+        }
+        frames
+    }
+
+    /// Step 2: one received frame; returns the command message it completed for this cycle.
+    pub fn receive(&mut self, frame: &Frame) -> Option<Message> {
+        self.meter.count(frame);
+        // Rejected frames are counted by the assemblers and change nothing.
+        let _ = self.simulation.aircraft_mut().receive(frame);
+        let _ = self.shadow.accept(frame);
+        let repr = Repr::parse(frame).ok()?;
+        if let Body::ChannelStates(states) = repr.body {
+            let behind = (self.cycle as u8).wrapping_sub(repr.counter);
+            let cycle = self.cycle.saturating_sub(u64::from(behind));
+            for (k, (&now, was)) in states.iter().zip(self.fault_states.iter_mut()).enumerate() {
+                if now != *was {
+                    *was = now;
+                    self.events.push(BusFaultEvent {
+                        input: Input::from_index(k).map_or("?", Input::name).to_string(),
+                        state: state_name(now).to_string(),
+                        cycle,
+                        t_s: Instant::of_step(cycle, self.period_us).as_secs_f64(),
+                    });
+                }
+            }
+        }
+        (repr.message.index() < COMMAND_FRAMES && repr.counter == self.cycle as u8)
+            .then_some(repr.message)
+    }
+
+    /// Step 3: the actuators apply the commands, the plant advances.
+    pub fn advance(&mut self) {
+        self.simulation.aircraft_mut().advance();
+        self.shadow.finish_cycle();
+        self.cycle += 1;
+    }
+
+    /// The simulation whose aircraft node this drives (its plant, the applied commands).
+    pub fn simulation(&mut self) -> &mut Simulation {
+        &mut self.simulation
+    }
+
+    /// The hash of the plant's state bits.
+    pub fn plant_state_hash(&self) -> String {
+        format!("{:016x}", fnv1a(self.simulation.plant().state_bits()))
+    }
+
+    /// Frame counters of the actuator side.
+    pub fn frame_counters(&self) -> FrameCounters {
+        let mut counters = FrameCounters::default();
+        for group in 0..COMMAND_FRAMES {
+            if let Some(c) = Message::command(group).and_then(|m| self.shadow.counters(m)) {
+                counters.add_sequence(&c);
+            }
+        }
+        counters.add_rejects(&self.shadow.rejected());
+        counters
+    }
+
+    /// Fault-state changes seen on the bus.
+    pub fn events(&self) -> &[BusFaultEvent] {
+        &self.events
+    }
+}
+
+/// A host session of `loaded` on a port.
+#[derive(Debug)]
+pub struct HostSession<'a> {
+    /// The scenario.
+    pub loaded: &'a LoadedScenario,
+    /// How it runs.
+    pub config: HostSessionConfig,
+    /// The bus, for the summary.
+    pub bus: String,
+}
+
+impl SessionOnBus for HostSession<'_> {
+    type Output = HilSummary;
+
+    fn run<P: BusPort>(self, port: P) -> anyhow::Result<HilSummary> {
+        run(port, self.loaded, &self.config, self.bus)
+    }
+}
+
+impl HilSummary {
+    /// Completes the summary with the FCC's report of the same session: `ftc run`'s state
+    /// hash (the plant state here, the FCC's last commands there) and the fault summary.
+    pub fn complete_with(&mut self, fcc: &super::fcc_side::FccReport) {
+        let commands = fcc.last_commands_bits.iter().map(|&bits| u64::from(bits));
+        let hash = fnv1a(self.plant_bits.iter().copied().chain(commands));
+        self.state_hash = Some(format!("{hash:016x}"));
+        self.faults = Some(fcc.faults.clone());
+    }
+}
+
+/// Runs a host session on `port`.
+pub fn run<P: BusPort>(
+    port: P,
+    loaded: &LoadedScenario,
+    config: &HostSessionConfig,
+    bus: String,
+) -> anyhow::Result<HilSummary> {
+    let scenario = &loaded.scenario;
+    let rate_hz = scenario.fcc_rate_hz;
+    let period_ns = Schedule::period_ns_at(rate_hz);
+    let cycles = cycles_of(loaded);
+    let mut side = HostSide::new(loaded)?;
+    let mut link = Link::start(port)?;
+
+    // The FCC announces itself with its heartbeat before the first cycle.
+    let until = now_ns().saturating_add(config.start_timeout_ns);
+    while link.pop().is_none() {
+        if !link.wait_until(until) && link.pop().is_none() {
+            anyhow::bail!(
+                "no frame from the FCC within {} s",
+                config.start_timeout_ns / 1_000_000_000
+            );
+        }
+    }
+    while link.pop().is_some() {}
+
+    let start_ns = now_ns().saturating_add(period_ns);
+    let schedule = Schedule::new(start_ns, period_ns);
+    let mut monitor = DeadlineMonitor::new(period_ns);
+    let mut latency = Samples::default();
+    let mut incomplete = 0u64;
+    let mut transmit_failed = 0u64;
+    for k in 0..cycles {
+        let release = match config.mode {
+            Mode::Lockstep => now_ns(),
+            Mode::Realtime => {
+                let release = schedule.release_ns(k);
+                sleep_until_ns(release);
+                release
+            }
+        };
+        let start = now_ns();
+        let frames = side.transmit();
+        let sent = now_ns();
+        transmit_failed += u64::from(link.send(&frames).failed);
+        let until = match config.mode {
+            Mode::Lockstep => sent.saturating_add(config.command_timeout_ns),
+            Mode::Realtime => release.saturating_add(config.command_window_ns),
+        };
+        let mut have = 0u32;
+        let mut complete_ns = None;
+        loop {
+            while let Some(frame) = link.pop() {
+                if let Some(message) = side.receive(&frame) {
+                    have |= 1 << message.index();
+                }
+            }
+            if have & ALL_COMMANDS == ALL_COMMANDS {
+                complete_ns = Some(now_ns());
+                break;
+            }
+            if !link.wait_until(until) {
+                while let Some(frame) = link.pop() {
+                    if let Some(message) = side.receive(&frame) {
+                        have |= 1 << message.index();
+                    }
+                }
+                if have & ALL_COMMANDS == ALL_COMMANDS {
+                    complete_ns = Some(now_ns());
+                }
+                break;
+            }
+        }
+        match complete_ns {
+            Some(t) => latency.push(t.saturating_sub(sent)),
+            None => incomplete += 1,
+        }
+        side.advance();
+        let end = now_ns();
+        match config.mode {
+            Mode::Lockstep => monitor.record_unpaced(start, end),
+            Mode::Realtime => monitor.record(release, start, end),
+        }
+    }
+    let wall_ns = now_ns().saturating_sub(start_ns);
+    let mut frames = side.frame_counters();
+    frames.queue_overflows = u64::from(link.overflows());
+    frames.receive_errors = u64::from(link.receive_errors());
+    frames.transmit_failed = transmit_failed;
+    let deadlines = monitor.report();
+    let mut timing = TimingReport {
+        side: "host".into(),
+        mode: config.mode,
+        rate_hz,
+        cycles,
+        wall_time_s: wall_ns as f64 / 1e9,
+        latency_us: latency.percentiles(),
+        missed_deadlines: incomplete
+            + match config.mode {
+                Mode::Lockstep => 0,
+                Mode::Realtime => deadlines.missed_deadlines,
+            },
+        deadlines,
+        incomplete_cycles: incomplete,
+        frames,
+        bus_load: side.meter.report(cycles, rate_hz),
+        budget: None,
+    };
+    if !config.budget.is_empty() {
+        timing.budget = Some(config.budget.check(&timing));
+    }
+    Ok(HilSummary {
+        scenario: scenario.name.clone(),
+        seed: scenario.seed,
+        duration_s: scenario.duration_s,
+        fcc_rate_hz: rate_hz,
+        mode: config.mode,
+        bus,
+        cycles,
+        state_hash: None,
+        plant_state_hash: side.plant_state_hash(),
+        faults: None,
+        bus_fault_states: side.events().to_vec(),
+        timing,
+        plant_bits: side.simulation.plant().state_bits(),
+    })
+}

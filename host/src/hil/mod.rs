@@ -1,0 +1,153 @@
+//! Hardware-in-the-loop sessions: the FCC core and the simulated aircraft in two processes
+//! (`fcc-hil` and `ftc hil`) that meet only through bus frames over SocketCAN or UDP.
+//!
+//! - [`clock`]: `CLOCK_MONOTONIC` and absolute-deadline sleeping.
+//! - [`port`]: the transports and the receive thread that fills a fixed-capacity
+//!   `hil_bridge::transport::RxQueue` under `critical-section`.
+//! - [`timing`]: deadline monitor, latency, bus load, frame counters, budgets.
+//! - [`fcc_side`]: the FCC core as a Linux target runtime (`fcc-hil`).
+//! - [`host_side`]: the aircraft (plant, actuator and sensor nodes: `AircraftNode`) on the bus
+//!   (`ftc hil`).
+//!
+//! Two modes ([`Mode`]):
+//! - **lockstep**: simulated time advances a cycle only when the partner's frames of that
+//!   cycle have arrived. The FCC's time is k·T, the same frames reach the same nodes in the
+//!   same order as in `Simulation::step`, so a session is bit-identical to the in-process run;
+//! - **real time**: both loops are paced by the wall clock at absolute deadlines and run on
+//!   whatever has arrived.
+
+pub mod clock;
+pub mod fcc_side;
+pub mod host_side;
+pub mod port;
+pub mod timing;
+
+use std::path::PathBuf;
+
+use fcc::fdd::FddConfig;
+use serde::{Deserialize, Serialize};
+
+use crate::error::InputError;
+use crate::sim::scenario::LoadedScenario;
+
+/// Exit code of a session that exceeded its timing budget (its report is written first).
+pub const EXIT_BUDGET_EXCEEDED: u8 = 3;
+
+/// How the two processes keep time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// Simulated time advances when every participant has reported the cycle.
+    Lockstep,
+    /// Paced by the wall clock.
+    Realtime,
+}
+
+/// Which bus, from the command line: `--can IFACE` or `--udp LOCAL PEER`.
+#[derive(Clone, Debug, PartialEq, Eq, clap::Args)]
+#[group(required = true, multiple = false)]
+pub struct BusArgs {
+    /// SocketCAN interface (for example vcan0).
+    #[arg(long, value_name = "IFACE")]
+    pub can: Option<String>,
+    /// UDP: this side's address and the peer's (for example 127.0.0.1:47001 127.0.0.1:47002).
+    #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"])]
+    pub udp: Option<Vec<String>>,
+}
+
+impl BusArgs {
+    /// A name for reports (`can:vcan0`, `udp:LOCAL->PEER`).
+    pub fn describe(&self) -> String {
+        match (&self.can, &self.udp) {
+            (Some(iface), _) => format!("can:{iface}"),
+            (None, Some(addresses)) => format!("udp:{}", addresses.join("->")),
+            (None, None) => "none".into(),
+        }
+    }
+}
+
+/// Runs `session` on the bus the arguments name, generic over the port type.
+pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> anyhow::Result<R> {
+    match (&bus.can, &bus.udp) {
+        (Some(iface), _) => {
+            let port = hil_bridge::transport::socketcan::SocketCanTransport::open(iface)
+                .map_err(|e| anyhow::anyhow!("cannot open SocketCAN interface {iface}: {e}"))?;
+            session.run(port)
+        }
+        (None, Some(addresses)) => {
+            let (Some(local), Some(peer)) = (addresses.first(), addresses.get(1)) else {
+                return Err(InputError::new("--udp needs LOCAL and PEER addresses").into());
+            };
+            let port = port::UdpPort::bind(local.as_str(), peer.as_str())
+                .map_err(|e| anyhow::anyhow!("cannot bind UDP {local} -> {peer}: {e}"))?;
+            session.run(port)
+        }
+        (None, None) => Err(InputError::new("give --can IFACE or --udp LOCAL PEER").into()),
+    }
+}
+
+/// A session that can run on any [`port::BusPort`].
+pub trait SessionOnBus {
+    /// What the session returns.
+    type Output;
+    /// Runs on `port`.
+    fn run<P: port::BusPort>(self, port: P) -> anyhow::Result<Self::Output>;
+}
+
+/// The scenario as a session runs it: at `rate_hz` if given (the plant rate becomes the
+/// smallest whole multiple of it at or above the scenario's, and the standard FDD bank is
+/// re-designed for the new sample time), for `duration_s` if given, with the FDD file `fdd`
+/// if given.
+pub fn session_scenario(
+    loaded: &LoadedScenario,
+    rate_hz: Option<u32>,
+    duration_s: Option<f64>,
+    fdd: Option<&PathBuf>,
+) -> Result<LoadedScenario, InputError> {
+    let mut out = loaded.clone();
+    let origin = out.scenario.name.clone();
+    if let Some(rate) = rate_hz.filter(|&r| r != out.scenario.fcc_rate_hz) {
+        if out.scenario.fdd.is_some() && fdd.is_none() {
+            return Err(InputError::new(format!(
+                "{origin}: the scenario's FDD file is designed for {} Hz; give --fdd for {rate} Hz",
+                out.scenario.fcc_rate_hz
+            )));
+        }
+        let scenario = &mut out.scenario;
+        scenario.fcc_rate_hz = rate;
+        let multiple = (scenario.plant_rate_hz / f64::from(rate.max(1)))
+            .ceil()
+            .max(1.0);
+        scenario.plant_rate_hz = multiple * f64::from(rate);
+        out.fdd = FddConfig::standard(scenario.fcc_period_s() as f32);
+    }
+    if let Some(duration) = duration_s {
+        out.scenario.duration_s = duration;
+    }
+    if let Some(path) = fdd {
+        out.fdd = crate::fdd_file::load(path)?;
+    }
+    out.scenario.check(&origin)?;
+    if (f64::from(out.fdd.ts_s) - out.scenario.fcc_period_s()).abs() > 1e-7 {
+        return Err(InputError::new(format!(
+            "{origin}: the FDD configuration's ts_s = {} does not match {} Hz",
+            out.fdd.ts_s, out.scenario.fcc_rate_hz
+        )));
+    }
+    Ok(out)
+}
+
+/// Cycles a session of `loaded` runs.
+pub fn cycles_of(loaded: &LoadedScenario) -> u64 {
+    (loaded.scenario.duration_s / loaded.scenario.fcc_period_s()).round() as u64
+}
+
+/// Reads a budget file's `[timing]` table.
+pub fn load_budget(path: &std::path::Path) -> Result<timing::Budget, InputError> {
+    let origin = path.display();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
+    let file: timing::BudgetFile =
+        toml::from_str(&text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    Ok(file.timing)
+}

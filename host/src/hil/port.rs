@@ -1,0 +1,380 @@
+//! The bus as the two HIL processes see it: a [`BusPort`] (any `embedded_can::nb::Can` over
+//! `hil_bridge::Frame` that can also say when frames may be waiting), and a [`Link`]: a receive
+//! thread that drains the port into a fixed-capacity [`RxQueue`] under `critical-section`,
+//! the way a CAN receive interrupt fills a target's queue, while the cycle pops from the queue
+//! and transmits through the same port.
+//!
+//! - SocketCAN: `hil_bridge::transport::socketcan::SocketCanTransport` (`--can vcan0`).
+//! - UDP: [`UdpPort`] (`--udp LOCAL PEER`), the datagram layout of `hil_bridge::wire::udp`
+//!   on a connected socket. It exists beside `hil_bridge::transport::udp::UdpTransport` only
+//!   because the receive thread must sleep in `poll(2)` on the socket rather than spin, and
+//!   that transport does not expose its socket.
+//!
+//! Guarantees: the receive thread never holds the port while it sleeps (only for one bounded
+//! drain of at most [`DRAIN_BATCH`] frames), so a transmit waits at most one drain; a full
+//! queue drops the frame and counts it ([`Link::overflows`]); nothing here panics on what
+//! arrives.
+
+use std::collections::VecDeque;
+use std::io;
+use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
+use std::os::fd::{AsFd, OwnedFd};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+use embedded_can::nb::Can;
+use hil_bridge::transport::{drain_into, send_cycle, RxQueue, SendReport};
+use hil_bridge::wire::udp::{decode_datagram, encode_datagram, MAX_DATAGRAM_LEN};
+use hil_bridge::Frame;
+use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
+
+use super::clock::now_ns;
+
+/// Frames the receive queue holds: four cycles of the whole bus (30 frames a cycle) plus
+/// room for injected frames.
+pub const QUEUE_CAPACITY: usize = 128;
+
+/// Frames one drain moves at most, so the port is never held long.
+pub const DRAIN_BATCH: u32 = 64;
+
+/// Attempts per frame when the transmitter is busy.
+pub const TRANSMIT_ATTEMPTS: u32 = 4;
+
+/// How long the receive thread sleeps in `poll(2)` before it looks at its stop flag.
+const POLL_SLICE_MS: u16 = 50;
+
+/// A bus transport the HIL processes can use.
+///
+/// Implementations MUST ensure that:
+/// - `transmit` and `receive` never block (the `embedded_can::nb::Can` contract of
+///   `hil_bridge::transport`);
+/// - the handle from [`BusPort::wait_handle`] becomes readable (`POLLIN`) whenever
+///   `receive` may have a frame.
+pub trait BusPort: Can<Frame = Frame> + Send + Sized + 'static {
+    /// A descriptor to wait on for received frames.
+    fn wait_handle(&self) -> io::Result<OwnedFd>;
+
+    /// Sends one cycle's frames, each with bounded retries.
+    fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
+        send_cycle(self, frames, TRANSMIT_ATTEMPTS)
+    }
+}
+
+#[cfg(target_os = "linux")]
+impl BusPort for hil_bridge::transport::socketcan::SocketCanTransport {
+    fn wait_handle(&self) -> io::Result<OwnedFd> {
+        self.socket().as_fd().try_clone_to_owned()
+    }
+}
+
+/// What a [`UdpPort`] refused.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct UdpRejects {
+    /// Datagrams whose length is not a whole number of records.
+    pub datagrams: u32,
+    /// Records with bad flags, identifier or length code.
+    pub records: u32,
+}
+
+/// Bus frames over a connected, non-blocking UDP socket (layout: `hil_bridge::wire::udp`).
+#[derive(Debug)]
+pub struct UdpPort {
+    socket: UdpSocket,
+    pending: VecDeque<Frame>,
+    rejects: UdpRejects,
+}
+
+fn transient(error: &io::Error) -> bool {
+    matches!(
+        error.kind(),
+        io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted
+    ) || error.kind() == io::ErrorKind::ConnectionRefused
+}
+
+impl UdpPort {
+    /// Binds `local` and talks to `peer` only.
+    pub fn bind(local: impl ToSocketAddrs, peer: impl ToSocketAddrs) -> io::Result<UdpPort> {
+        let socket = UdpSocket::bind(local)?;
+        socket.connect(peer)?;
+        socket.set_nonblocking(true)?;
+        Ok(UdpPort {
+            socket,
+            pending: VecDeque::new(),
+            rejects: UdpRejects::default(),
+        })
+    }
+
+    /// The local address.
+    pub fn local_addr(&self) -> io::Result<SocketAddr> {
+        self.socket.local_addr()
+    }
+
+    /// What was refused so far.
+    pub const fn rejects(&self) -> UdpRejects {
+        self.rejects
+    }
+
+    fn fill(&mut self) -> nb::Result<(), io::ErrorKind> {
+        let mut buffer = [0u8; MAX_DATAGRAM_LEN + 1];
+        loop {
+            let len = match self.socket.recv(&mut buffer) {
+                Ok(len) => len,
+                // A peer not yet listening makes Linux report ECONNREFUSED once.
+                Err(error) if transient(&error) => return Err(nb::Error::WouldBlock),
+                Err(error) => return Err(nb::Error::Other(error.kind())),
+            };
+            match decode_datagram(buffer.get(..len).unwrap_or(&[])) {
+                Ok(records) => {
+                    for record in records {
+                        match record {
+                            Ok(frame) => self.pending.push_back(frame),
+                            Err(_) => self.rejects.records = self.rejects.records.saturating_add(1),
+                        }
+                    }
+                    if !self.pending.is_empty() {
+                        return Ok(());
+                    }
+                }
+                Err(_) => self.rejects.datagrams = self.rejects.datagrams.saturating_add(1),
+            }
+        }
+    }
+}
+
+/// A UDP transport error: the socket's error kind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UdpPortError(pub io::ErrorKind);
+
+impl embedded_can::Error for UdpPortError {
+    fn kind(&self) -> embedded_can::ErrorKind {
+        embedded_can::ErrorKind::Other
+    }
+}
+
+impl Can for UdpPort {
+    type Frame = Frame;
+    type Error = UdpPortError;
+
+    fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, UdpPortError> {
+        let mut buffer = [0u8; MAX_DATAGRAM_LEN];
+        let len = encode_datagram(core::slice::from_ref(frame), &mut buffer)
+            .map_err(|_| nb::Error::Other(UdpPortError(io::ErrorKind::InvalidInput)))?;
+        match self.socket.send(buffer.get(..len).unwrap_or(&[])) {
+            Ok(_) => Ok(None),
+            Err(error) if transient(&error) => Err(nb::Error::WouldBlock),
+            Err(error) => Err(nb::Error::Other(UdpPortError(error.kind()))),
+        }
+    }
+
+    fn receive(&mut self) -> nb::Result<Frame, UdpPortError> {
+        if self.pending.is_empty() {
+            self.fill().map_err(|e| e.map(UdpPortError))?;
+        }
+        self.pending.pop_front().ok_or(nb::Error::WouldBlock)
+    }
+}
+
+impl BusPort for UdpPort {
+    fn wait_handle(&self) -> io::Result<OwnedFd> {
+        self.socket.as_fd().try_clone_to_owned()
+    }
+
+    /// A whole cycle in one datagram (32 frames each), as a CAN controller's mailbox burst.
+    fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
+        let mut report = SendReport::default();
+        let mut buffer = [0u8; MAX_DATAGRAM_LEN];
+        for chunk in frames.chunks(hil_bridge::wire::udp::MAX_FRAMES_PER_DATAGRAM) {
+            let count = u32::try_from(chunk.len()).unwrap_or(u32::MAX);
+            let sent = encode_datagram(chunk, &mut buffer)
+                .ok()
+                .and_then(|len| buffer.get(..len))
+                .is_some_and(|datagram| self.socket.send(datagram).is_ok());
+            if sent {
+                report.sent = report.sent.saturating_add(count);
+            } else {
+                report.failed = report.failed.saturating_add(count);
+            }
+        }
+        report
+    }
+}
+
+#[derive(Debug, Default)]
+struct Arrivals {
+    generation: u64,
+}
+
+struct Shared<P> {
+    port: Mutex<P>,
+    queue: RxQueue<QUEUE_CAPACITY>,
+    arrivals: Mutex<Arrivals>,
+    arrived: Condvar,
+    stop: AtomicBool,
+    receive_errors: AtomicU32,
+}
+
+fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    // A panicked holder cannot leave a port or a counter half-updated in a way that matters
+    // here; keep going with the data as it is.
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A port with its receive thread and receive queue.
+pub struct Link<P: BusPort> {
+    shared: Arc<Shared<P>>,
+    thread: Option<JoinHandle<()>>,
+    seen_generation: u64,
+}
+
+impl<P: BusPort> std::fmt::Debug for Link<P> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Link")
+            .field("queued", &self.shared.queue.len())
+            .finish()
+    }
+}
+
+impl<P: BusPort> Link<P> {
+    /// Starts the receive thread on `port`.
+    pub fn start(port: P) -> io::Result<Link<P>> {
+        let handle = port.wait_handle()?;
+        let shared = Arc::new(Shared {
+            port: Mutex::new(port),
+            queue: RxQueue::new(),
+            arrivals: Mutex::new(Arrivals::default()),
+            arrived: Condvar::new(),
+            stop: AtomicBool::new(false),
+            receive_errors: AtomicU32::new(0),
+        });
+        let thread_shared = Arc::clone(&shared);
+        let thread = std::thread::Builder::new()
+            .name("bus-rx".into())
+            .spawn(move || receive_loop(&thread_shared, &handle))?;
+        Ok(Link {
+            shared,
+            thread: Some(thread),
+            seen_generation: 0,
+        })
+    }
+
+    /// Sends `frames` through the port.
+    pub fn send(&self, frames: &[Frame]) -> SendReport {
+        lock(&self.shared.port).send_frames(frames)
+    }
+
+    /// The oldest received frame.
+    pub fn pop(&self) -> Option<Frame> {
+        self.shared.queue.pop()
+    }
+
+    /// Waits until the receive thread has queued frames since the last call, or until
+    /// `CLOCK_MONOTONIC` reads `until_ns`; returns true if frames arrived.
+    pub fn wait_until(&mut self, until_ns: u64) -> bool {
+        let mut arrivals = lock(&self.shared.arrivals);
+        loop {
+            if arrivals.generation != self.seen_generation {
+                self.seen_generation = arrivals.generation;
+                return true;
+            }
+            let now = now_ns();
+            if now >= until_ns {
+                return false;
+            }
+            let timeout = Duration::from_nanos(until_ns - now);
+            arrivals = match self.shared.arrived.wait_timeout(arrivals, timeout) {
+                Ok((guard, _)) => guard,
+                Err(poisoned) => poisoned.into_inner().0,
+            };
+        }
+    }
+
+    /// Frames dropped because the queue was full.
+    pub fn overflows(&self) -> u32 {
+        self.shared.queue.overflows()
+    }
+
+    /// Receive errors the transport reported.
+    pub fn receive_errors(&self) -> u32 {
+        self.shared.receive_errors.load(Ordering::Relaxed)
+    }
+
+    /// Runs `f` on the port (for its counters).
+    pub fn with_port<R>(&self, f: impl FnOnce(&P) -> R) -> R {
+        f(&lock(&self.shared.port))
+    }
+}
+
+impl<P: BusPort> Drop for Link<P> {
+    fn drop(&mut self) {
+        self.shared.stop.store(true, Ordering::Relaxed);
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
+    while !shared.stop.load(Ordering::Relaxed) {
+        let mut fds = [PollFd::new(handle.as_fd(), PollFlags::POLLIN)];
+        match poll(&mut fds, PollTimeout::from(POLL_SLICE_MS)) {
+            Ok(0) => continue,
+            Ok(_) => {}
+            Err(nix::errno::Errno::EINTR) => continue,
+            Err(_) => {
+                shared.receive_errors.fetch_add(1, Ordering::Relaxed);
+                std::thread::sleep(Duration::from_millis(u64::from(POLL_SLICE_MS)));
+                continue;
+            }
+        }
+        let report = drain_into(&mut *lock(&shared.port), &shared.queue, DRAIN_BATCH);
+        if report.errors > 0 {
+            shared
+                .receive_errors
+                .fetch_add(report.errors, Ordering::Relaxed);
+        }
+        if report.received > 0 {
+            lock(&shared.arrivals).generation += 1;
+            shared.arrived.notify_all();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hil_bridge::encode_commands;
+
+    fn pair() -> (UdpPort, UdpPort) {
+        let a = UdpSocket::bind("127.0.0.1:0").unwrap();
+        let b = UdpSocket::bind("127.0.0.1:0").unwrap();
+        let (a_addr, b_addr) = (a.local_addr().unwrap(), b.local_addr().unwrap());
+        drop((a, b));
+        (
+            UdpPort::bind(a_addr, b_addr).unwrap(),
+            UdpPort::bind(b_addr, a_addr).unwrap(),
+        )
+    }
+
+    #[test]
+    fn a_cycle_crosses_a_link_in_order() {
+        let (a, b) = pair();
+        let a = Link::start(a).unwrap();
+        let mut b = Link::start(b).unwrap();
+        let frames = encode_commands(&[0.02; 24], 5);
+        assert_eq!(a.send(&frames).sent, 8);
+        let mut got = Vec::new();
+        let until = now_ns() + 2_000_000_000;
+        while got.len() < 8 && now_ns() < until {
+            b.wait_until(until);
+            while let Some(frame) = b.pop() {
+                got.push(frame);
+            }
+        }
+        assert_eq!(got.as_slice(), &frames);
+        assert_eq!(b.overflows(), 0);
+    }
+}

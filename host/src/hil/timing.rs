@@ -1,0 +1,589 @@
+//! The timing checks of a HIL session: the deadline monitor, latency statistics, bus load by
+//! message class as measured from the frames that crossed, the frame counters of the
+//! assemblers, and the budget a session is held to.
+//!
+//! Everything here takes timestamps as arguments (nanoseconds on one monotonic clock) and reads
+//! no clock itself, so the checks are tested on synthetic time.
+//!
+//! Definitions (one cycle k, released at r_k = start + k·T):
+//! - **wake lateness**: s_k − r_k, how late the loop started after its release;
+//! - **jitter**: |s_k − s_{k−1} − T|, the deviation of each cycle-to-cycle interval from the
+//!   period;
+//! - **execution**: e_k − s_k, the cycle's work;
+//! - **missed deadline**: a cycle that ended after r_k + T (the implicit deadline, the next
+//!   release), or a release skipped altogether because the loop woke after it had passed;
+//! - **overrun**: a cycle whose work alone took longer than T.
+//! - **sensor-to-command latency** (host side): from sending cycle k's measurement frames to
+//!   holding all eight command frames of cycle k.
+
+use hil_bridge::wire::{worst_case_frame_bits, MessageClass};
+use hil_bridge::{bus_load, Frame, Message, RejectCounters, SequenceCounters};
+use serde::{Deserialize, Serialize};
+
+use super::Mode;
+
+/// Bit rate the bus load is compared against (bit/s).
+pub const BUS_BITRATE: u32 = 1_000_000;
+
+/// Percentiles of a set of durations, in microseconds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Percentiles {
+    /// Samples.
+    pub samples: u64,
+    /// Median (µs).
+    pub p50_us: f64,
+    /// 99th percentile (µs).
+    pub p99_us: f64,
+    /// Largest (µs).
+    pub max_us: f64,
+    /// Mean (µs).
+    pub mean_us: f64,
+}
+
+/// A growing set of durations (ns).
+#[derive(Clone, Debug, Default)]
+pub struct Samples(Vec<u64>);
+
+impl Samples {
+    /// Adds one duration.
+    pub fn push(&mut self, ns: u64) {
+        self.0.push(ns);
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// True without samples.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// Nearest-rank percentiles (the p-th percentile is the smallest sample with at least p %
+    /// of the samples at or below it).
+    pub fn percentiles(&self) -> Percentiles {
+        let mut sorted = self.0.clone();
+        sorted.sort_unstable();
+        let n = sorted.len();
+        if n == 0 {
+            return Percentiles::default();
+        }
+        let rank = |p: f64| {
+            let r = (p / 100.0 * n as f64).ceil() as usize;
+            sorted.get(r.clamp(1, n) - 1).copied().unwrap_or_default()
+        };
+        let us = |ns: u64| ns as f64 / 1_000.0;
+        let sum: u128 = sorted.iter().map(|&v| u128::from(v)).sum();
+        Percentiles {
+            samples: n as u64,
+            p50_us: us(rank(50.0)),
+            p99_us: us(rank(99.0)),
+            max_us: us(sorted.last().copied().unwrap_or_default()),
+            mean_us: sum as f64 / n as f64 / 1_000.0,
+        }
+    }
+}
+
+/// What the deadline monitor reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DeadlineReport {
+    /// Cycles run.
+    pub cycles: u64,
+    /// Start after release (µs).
+    pub wake_lateness_us: Percentiles,
+    /// Cycle-to-cycle interval minus the period, absolute (µs).
+    pub jitter_us: Percentiles,
+    /// Work per cycle (µs).
+    pub execution_us: Percentiles,
+    /// Cycles that ended after their deadline, plus releases skipped.
+    pub missed_deadlines: u64,
+    /// Releases skipped because the loop woke after them.
+    pub skipped_releases: u64,
+    /// Cycles whose work took longer than the period.
+    pub overruns: u64,
+}
+
+/// Watches a fixed-rate loop against its absolute deadlines.
+#[derive(Clone, Debug)]
+pub struct DeadlineMonitor {
+    period_ns: u64,
+    last_start_ns: Option<u64>,
+    lateness: Samples,
+    jitter: Samples,
+    execution: Samples,
+    cycles: u64,
+    missed: u64,
+    skipped: u64,
+    overruns: u64,
+}
+
+impl DeadlineMonitor {
+    /// A monitor for a loop of period `period_ns`.
+    pub fn new(period_ns: u64) -> Self {
+        DeadlineMonitor {
+            period_ns,
+            last_start_ns: None,
+            lateness: Samples::default(),
+            jitter: Samples::default(),
+            execution: Samples::default(),
+            cycles: 0,
+            missed: 0,
+            skipped: 0,
+            overruns: 0,
+        }
+    }
+
+    /// One cycle released at `release_ns` that started at `start_ns` and ended at `end_ns`.
+    pub fn record(&mut self, release_ns: u64, start_ns: u64, end_ns: u64) {
+        self.cycles += 1;
+        self.lateness.push(start_ns.saturating_sub(release_ns));
+        if let Some(last) = self.last_start_ns {
+            let interval = start_ns.saturating_sub(last);
+            self.jitter.push(interval.abs_diff(self.period_ns));
+        }
+        self.last_start_ns = Some(start_ns);
+        let work = end_ns.saturating_sub(start_ns);
+        self.execution.push(work);
+        if end_ns > release_ns.saturating_add(self.period_ns) {
+            self.missed += 1;
+        }
+        if work > self.period_ns {
+            self.overruns += 1;
+        }
+    }
+
+    /// One cycle of a loop without releases (lockstep): only its work is recorded.
+    pub fn record_unpaced(&mut self, start_ns: u64, end_ns: u64) {
+        self.cycles += 1;
+        let work = end_ns.saturating_sub(start_ns);
+        self.execution.push(work);
+        if work > self.period_ns {
+            self.overruns += 1;
+        }
+    }
+
+    /// `count` releases passed without a cycle (the loop woke too late for them).
+    pub fn skip(&mut self, count: u64) {
+        self.skipped += count;
+        self.missed += count;
+        // The interval across a skip is not a jitter sample.
+        self.last_start_ns = None;
+    }
+
+    /// The figures so far.
+    pub fn report(&self) -> DeadlineReport {
+        DeadlineReport {
+            cycles: self.cycles,
+            wake_lateness_us: self.lateness.percentiles(),
+            jitter_us: self.jitter.percentiles(),
+            execution_us: self.execution.percentiles(),
+            missed_deadlines: self.missed,
+            skipped_releases: self.skipped,
+            overruns: self.overruns,
+        }
+    }
+}
+
+/// Bus load of one message class, measured and expected.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ClassLoadReport {
+    /// Class name (`command`, `feedback`, `sensor`, `status`, `heartbeat`, `other`).
+    pub class: String,
+    /// Frames that crossed.
+    pub frames: u64,
+    /// Frames per cycle, measured.
+    pub frames_per_cycle: f64,
+    /// Frames per cycle in `hil_bridge::bus_load` (0 for `other`).
+    pub expected_frames_per_cycle: f64,
+    /// Worst-case bit/s at the cycle rate, measured.
+    pub bits_per_second: f64,
+    /// Worst-case bit/s in `hil_bridge::bus_load`.
+    pub expected_bits_per_second: f64,
+}
+
+/// Bus load of a session.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BusLoadReport {
+    /// Bit rate compared against (bit/s).
+    pub bitrate: u32,
+    /// Per class, then frames outside the table (`other`).
+    pub classes: Vec<ClassLoadReport>,
+    /// Fraction of the bit rate, measured (0.5 = 50 %).
+    pub fraction: f64,
+    /// Fraction in `hil_bridge::bus_load`.
+    pub expected_fraction: f64,
+}
+
+/// Counts the frames that crossed the bus by class, with their worst-case lengths.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BusLoadMeter {
+    frames: [u64; 6],
+    bits: [u64; 6],
+}
+
+impl BusLoadMeter {
+    /// One frame that crossed the bus (sent or received).
+    pub fn count(&mut self, frame: &Frame) {
+        let slot = Message::from_id(frame.id())
+            .and_then(|m| MessageClass::ALL.iter().position(|c| *c == m.spec().class))
+            .unwrap_or(MessageClass::ALL.len());
+        if let (Some(frames), Some(bits)) = (self.frames.get_mut(slot), self.bits.get_mut(slot)) {
+            *frames += 1;
+            *bits += u64::from(worst_case_frame_bits(frame.len()));
+        }
+    }
+
+    /// The load over `cycles` cycles at `rate_hz`, against `hil_bridge::bus_load`.
+    pub fn report(&self, cycles: u64, rate_hz: u32) -> BusLoadReport {
+        let expected = bus_load(rate_hz, BUS_BITRATE);
+        let per_cycle = |v: u64| {
+            if cycles == 0 {
+                0.0
+            } else {
+                v as f64 / cycles as f64
+            }
+        };
+        let mut classes = Vec::new();
+        let mut total_bits_per_second = 0.0;
+        for (slot, (&frames, &bits)) in self.frames.iter().zip(&self.bits).enumerate() {
+            let bits_per_second = per_cycle(bits) * f64::from(rate_hz);
+            total_bits_per_second += bits_per_second;
+            let (name, expected_frames, expected_bits) = match expected.classes.get(slot) {
+                Some(c) => (
+                    c.class.name(),
+                    f64::from(c.frames_per_cycle),
+                    c.bits_per_second as f64,
+                ),
+                None => ("other", 0.0, 0.0),
+            };
+            classes.push(ClassLoadReport {
+                class: name.to_string(),
+                frames,
+                frames_per_cycle: per_cycle(frames),
+                expected_frames_per_cycle: expected_frames,
+                bits_per_second,
+                expected_bits_per_second: expected_bits,
+            });
+        }
+        BusLoadReport {
+            bitrate: BUS_BITRATE,
+            classes,
+            fraction: total_bits_per_second / f64::from(BUS_BITRATE),
+            expected_fraction: expected.fraction,
+        }
+    }
+}
+
+/// Frames the receiving assemblers and the link counted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FrameCounters {
+    /// Frames missing from the counter sequences (gaps).
+    pub lost: u64,
+    /// Times a message went stale.
+    pub stale: u64,
+    /// Frames older than the last accepted one, rejected.
+    pub out_of_order: u64,
+    /// Repeats of the last accepted frame, rejected.
+    pub repeated: u64,
+    /// Unknown identifiers, rejected.
+    pub unknown_id: u64,
+    /// Frames with a wrong length, data type, node ID or value, rejected.
+    pub malformed: u64,
+    /// Valid messages for another node, not used here.
+    pub not_collected: u64,
+    /// Frames dropped because the receive queue was full.
+    pub queue_overflows: u64,
+    /// Frames the transport would not take.
+    pub transmit_failed: u64,
+    /// Receive errors the transport reported.
+    pub receive_errors: u64,
+}
+
+impl FrameCounters {
+    /// Adds the sequence counters of one message.
+    pub fn add_sequence(&mut self, c: &SequenceCounters) {
+        self.lost += u64::from(c.lost);
+        self.stale += u64::from(c.stale);
+    }
+
+    /// Adds an assembler's reject counters (repeats and out-of-order frames are counted here,
+    /// once, not from the sequence counters).
+    pub fn add_rejects(&mut self, r: &RejectCounters) {
+        self.repeated += u64::from(r.repeated);
+        self.out_of_order += u64::from(r.out_of_order);
+        self.unknown_id += u64::from(r.unknown_id);
+        self.malformed += u64::from(r.malformed().saturating_sub(r.unknown_id));
+        self.not_collected += u64::from(r.not_collected);
+    }
+}
+
+/// The timing report of one side of a session.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TimingReport {
+    /// `host` (the aircraft, `ftc hil`) or `fcc` (`fcc-hil`).
+    pub side: String,
+    /// Lockstep or real time.
+    pub mode: Mode,
+    /// Cycle rate (Hz).
+    pub rate_hz: u32,
+    /// Cycles run.
+    pub cycles: u64,
+    /// Wall-clock duration (s).
+    pub wall_time_s: f64,
+    /// Sensor-to-command latency (host side; on the FCC side: from the cycle's last
+    /// measurement frame, or its release, to the commands sent).
+    pub latency_us: Percentiles,
+    /// The loop against its deadlines (real time; in lockstep the loop has none and only the
+    /// execution figures mean anything).
+    pub deadlines: DeadlineReport,
+    /// Cycles whose partner's frames did not all arrive in time (host: commands by the end of
+    /// the command window or the lockstep timeout; FCC: measurements by the lockstep timeout).
+    pub incomplete_cycles: u64,
+    /// Missed deadlines: the loop's own plus incomplete cycles.
+    pub missed_deadlines: u64,
+    /// Frames lost, stale, out of order, repeated, rejected.
+    pub frames: FrameCounters,
+    /// Bus load by message class.
+    pub bus_load: BusLoadReport,
+    /// The budget and what exceeded it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub budget: Option<BudgetVerdict>,
+}
+
+/// Limits a session is held to; an absent limit is not checked.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, clap::Args)]
+#[serde(deny_unknown_fields)]
+pub struct Budget {
+    /// Largest allowed 99th-percentile sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-p99-us")]
+    pub max_latency_p99_us: Option<f64>,
+    /// Largest allowed sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-max-us")]
+    pub max_latency_us: Option<f64>,
+    /// Largest allowed 99th-percentile jitter (µs).
+    #[arg(long = "budget-jitter-p99-us")]
+    pub max_jitter_p99_us: Option<f64>,
+    /// Largest allowed number of missed deadlines.
+    #[arg(long = "budget-missed-deadlines")]
+    pub max_missed_deadlines: Option<u64>,
+    /// Largest allowed number of lost frames.
+    #[arg(long = "budget-lost-frames")]
+    pub max_lost_frames: Option<u64>,
+    /// Largest allowed number of stale events.
+    #[arg(long = "budget-stale")]
+    pub max_stale: Option<u64>,
+    /// Largest allowed bus load fraction, measured (0.5 = 50 %).
+    #[arg(long = "budget-bus-load")]
+    pub max_bus_load: Option<f64>,
+}
+
+/// A budget file: its `[timing]` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BudgetFile {
+    /// The limits.
+    #[serde(default)]
+    pub timing: Budget,
+}
+
+/// A budget and the limits a report exceeded.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BudgetVerdict {
+    /// The limits.
+    pub limits: Budget,
+    /// One line per exceeded limit.
+    pub exceeded: Vec<String>,
+}
+
+impl Budget {
+    /// True if no limit is set.
+    pub fn is_empty(&self) -> bool {
+        *self == Budget::default()
+    }
+
+    /// `self` with every limit `other` sets replacing this one's.
+    pub fn overridden_by(self, other: &Budget) -> Budget {
+        Budget {
+            max_latency_p99_us: other.max_latency_p99_us.or(self.max_latency_p99_us),
+            max_latency_us: other.max_latency_us.or(self.max_latency_us),
+            max_jitter_p99_us: other.max_jitter_p99_us.or(self.max_jitter_p99_us),
+            max_missed_deadlines: other.max_missed_deadlines.or(self.max_missed_deadlines),
+            max_lost_frames: other.max_lost_frames.or(self.max_lost_frames),
+            max_stale: other.max_stale.or(self.max_stale),
+            max_bus_load: other.max_bus_load.or(self.max_bus_load),
+        }
+    }
+
+    /// The limits `report` exceeds.
+    pub fn check(&self, report: &TimingReport) -> BudgetVerdict {
+        let mut exceeded = Vec::new();
+        let mut over = |name: &str, value: f64, limit: Option<f64>| {
+            if let Some(limit) = limit {
+                if value > limit {
+                    exceeded.push(format!("{name} {value} > {limit}"));
+                }
+            }
+        };
+        over(
+            "latency p99 (us)",
+            report.latency_us.p99_us,
+            self.max_latency_p99_us,
+        );
+        over(
+            "latency max (us)",
+            report.latency_us.max_us,
+            self.max_latency_us,
+        );
+        over(
+            "jitter p99 (us)",
+            report.deadlines.jitter_us.p99_us,
+            self.max_jitter_p99_us,
+        );
+        let count = |v: Option<u64>| v.map(|v| v as f64);
+        over(
+            "missed deadlines",
+            report.missed_deadlines as f64,
+            count(self.max_missed_deadlines),
+        );
+        over(
+            "lost frames",
+            report.frames.lost as f64,
+            count(self.max_lost_frames),
+        );
+        over(
+            "stale events",
+            report.frames.stale as f64,
+            count(self.max_stale),
+        );
+        over("bus load", report.bus_load.fraction, self.max_bus_load);
+        BudgetVerdict {
+            limits: *self,
+            exceeded,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hil_bridge::{encode_commands, encode_measurements, encode_status, FccStatus};
+
+    const MS: u64 = 1_000_000;
+
+    #[test]
+    fn percentiles_by_nearest_rank() {
+        let mut samples = Samples::default();
+        for v in 1..=100u64 {
+            samples.push(v * 1_000);
+        }
+        let p = samples.percentiles();
+        assert_eq!((p.p50_us, p.p99_us, p.max_us), (50.0, 99.0, 100.0));
+        assert_eq!(p.mean_us, 50.5);
+        assert_eq!(Samples::default().percentiles(), Percentiles::default());
+    }
+
+    #[test]
+    fn deadline_monitor_on_synthetic_time() {
+        // 10 ms period. Cycle 0 on time, 1 wakes 2 ms late, 2 works 11 ms (overrun and a
+        // missed deadline), release 3 is skipped, cycle 4 on time.
+        let mut monitor = DeadlineMonitor::new(10 * MS);
+        monitor.record(0, 0, MS);
+        monitor.record(10 * MS, 12 * MS, 13 * MS);
+        monitor.record(20 * MS, 20 * MS, 31 * MS);
+        monitor.skip(1);
+        monitor.record(40 * MS, 40 * MS, 41 * MS);
+        let r = monitor.report();
+        assert_eq!(r.cycles, 4);
+        assert_eq!(r.overruns, 1);
+        assert_eq!(r.missed_deadlines, 2);
+        assert_eq!(r.skipped_releases, 1);
+        assert_eq!(r.wake_lateness_us.max_us, 2_000.0);
+        // Intervals 12 and 8 ms: 2 ms off each; none across the skip.
+        assert_eq!(r.jitter_us.samples, 2);
+        assert_eq!(r.jitter_us.max_us, 2_000.0);
+        assert_eq!(r.execution_us.max_us, 11_000.0);
+    }
+
+    #[test]
+    fn a_full_cycle_of_frames_measures_what_bus_load_says() {
+        let mut meter = BusLoadMeter::default();
+        for k in 0..10u8 {
+            for frame in encode_commands(&[0.0; 24], k)
+                .iter()
+                .chain(&encode_measurements(&fcc::io::Measurements::MISSING, k))
+                .chain(&encode_status(
+                    &FccStatus {
+                        channel_states: [Default::default(); 24],
+                        reconfiguration_stage: 0,
+                        cycle: 0,
+                    },
+                    k,
+                ))
+            {
+                meter.count(frame);
+            }
+            for node in hil_bridge::wire::Node::ALL {
+                meter.count(&hil_bridge::encode_heartbeat(
+                    node,
+                    hil_bridge::wire::NodeState::Operational,
+                    k,
+                ));
+            }
+        }
+        meter.count(&Frame::new(0x7FF, &[1, 2]).unwrap());
+        let report = meter.report(10, 100);
+        for class in &report.classes[..5] {
+            assert_eq!(class.frames_per_cycle, class.expected_frames_per_cycle);
+            assert_eq!(class.bits_per_second, class.expected_bits_per_second);
+        }
+        assert_eq!(report.classes[5].frames, 1);
+        // The one stray frame adds its bits spread over the ten cycles.
+        let stray = f64::from(worst_case_frame_bits(2)) * 10.0 / 1e6;
+        assert!((report.fraction - report.expected_fraction - stray).abs() < 1e-12);
+    }
+
+    #[test]
+    fn budget_names_what_it_exceeds() {
+        let mut monitor = DeadlineMonitor::new(10 * MS);
+        monitor.record(0, 0, 11 * MS);
+        let mut latency = Samples::default();
+        latency.push(900_000);
+        let report = TimingReport {
+            side: "host".into(),
+            mode: Mode::Realtime,
+            rate_hz: 100,
+            cycles: 1,
+            wall_time_s: 0.01,
+            latency_us: latency.percentiles(),
+            deadlines: monitor.report(),
+            incomplete_cycles: 0,
+            missed_deadlines: 1,
+            frames: FrameCounters {
+                lost: 3,
+                ..FrameCounters::default()
+            },
+            bus_load: BusLoadReport::default(),
+            budget: None,
+        };
+        let budget = Budget {
+            max_latency_p99_us: Some(500.0),
+            max_missed_deadlines: Some(0),
+            max_lost_frames: Some(3),
+            ..Budget::default()
+        };
+        let verdict = budget.check(&report);
+        assert_eq!(verdict.exceeded.len(), 2, "{:?}", verdict.exceeded);
+        assert!(verdict.exceeded[0].starts_with("latency p99"));
+        assert!(verdict.exceeded[1].starts_with("missed deadlines"));
+        let file: BudgetFile =
+            toml::from_str("[timing]\nmax_missed_deadlines = 5\nmax_latency_us = 1e4\n").unwrap();
+        let merged = file.timing.overridden_by(&Budget {
+            max_missed_deadlines: Some(0),
+            ..Budget::default()
+        });
+        assert_eq!(merged.max_missed_deadlines, Some(0));
+        assert_eq!(merged.max_latency_us, Some(1e4));
+        assert!(toml::from_str::<BudgetFile>("[timing]\nmax_lateness = 1\n").is_err());
+    }
+}
