@@ -212,6 +212,8 @@ pub struct FlightControlComputer {
     quality: InputQuality,
     modes: ModeSelection,
     output: FccOutputs,
+    /// True once a cycle has run the loops: the first takes over from the positions measured.
+    engaged: bool,
 }
 
 fn all_finite(values: &[f32]) -> bool {
@@ -249,7 +251,7 @@ impl FlightControlComputer {
             return Err(FccConfigError::FddSampleTime);
         }
         let fdd = FddSystem::new(&config.fdd).map_err(FccConfigError::Fdd)?;
-        let ndi = RateController::new(config.ndi).map_err(FccConfigError::Ndi)?;
+        let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
         let neutral = Input::ALL.map(crate::control::reconfiguration::neutral);
         let distribution = ControlDistribution::new(
             DistributionConfig {
@@ -303,6 +305,7 @@ impl FlightControlComputer {
                 commands: neutral,
                 status,
             },
+            engaged: false,
         })
     }
 
@@ -375,6 +378,12 @@ impl FlightControlComputer {
                     vertical_speed_m_s: self.good.air.vertical_speed,
                     beta_rad: self.good.air.beta,
                 };
+                if !self.engaged {
+                    // Bumpless engagement on a flying aircraft: the rate limits and the
+                    // autothrottle start from the measured positions (N1 for the engines).
+                    self.distribution.start_from(&self.good.positions);
+                    self.engaged = true;
+                }
                 let previous = *self.distribution.previous();
                 let throttle_now = [
                     mean(&previous, &[Input::Throttle1, Input::Throttle2]),
@@ -383,12 +392,14 @@ impl FlightControlComputer {
                 let loops =
                     self.loops
                         .step(self.ts_s, &state, &inputs.pilot, &self.modes, throttle_now);
+                let last_unmet = self.output.status.unmet;
                 let moments = self.ndi.moments(
                     &condition,
                     self.good.air.alpha,
                     self.good.air.beta,
                     self.good.rates,
                     loops.rate_command_rad_s,
+                    [last_unmet.roll_nm, last_unmet.pitch_nm, last_unmet.yaw_nm],
                 );
                 let [roll_nm, pitch_nm, yaw_nm] = moments;
                 let [throttle_left, throttle_right] = loops.throttle;
@@ -408,6 +419,11 @@ impl FlightControlComputer {
                     Some(Stage::Nominal | Stage::Readmitting)
                 );
                 let trim = if stabilizer_nominal {
+                    if !self.trim.engaged() {
+                        // The trim takes over the stabilizer where it is.
+                        let position = self.good.positions.get(Input::Stabilizer.index());
+                        self.trim.reset(position.copied().unwrap_or(0.0));
+                    }
                     let d = Derivatives::at_mach(condition.mach);
                     let elevator = mean(&previous, &[Input::ElevatorLeft, Input::ElevatorRight]);
                     self.trim.step(self.ts_s, elevator, d.cm_de / d.cm_ih)

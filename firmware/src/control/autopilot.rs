@@ -8,16 +8,28 @@
 //!   to bank command, bank error to roll rate);
 //! - longitudinal: rate command with attitude hold (sidestick pitch commands pitch rate;
 //!   released, the pitch attitude is held with integral action) or altitude hold (altitude
-//!   error to vertical speed command, vertical speed error with integral action to pitch
-//!   rate);
+//!   error to vertical speed command, its flight-path error with integral action to a pitch
+//!   attitude command, attitude error to pitch rate);
 //! - thrust: the throttle levers, or airspeed hold (autothrottle, PI on calibrated airspeed);
 //! - yaw in every mode: turn coordination from the bank angle, pedals to yaw rate, sideslip
 //!   feedback.
 //!
 //! The Euler-angle rate commands become body rate commands through the kinematic relation
 //! p = φ̇ − ψ̇ sin θ, q = θ̇ cos φ + ψ̇ sin φ cos θ, r = −θ̇ sin φ + ψ̇ cos φ cos θ. The
-//! integrators here are what absorbs the on-board model's mismatch with the real aircraft. A
-//! mode change resets the holds and integrators to the present state, so it is bumpless.
+//! NDI's rate integrators absorb the on-board model's moment errors; the integrators here
+//! absorb what the aircraft needs in attitude (more α in a turn, at a lower speed). A mode
+//! change resets the holds and integrators to the present state, so it is bumpless.
+//!
+//! # Why altitude hold closes an attitude loop inside the flight-path loop
+//!
+//! The flight path γ follows the pitch attitude with the lag T_θ2 = m V / (q̄ S CL_α), about
+//! 2 s in cruise and 1.6 s on approach. Commanding pitch rate from the flight-path error
+//! (q_c = K_γ (γ_c − γ) + ∫) puts two integrators (θ from q, and the PI's) and two lags (the
+//! rate loop's 1/K, T_θ2) in the loop: at its 0.63 rad/s crossover the phase margin was 4°,
+//! the 10 s pitch oscillation (1.5–3.5°, ±15 m) the first flights with the plant showed. With
+//! the attitude loop inside (q_c = K_θ (θ_c − θ), K_θ = 0.8 with the NDI's K = 2: ωn 1.3
+//! rad/s, ζ 0.8) and θ_c = θ₀ + K_γ e_γ + K_Iγ ∫e_γ, the flight-path loop sees one lag
+//! instead of an integrator: crossover ≈ 0.5 rad/s, phase margin ≈ 70° in cruise.
 
 use core::f32::consts::PI;
 
@@ -30,14 +42,22 @@ const MAX_ROLL_RATE: f32 = 0.26; // 15°/s at full stick
 const MAX_PITCH_RATE: f32 = 0.087; // 5°/s at full stick
 const MAX_PEDAL_YAW_RATE: f32 = 0.05;
 const K_BANK: f32 = 0.8; // bank error to roll rate (1/s)
-const K_HEADING: f32 = 1.0; // heading error to bank (rad/rad)
+const K_HEADING: f32 = 1.5; // heading error to bank (rad/rad): ψ time constant V/(g K) 16 s in cruise
 const HEADING_BANK_LIMIT: f32 = 0.436; // 25°
+/// Roll rate the heading hold commands at most (rad/s, 5°/s): a transport autopilot rolls
+/// into and out of a turn gently, so the bank loop's gain on a 25° bank change does not ask
+/// for 20°/s (which saturated the ailerons and spoilers and let the sideslip build to 1.3°).
+const HEADING_ROLL_RATE: f32 = 0.087;
 const K_PITCH: f32 = 0.8;
 const KI_PITCH: f32 = 0.2;
-const K_ALTITUDE: f32 = 0.08; // altitude error to vertical speed (1/s)
+const K_ALTITUDE: f32 = 0.1; // altitude error to vertical speed (1/s)
 const MAX_VERTICAL_SPEED: f32 = 10.0;
-const K_VERTICAL_SPEED: f32 = 0.8;
-const KI_VERTICAL_SPEED: f32 = 0.15;
+const K_FLIGHT_PATH: f32 = 1.5; // flight-path error to pitch attitude (rad/rad)
+const KI_FLIGHT_PATH: f32 = 0.3; // its integral (1/s)
+const MAX_FLIGHT_PATH_PITCH: f32 = 0.1; // attitude the flight-path integral may add (rad)
+/// Time constant of the stabilizer's auto-trim (s): slow against the pitch loops, so the
+/// elevators keep the manoeuvres, quick enough to follow speed and weight changes.
+const TRIM_TIME_CONSTANT_S: f32 = 5.0;
 const K_SIDESLIP: f32 = 0.8;
 const K_SPEED: f32 = 0.04; // throttle per m/s
 const KI_SPEED: f32 = 0.01;
@@ -183,10 +203,22 @@ impl FlightLoops {
     ) -> LoopCommands {
         let [phi, theta, psi] = state.attitude_rad;
         let speed = state.true_airspeed_m_s.max(30.0);
+        let flight_path_error = |altitude_m: f32| {
+            let vs_command = (K_ALTITUDE * (altitude_m - state.altitude_m))
+                .clamp(-MAX_VERTICAL_SPEED, MAX_VERTICAL_SPEED);
+            (vs_command - state.vertical_speed_m_s) / speed
+        };
         if !self.engaged || *modes != self.modes {
             // Bumpless: holds and integrators start from the present state.
             self.bank_hold_rad = phi.clamp(-BANK_LIMIT_RAD, BANK_LIMIT_RAD);
-            self.pitch_hold_rad = theta;
+            self.pitch_hold_rad = match modes.longitudinal {
+                // The attitude command starts at the present attitude.
+                LongitudinalMode::AltitudeHold { altitude_m } => {
+                    let error = clean(flight_path_error(altitude_m), -0.2, 0.2);
+                    theta - K_FLIGHT_PATH * error
+                }
+                LongitudinalMode::RateCommandAttitudeHold => theta,
+            };
             self.pitch_integral = 0.0;
             let [left, right] = throttle_now;
             self.speed_integral = 0.5 * (left + right);
@@ -213,7 +245,7 @@ impl FlightLoops {
             LateralMode::HeadingHold { heading_rad } => {
                 let bank = (K_HEADING * wrap_pi(heading_rad - psi))
                     .clamp(-HEADING_BANK_LIMIT, HEADING_BANK_LIMIT);
-                K_BANK * (bank - phi)
+                (K_BANK * (bank - phi)).clamp(-HEADING_ROLL_RATE, HEADING_ROLL_RATE)
             }
         };
 
@@ -230,12 +262,12 @@ impl FlightLoops {
                 K_PITCH * error + self.pitch_integral
             }
             LongitudinalMode::AltitudeHold { altitude_m } => {
-                let vs_command = (K_ALTITUDE * (altitude_m - state.altitude_m))
-                    .clamp(-MAX_VERTICAL_SPEED, MAX_VERTICAL_SPEED);
-                let error = (vs_command - state.vertical_speed_m_s) / speed;
-                self.pitch_integral = (self.pitch_integral + KI_VERTICAL_SPEED * error * ts_s)
-                    .clamp(-MAX_PITCH_INTEGRAL, MAX_PITCH_INTEGRAL);
-                K_VERTICAL_SPEED * error + self.pitch_integral
+                let error = clean(flight_path_error(altitude_m), -0.2, 0.2);
+                self.pitch_integral = (self.pitch_integral + KI_FLIGHT_PATH * error * ts_s)
+                    .clamp(-MAX_FLIGHT_PATH_PITCH, MAX_FLIGHT_PATH_PITCH);
+                let theta_command =
+                    self.pitch_hold_rad + K_FLIGHT_PATH * error + self.pitch_integral;
+                K_PITCH * (theta_command - theta)
             }
         };
         let theta_dot = theta_dot.clamp(-MAX_PITCH_RATE, MAX_PITCH_RATE);
@@ -284,9 +316,16 @@ impl FlightLoops {
 /// Automatic stabilizer trim: moves the stabilizer at its own slow rate towards the position
 /// that would carry the elevators' mean pitching moment, so the elevators come back to
 /// neutral and keep their authority for manoeuvres and for reconfiguration.
+///
+/// The trim moves at ratio·δe / [`TRIM_TIME_CONSTANT_S`], within the screw jack's 0.5°/s:
+/// a first-order follower of the elevators' offset. (It used to move a fixed half of the
+/// offset every cycle, 50/s at 100 Hz, so any elevator offset above 0.02° drove it at its
+/// rate limit, back and forth with the elevators' every move: a relay in the pitch loop.)
+/// It starts from where the stabilizer is, not from zero.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StabilizerTrim {
     command_rad: f32,
+    engaged: bool,
 }
 
 impl StabilizerTrim {
@@ -295,9 +334,16 @@ impl StabilizerTrim {
         self.command_rad
     }
 
+    /// True once the trim has a starting position.
+    pub fn engaged(&self) -> bool {
+        self.engaged
+    }
+
     /// Holds the stabilizer at `position` (while it is excluded, or at start-up).
     pub fn reset(&mut self, position: f32) {
-        self.command_rad = if position.is_finite() { position } else { 0.0 };
+        let spec = crate::inputs::Input::Stabilizer.actuator();
+        self.command_rad = clean(position, spec.min, spec.max);
+        self.engaged = true;
     }
 
     /// One cycle: `mean_elevator_rad` the elevators' mean command, `ratio` = Cmδe/Cm_ih (the
@@ -306,10 +352,10 @@ impl StabilizerTrim {
     pub fn step(&mut self, ts_s: f32, mean_elevator_rad: f32, ratio: f32) -> f32 {
         let spec = crate::inputs::Input::Stabilizer.actuator();
         let step = spec.rate_max * ts_s;
-        // The trim only acts on a lasting elevator offset, not on manoeuvres.
-        let wanted = clean(ratio * mean_elevator_rad, -1.0, 1.0) * 0.5;
+        let wanted = clean(ratio * mean_elevator_rad, -1.0, 1.0) * (ts_s / TRIM_TIME_CONSTANT_S);
         let moved = self.command_rad + clean(wanted, -step, step);
         self.command_rad = clean(moved, spec.min, spec.max);
+        self.engaged = true;
         self.command_rad
     }
 }

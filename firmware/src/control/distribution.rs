@@ -161,6 +161,23 @@ impl ControlDistribution {
         Ok(ControlDistribution { config, previous })
     }
 
+    /// Takes `positions` (clamped to the limits; a non-finite one keeps its last command) as
+    /// last cycle's commands: when the computer engages on an aircraft already flying, the
+    /// rate limits start from where the inputs are, not from neutral (which, for the
+    /// throttles, is idle).
+    pub fn start_from(&mut self, positions: &[f32; INPUT_COUNT]) {
+        let lanes = self
+            .previous
+            .iter_mut()
+            .zip(positions)
+            .zip(ACTUATORS.iter());
+        for ((slot, value), spec) in lanes {
+            if value.is_finite() {
+                *slot = value.clamp(spec.min, spec.max);
+            }
+        }
+    }
+
     /// Last cycle's commands.
     pub fn previous(&self) -> &[f32; INPUT_COUNT] {
         &self.previous

@@ -3,6 +3,8 @@
 //! - [`effectiveness`]: the on-board model (inertia, airframe moments, control effectiveness B);
 //! - [`ndi`]: nonlinear dynamic inversion of the rotational dynamics, rate commands in, moment
 //!   demands out;
+//! - [`structural_filter`]: the notch that keeps the fuselage bending mode out of the rate
+//!   feedback;
 //! - [`autopilot`]: the loops around it that pilots and the autopilot use, and the paper's six
 //!   controller outputs;
 //! - [`distribution`]: the six commands to the 24 inputs within position and rate limits;
@@ -17,6 +19,7 @@ pub mod effectiveness;
 mod linalg;
 pub mod ndi;
 pub mod reconfiguration;
+pub mod structural_filter;
 
 pub use effectiveness::{Effectiveness, FlightCondition, AXES};
 

@@ -12,8 +12,26 @@
 //! so that, where the model is right, each body rate follows its command as a first-order
 //! system with bandwidth K (rad/s) per axis. The moment demand M_c is the controller's roll,
 //! pitch and yaw command, handed to the control distribution.
+//!
+//! Two additions make it fly the real aircraft rather than the model:
+//!
+//! - **integral action on the rate error**, ν = K e + K_I ∫e dt (e = ω_c − ω), bounded and
+//!   frozen on an axis while last cycle's demand on it was not met in the direction the
+//!   integral would grow (conditional integration, so saturation does not wind it up). The
+//!   on-board model has no Cm₀ and its derivatives are not the aircraft's: without the
+//!   integral a moment mismatch ΔM leaves a standing rate error ΔM/(I·K), which the outer
+//!   loops have to chase with their own integrators (0.02 rad/s in pitch in cruise, for the
+//!   1.5–2·10⁶ N·m of trim moment the model does not know). With it the rate follows the
+//!   command with no standing error; the zero at K_I/K = 0.25 rad/s sits well below K, so
+//!   the response stays close to the first-order design;
+//! - **structural mode filters** on the measured rates ([`crate::control::structural_filter`]):
+//!   the pitch gyro sees the fuselage bending mode, and the NDI's gain would close an
+//!   aeroservoelastic loop through the elevators.
 
 use crate::control::effectiveness::{aero_moments_nm, FlightCondition, Inertia, INERTIA_747};
+use crate::control::structural_filter::{
+    NotchConfig, NotchConfigError, RateFilter, FUSELAGE_BENDING_NOTCH,
+};
 
 /// Why an NDI configuration was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,6 +41,11 @@ pub enum NdiConfigError {
     BadBandwidth,
     /// An inertia entry is not positive and finite, or Ixx·Izz ≤ Ixz².
     BadInertia,
+    /// An integral gain or limit is negative or not finite, or a gain exceeds K²/2 (the
+    /// PI rate loop would then be oscillatory).
+    BadIntegral,
+    /// A structural filter was refused.
+    Filter(NotchConfigError),
 }
 
 /// The inner loop's design.
@@ -32,28 +55,44 @@ pub struct NdiConfig {
     pub bandwidth_rad_s: [f32; 3],
     /// The model inertia inverted.
     pub inertia: Inertia,
+    /// Integral gain K_I of the rate error per axis (rad/s² per rad of integrated error,
+    /// 1/s²); 0 for a pure first-order loop.
+    pub integral_gain: [f32; 3],
+    /// Bound of the integral's contribution to ν per axis (rad/s²).
+    pub integral_limit_rad_s2: [f32; 3],
+    /// Structural notch per measured rate (p, q, r); `None` for none.
+    pub rate_notch: [Option<NotchConfig>; 3],
 }
 
 impl Default for NdiConfig {
     /// Roll 2.0, pitch 2.0, yaw 1.2 rad/s: well below the actuators' ≈ 15 rad/s so they do
     /// not limit the response, and in the range transport handling qualities ask for.
+    /// Integral gains 0.5, 0.5, 0.3 1/s² (zeros at K_I/K = 0.25 rad/s), bounded at 0.1, 0.1,
+    /// 0.05 rad/s² (2.6·10⁶, 4.7·10⁶, 3.6·10⁶ N·m of model error). The pitch gyro is notched
+    /// at the fuselage bending mode; the roll and yaw gyros see no mode the loops excite.
     fn default() -> NdiConfig {
         NdiConfig {
             bandwidth_rad_s: [2.0, 2.0, 1.2],
             inertia: INERTIA_747,
+            integral_gain: [0.5, 0.5, 0.3],
+            integral_limit_rad_s2: [0.1, 0.1, 0.05],
+            rate_notch: [None, Some(FUSELAGE_BENDING_NOTCH), None],
         }
     }
 }
 
-/// The rate controller.
+/// The rate controller, with its integrators and filter states.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RateController {
     config: NdiConfig,
+    ts_s: f32,
+    filter: RateFilter,
+    integral: [f32; 3],
 }
 
 impl RateController {
-    /// A controller with a validated configuration.
-    pub fn new(config: NdiConfig) -> Result<RateController, NdiConfigError> {
+    /// A controller with a validated configuration, run every `ts_s`.
+    pub fn new(config: NdiConfig, ts_s: f32) -> Result<RateController, NdiConfigError> {
         if config
             .bandwidth_rad_s
             .iter()
@@ -68,7 +107,28 @@ impl RateController {
         if !positive || !i.ixz.is_finite() || i.ixx * i.izz <= i.ixz * i.ixz {
             return Err(NdiConfigError::BadInertia);
         }
-        Ok(RateController { config })
+        let integral_ok = config
+            .integral_gain
+            .iter()
+            .zip(config.bandwidth_rad_s)
+            .zip(config.integral_limit_rad_s2)
+            .all(|((ki, k), limit)| {
+                ki.is_finite()
+                    && *ki >= 0.0
+                    && *ki <= 0.5 * k * k
+                    && limit.is_finite()
+                    && limit >= 0.0
+            });
+        if !integral_ok {
+            return Err(NdiConfigError::BadIntegral);
+        }
+        let filter = RateFilter::new(&config.rate_notch, ts_s).map_err(NdiConfigError::Filter)?;
+        Ok(RateController {
+            config,
+            ts_s,
+            filter,
+            integral: [0.0; 3],
+        })
     }
 
     /// The configuration.
@@ -76,22 +136,46 @@ impl RateController {
         &self.config
     }
 
-    /// The moments M_c (N·m) that make the body rates `rates` follow `rate_command` (rad/s).
+    /// The integrators' contribution to ν per axis (rad/s²), for logs and tests.
+    pub fn integral_rad_s2(&self) -> [f32; 3] {
+        self.integral
+    }
+
+    /// One cycle: the moments M_c (N·m) that make the body rates `rates` (measured, before
+    /// the structural filters) follow `rate_command` (rad/s). `unmet_nm` is the part of last
+    /// cycle's roll, pitch and yaw demand the distribution could not produce: an axis whose
+    /// integral would grow in that direction holds it.
     pub fn moments(
-        &self,
+        &mut self,
         condition: &FlightCondition,
         alpha_rad: f32,
         beta_rad: f32,
         rates: [f32; 3],
         rate_command: [f32; 3],
+        unmet_nm: [f32; 3],
     ) -> [f32; 3] {
+        let rates = self.filter.filter(rates);
         let mut nu = [0.0_f32; 3];
         let lanes = nu
             .iter_mut()
-            .zip(self.config.bandwidth_rad_s)
-            .zip(rate_command.iter().zip(rates.iter()));
-        for ((n, k), (command, rate)) in lanes {
-            *n = k * (command - rate);
+            .zip(self.integral.iter_mut())
+            .zip(
+                self.config
+                    .bandwidth_rad_s
+                    .iter()
+                    .zip(self.config.integral_gain)
+                    .zip(self.config.integral_limit_rad_s2),
+            )
+            .zip(rate_command.iter().zip(rates.iter()).zip(unmet_nm));
+        for (((n, integral), ((k, ki), limit)), ((command, rate), unmet)) in lanes {
+            let error = command - rate;
+            let growth = ki * error * self.ts_s;
+            // Conditional integration: not further into a demand that is not being met.
+            let blocked = growth * unmet > 0.0;
+            if growth.is_finite() && !blocked {
+                *integral = (*integral + growth).clamp(-limit, limit);
+            }
+            *n = k * error + *integral;
         }
         let needed = self.config.inertia.moment_for(rates, nu);
         let aero = aero_moments_nm(condition, alpha_rad, beta_rad, rates);
@@ -112,9 +196,14 @@ mod tests {
     /// Integrates the on-board rotational model under the controller, the moment held over
     /// each 10 ms FCC cycle and the dynamics integrated by RK4 at 1 ms. Returns the rates at
     /// every millisecond.
-    fn simulate(command: [f32; 3], seconds: f32) -> Box<[[f32; 3]; 4001]> {
-        let controller = RateController::new(NdiConfig::default());
-        let Ok(controller) = controller else {
+    fn simulate(
+        config: NdiConfig,
+        command: [f32; 3],
+        mismatch_nm: [f32; 3],
+        seconds: f32,
+    ) -> Box<[[f32; 3]; 4001]> {
+        let controller = RateController::new(config, 0.01);
+        let Ok(mut controller) = controller else {
             return Box::new([[f32::NAN; 3]; 4001]);
         };
         let c = cruise();
@@ -123,7 +212,8 @@ mod tests {
         let rhs = move |w: [f32; 3], m: [f32; 3]| {
             let [a0, a1, a2] = aero_moments_nm(&c, alpha, beta, w);
             let [m0, m1, m2] = m;
-            inertia.acceleration(w, [a0 + m0, a1 + m1, a2 + m2])
+            let [d0, d1, d2] = mismatch_nm;
+            inertia.acceleration(w, [a0 + m0 + d0, a1 + m1 + d1, a2 + m2 + d2])
         };
         let h = 0.001_f32;
         let steps = (seconds / h).round() as usize;
@@ -132,7 +222,7 @@ mod tests {
         let mut m = [0.0_f32; 3];
         for k in 0..steps.min(4000) {
             if k % 10 == 0 {
-                m = controller.moments(&c, alpha, beta, w, command);
+                m = controller.moments(&c, alpha, beta, w, command, [0.0; 3]);
             }
             let axpy = |a: [f32; 3], s: f32, b: [f32; 3]| {
                 [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]
@@ -152,7 +242,13 @@ mod tests {
     #[test]
     fn rate_steps_follow_the_designed_first_order_response() {
         let command = [0.1, 0.05, 0.02];
-        let trace = simulate(command, 4.0);
+        // The first-order design, without integral action or filters.
+        let config = NdiConfig {
+            integral_gain: [0.0; 3],
+            rate_notch: [None; 3],
+            ..NdiConfig::default()
+        };
+        let trace = simulate(config, command, [0.0; 3], 4.0);
         let at = |t: f32| trace[((t / 0.001).round() as usize).min(4000)];
         let end = trace[4000];
         let bandwidth = NdiConfig::default().bandwidth_rad_s;
@@ -171,15 +267,75 @@ mod tests {
     }
 
     #[test]
+    fn integral_action_removes_the_standing_error_of_a_model_mismatch() {
+        // A moment the model does not know (as the missing Cm0 in cruise): 2e6 N·m in pitch,
+        // 5e5 N·m in roll and yaw. The first-order loop leaves ΔM/(I K) of rate error.
+        let mismatch = [5e5, 2e6, 5e5];
+        let command = [0.0, 0.0, 0.0];
+        let proportional = NdiConfig {
+            integral_gain: [0.0; 3],
+            ..NdiConfig::default()
+        };
+        let trace = simulate(proportional, command, mismatch, 4.0);
+        let pitch_error = trace[4000][1];
+        let expected = 2e6 / (INERTIA_747.iyy * 2.0);
+        assert!(
+            (pitch_error - expected).abs() < 0.1 * expected,
+            "{pitch_error}"
+        );
+        // With the integrator the error to a step of disturbance d is, in closed form,
+        // (d/I)·(e^(−p₁t) − e^(−p₂t))/(p₂ − p₁), p₁,₂ the roots of s² + K s + K_I
+        // (0.293 and 1.707 for K = 2, K_I = 0.5): it peaks and then decays to zero.
+        let trace = simulate(NdiConfig::default(), command, mismatch, 4.0);
+        let (p1, p2) = (1.0 - libm::sqrtf(0.5), 1.0 + libm::sqrtf(0.5));
+        let closed_form = |t: f32| {
+            2e6 / INERTIA_747.iyy * (libm::expf(-p1 * t) - libm::expf(-p2 * t)) / (p2 - p1)
+        };
+        for t in [2.0_f32, 4.0] {
+            let e = trace[(t * 1000.0) as usize][1];
+            assert!(
+                (e - closed_form(t)).abs() < 0.1 * closed_form(t),
+                "{t}: {e}"
+            );
+        }
+        assert!(trace[4000][1].abs() < 0.5 * expected);
+    }
+
+    #[test]
+    fn the_integral_holds_while_its_axis_is_saturated() {
+        let Ok(mut controller) = RateController::new(NdiConfig::default(), 0.01) else {
+            panic!("design refused");
+        };
+        let c = cruise();
+        for _ in 0..100 {
+            // Roll demand unmet in the direction the error asks for: the roll integral holds.
+            controller.moments(&c, 0.04, 0.0, [0.0; 3], [0.05, 0.05, 0.0], [1e6, -1e6, 0.0]);
+        }
+        let [roll, pitch, _] = controller.integral_rad_s2();
+        assert_eq!(roll, 0.0);
+        // Pitch was unmet the other way, so it integrates: 0.5 · 0.05 · 1 s.
+        assert!((pitch - 0.025).abs() < 1e-4, "{pitch}");
+    }
+
+    #[test]
     fn bad_designs_are_refused() {
         let mut config = NdiConfig::default();
         config.bandwidth_rad_s[1] = f32::NAN;
         assert_eq!(
-            RateController::new(config),
+            RateController::new(config, 0.01),
             Err(NdiConfigError::BadBandwidth)
         );
         let mut config = NdiConfig::default();
         config.inertia.ixz = 1e9;
-        assert_eq!(RateController::new(config), Err(NdiConfigError::BadInertia));
+        assert_eq!(
+            RateController::new(config, 0.01),
+            Err(NdiConfigError::BadInertia)
+        );
+        let mut config = NdiConfig::default();
+        config.integral_gain[0] = 5.0;
+        assert_eq!(
+            RateController::new(config, 0.01),
+            Err(NdiConfigError::BadIntegral)
+        );
     }
 }
