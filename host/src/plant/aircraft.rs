@@ -89,7 +89,8 @@ pub struct AeroPoint {
 }
 
 impl AeroPoint {
-    fn lerp(a: &AeroPoint, b: &AeroPoint, t: f64) -> AeroPoint {
+    /// `a + (b − a)·t`, field by field.
+    pub fn lerp(a: &AeroPoint, b: &AeroPoint, t: f64) -> AeroPoint {
         let l = |x: f64, y: f64| x + (y - x) * t;
         AeroPoint {
             mach: l(a.mach, b.mach),

@@ -33,7 +33,7 @@ const LAPSE_0_K_PER_M: f64 = -0.0065;
 const LAPSE_20_K_PER_M: f64 = 0.001;
 
 /// The state of the air at one point.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Air {
     /// Static temperature (K).
     pub temperature_k: f64,

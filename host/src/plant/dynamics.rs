@@ -77,8 +77,10 @@ impl Loads {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ModeConstants {
-    omega_rad_s: f64,
-    zeta: f64,
+    /// 2ζω (1/s).
+    damping_rad_s: f64,
+    /// ω² (1/s²).
+    stiffness_rad2_s2: f64,
     inv_mass: f64,
     q_eta_dot: f64,
     q_alpha: f64,
@@ -102,9 +104,17 @@ pub struct Model {
     iyy: f64,
     izz: f64,
     ixz: f64,
-    gamma: f64,
+    /// Reciprocals and products of the inertias, for the angular accelerations:
+    /// 1/m, 1/Iyy, Izz/Γ, Ixz/Γ, Ixx/Γ with Γ = Ixx·Izz − Ixz².
+    inv_mass: f64,
+    inv_iyy: f64,
+    izz_over_gamma: f64,
+    ixz_over_gamma: f64,
+    ixx_over_gamma: f64,
     flaps_deg: f64,
     modes: [ModeConstants; MODE_COUNT],
+    /// The coefficients and surface effects at this flap setting, tabulated in Mach.
+    mach_table: MachTable,
     /// Per surface: (group kind, station y, x arm, share, spoiler lift, spoiler drag) and the
     /// mode shapes φ_i at its station.
     surfaces: [SurfaceConstants; SURFACE_COUNT],
@@ -127,8 +137,99 @@ struct SurfaceConstants {
     shape: [f64; MODE_COUNT],
 }
 
-/// What a plant step holds constant: the air, the coefficients, the surface effects, thrust.
+/// Per-radian loads of each surface: one row of [`LOAD_COUNT`] coefficients per surface.
+type Effects = [[f64; LOAD_COUNT]; SURFACE_COUNT];
+
+/// One Mach breakpoint of the model's tables at its flap setting: the coefficients, the surface
+/// effects they give, and the change of those effects to the next breakpoint.
 #[derive(Clone, Debug, PartialEq)]
+struct MachPoint {
+    aero: AeroPoint,
+    effects: Effects,
+    effects_to_next: Effects,
+}
+
+/// The coefficient tables and surface effects at one flap setting, piecewise linear in Mach.
+///
+/// The data are linear in Mach between the breakpoints of each flap setting and linear in flap
+/// angle between settings, so at a fixed flap angle they are piecewise linear in Mach with
+/// breakpoints at the union of the two settings' Mach points: tabulating them there and
+/// interpolating reproduces [`AircraftData::aero_at`] exactly (to rounding). The surface
+/// effects are linear in the coefficients, so they interpolate the same way, and a step needs
+/// no per-surface arithmetic.
+#[derive(Clone, Debug, PartialEq)]
+struct MachTable {
+    points: Vec<MachPoint>,
+}
+
+impl MachTable {
+    fn new(model: &Model, aircraft: &AircraftData, flaps_deg: f64) -> Self {
+        let mut machs: Vec<f64> = aircraft
+            .aero
+            .iter()
+            .flat_map(|c| c.point.iter().map(|p| p.mach))
+            .collect();
+        machs.sort_by(f64::total_cmp);
+        machs.dedup();
+        let mut points: Vec<MachPoint> = machs
+            .iter()
+            .map(|&mach| {
+                let mut aero = aircraft.aero_at(mach, flaps_deg);
+                aero.mach = mach;
+                let effects = model.surface_effects(&aero);
+                MachPoint {
+                    aero,
+                    effects,
+                    effects_to_next: [[0.0; LOAD_COUNT]; SURFACE_COUNT],
+                }
+            })
+            .collect();
+        for k in 1..points.len() {
+            let next = points[k].effects;
+            let here = &mut points[k - 1];
+            for (d, (a, b)) in here
+                .effects_to_next
+                .iter_mut()
+                .zip(here.effects.iter().zip(next.iter()))
+            {
+                for (d, (a, b)) in d.iter_mut().zip(a.iter().zip(b.iter())) {
+                    *d = b - a;
+                }
+            }
+        }
+        Self { points }
+    }
+
+    /// The coefficients at `mach` into `aero` and the surface effects into `effects` (linear
+    /// between breakpoints, ends held).
+    fn at(&self, mach: f64, aero: &mut AeroPoint, effects: &mut Effects) {
+        let n = self.points.len();
+        let mut i = 0;
+        while i + 2 < n && self.points[i + 1].aero.mach <= mach {
+            i += 1;
+        }
+        let (Some(a), Some(b)) = (self.points.get(i), self.points.get(i + 1)) else {
+            if let Some(a) = self.points.first() {
+                *aero = a.aero;
+                *effects = a.effects;
+            }
+            return;
+        };
+        let t = ((mach - a.aero.mach) / (b.aero.mach - a.aero.mach)).clamp(0.0, 1.0);
+        *aero = AeroPoint::lerp(&a.aero, &b.aero, t);
+        for (e, (e0, d)) in effects
+            .iter_mut()
+            .zip(a.effects.iter().zip(a.effects_to_next.iter()))
+        {
+            for (e, (e0, d)) in e.iter_mut().zip(e0.iter().zip(d.iter())) {
+                *e = e0 + d * t;
+            }
+        }
+    }
+}
+
+/// What a plant step holds constant: the air, the coefficients, the surface effects, thrust.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Frozen {
     /// Air at the aircraft.
     pub air: Air,
@@ -136,7 +237,11 @@ pub struct Frozen {
     pub wind_body_mps: [f64; 3],
     /// Coefficients at this step's Mach.
     pub aero: AeroPoint,
-    effects: [[f64; LOAD_COUNT]; SURFACE_COUNT],
+    effects: Effects,
+    /// ½·ρ·S (kg/m): the dynamic pressure times the wing area is this times V².
+    half_rho_s_kgpm: f64,
+    /// 1/a (s/m).
+    inv_speed_of_sound_spm: f64,
     thrust_force_n: f64,
     thrust_moment_nm: [f64; 3],
     thrust_modal_n: [f64; MODE_COUNT],
@@ -246,8 +351,8 @@ impl Model {
         let m = aircraft.mass_at(mass_kg);
         let half_span = 0.5 * aircraft.geometry.wing_span_m;
         let mut modes = [ModeConstants {
-            omega_rad_s: 1.0,
-            zeta: 0.0,
+            damping_rad_s: 0.0,
+            stiffness_rad2_s2: 1.0,
             inv_mass: 0.0,
             q_eta_dot: 0.0,
             q_alpha: 0.0,
@@ -261,9 +366,10 @@ impl Model {
         let mut kinds = [None; MODE_COUNT];
         let mut sensor_shapes = [[0.0; 3]; MODE_COUNT];
         for (k, mode) in aircraft.mode.iter().take(MODE_COUNT).enumerate() {
+            let omega = 2.0 * core::f64::consts::PI * mode.frequency_hz;
             modes[k] = ModeConstants {
-                omega_rad_s: 2.0 * core::f64::consts::PI * mode.frequency_hz,
-                zeta: mode.damping_ratio,
+                damping_rad_s: 2.0 * mode.damping_ratio * omega,
+                stiffness_rad2_s2: omega * omega,
                 inv_mass: 1.0 / mode.generalized_mass_kg,
                 q_eta_dot: mode.q_eta_dot,
                 q_alpha: mode.q_alpha,
@@ -308,7 +414,8 @@ impl Model {
                 shape,
             }
         });
-        Self {
+        let gamma = m.ixx_kgm2 * m.izz_kgm2 - m.ixz_kgm2 * m.ixz_kgm2;
+        let mut model = Self {
             s_m2: aircraft.geometry.wing_area_m2,
             b_m: aircraft.geometry.wing_span_m,
             c_m: aircraft.geometry.mean_chord_m,
@@ -317,15 +424,22 @@ impl Model {
             iyy: m.iyy_kgm2,
             izz: m.izz_kgm2,
             ixz: m.ixz_kgm2,
-            gamma: m.ixx_kgm2 * m.izz_kgm2 - m.ixz_kgm2 * m.ixz_kgm2,
+            inv_mass: 1.0 / mass_kg,
+            inv_iyy: 1.0 / m.iyy_kgm2,
+            izz_over_gamma: m.izz_kgm2 / gamma,
+            ixz_over_gamma: m.ixz_kgm2 / gamma,
+            ixx_over_gamma: m.ixx_kgm2 / gamma,
             flaps_deg,
             modes,
+            mach_table: MachTable { points: Vec::new() },
             surfaces,
             engines: aircraft.engines.clone(),
             sensor_station: aircraft.sensor_station,
             sensor_shapes,
             aircraft: aircraft.clone(),
-        }
+        };
+        model.mach_table = MachTable::new(&model, aircraft, flaps_deg);
+        model
     }
 
     /// Flap angle (deg).
@@ -403,11 +517,19 @@ impl Model {
         qbar_pa: f64,
         flamed_out: bool,
     ) -> f64 {
-        let density_lapse = libm::pow(
-            air.density_kgpm3 / RHO0_KGPM3,
-            self.engines.density_exponent,
-        );
+        let density_lapse = self.density_lapse(air.density_kgpm3 / RHO0_KGPM3);
         self.thrust_with_lapse(n1, efficiency, mach, density_lapse, qbar_pa, flamed_out)
+    }
+
+    /// σ^n, the thrust lapse with the density ratio σ. The data file's n = 0.75 is
+    /// √σ·√√σ: two square roots instead of a `pow` on every step.
+    fn density_lapse(&self, sigma: f64) -> f64 {
+        if self.engines.density_exponent == 0.75 {
+            let root = libm::sqrt(sigma);
+            root * libm::sqrt(root)
+        } else {
+            libm::pow(sigma, self.engines.density_exponent)
+        }
     }
 
     fn thrust_with_lapse(
@@ -446,6 +568,33 @@ impl Model {
         efficiency: &[f64; INPUT_COUNT],
         flamed_out: [bool; 4],
     ) -> Frozen {
+        let mut frozen = Frozen::default();
+        self.freeze_mut(
+            &mut frozen,
+            atmosphere,
+            x,
+            wind_ned_mps,
+            gust_body_mps,
+            positions,
+            efficiency,
+            flamed_out,
+        );
+        frozen
+    }
+
+    /// [`freeze`](Self::freeze) into `frozen`, in place: the plant's step reuses one.
+    #[allow(clippy::too_many_arguments)]
+    pub fn freeze_mut(
+        &self,
+        frozen: &mut Frozen,
+        atmosphere: &Atmosphere,
+        x: &StateVector,
+        wind_ned_mps: [f64; 3],
+        gust_body_mps: [f64; 3],
+        positions: &[f64; INPUT_COUNT],
+        efficiency: &[f64; INPUT_COUNT],
+        flamed_out: [bool; 4],
+    ) {
         let air = atmosphere.air(geopotential_m(x[ix::ALT]));
         let c_nb = dcm_body_to_ned([x[ix::Q0], x[ix::Q1], x[ix::Q2], x[ix::Q3]]);
         let wind_b = mat_t_vec(&c_nb, wind_ned_mps);
@@ -460,19 +609,21 @@ impl Model {
             x[ix::W] - wind_body_mps[2],
         );
         let v = libm::sqrt(ua * ua + va * va + wa * wa);
-        let mach = v / air.speed_of_sound_mps;
+        let inv_speed_of_sound = 1.0 / air.speed_of_sound_mps;
+        let mach = v * inv_speed_of_sound;
         let qbar = 0.5 * air.density_kgpm3 * v * v;
-        let aero = self.aircraft.aero_at(mach, self.flaps_deg);
-        let effects = self.surface_effects(&aero);
-        let mut thrust_n = [0.0; 4];
+        self.mach_table
+            .at(mach, &mut frozen.aero, &mut frozen.effects);
         let mut force = 0.0;
         let mut moment = [0.0; 3];
         let mut modal = [0.0; MODE_COUNT];
-        let density_lapse = libm::pow(
-            air.density_kgpm3 / RHO0_KGPM3,
-            self.engines.density_exponent,
-        );
-        for k in 0..4 {
+        let density_lapse = self.density_lapse(air.density_kgpm3 / RHO0_KGPM3);
+        for (k, (thrust, flamed)) in frozen
+            .thrust_n
+            .iter_mut()
+            .zip(flamed_out.iter())
+            .enumerate()
+        {
             let input = SURFACE_COUNT + k;
             let t = self.thrust_with_lapse(
                 positions[input],
@@ -480,9 +631,9 @@ impl Model {
                 mach,
                 density_lapse,
                 qbar,
-                flamed_out[k],
+                *flamed,
             );
-            thrust_n[k] = t;
+            *thrust = t;
             let p =
                 self.engines
                     .position
@@ -501,17 +652,14 @@ impl Model {
                 *m += self.modes[i].thrust_shape[k] * t;
             }
         }
-        Frozen {
-            air,
-            wind_body_mps,
-            aero,
-            effects,
-            thrust_force_n: force,
-            thrust_moment_nm: moment,
-            thrust_modal_n: modal,
-            thrust_n,
-            sin_cos_lat: libm::sincos(x[ix::LAT]),
-        }
+        frozen.air = air;
+        frozen.wind_body_mps = wind_body_mps;
+        frozen.half_rho_s_kgpm = 0.5 * air.density_kgpm3 * self.s_m2;
+        frozen.inv_speed_of_sound_spm = inv_speed_of_sound;
+        frozen.thrust_force_n = force;
+        frozen.thrust_moment_nm = moment;
+        frozen.thrust_modal_n = modal;
+        frozen.sin_cos_lat = libm::sincos(x[ix::LAT]);
     }
 
     /// Surface loads of the effective deflections `effective` (rad).
@@ -532,6 +680,21 @@ impl Model {
         loads: &Loads,
         x: &StateVector,
     ) -> (StateVector, Aux) {
+        let mut dx = [0.0; STATE_COUNT];
+        let aux = self.derivative_mut(frozen, loads, x, &mut dx);
+        (dx, aux)
+    }
+
+    /// [`derivative`](Self::derivative) into `dx`. Inlined into each RK4 stage, so the stages
+    /// whose [`Aux`] is unused do not compute it.
+    #[inline(always)]
+    fn derivative_mut(
+        &self,
+        frozen: &Frozen,
+        loads: &Loads,
+        x: &StateVector,
+        dx: &mut StateVector,
+    ) -> Aux {
         let a = &frozen.aero;
         let l = &loads.0;
         let q = [x[ix::Q0], x[ix::Q1], x[ix::Q2], x[ix::Q3]];
@@ -544,16 +707,19 @@ impl Model {
         let ua = vel[0] - frozen.wind_body_mps[0];
         let va = vel[1] - frozen.wind_body_mps[1];
         let wa = vel[2] - frozen.wind_body_mps[2];
-        let v = libm::sqrt(ua * ua + va * va + wa * wa);
-        let v_nd = v.max(1.0);
+        let v_xz2 = ua * ua + wa * wa;
+        let v2 = v_xz2 + va * va;
+        let v = libm::sqrt(v2);
+        let inv_v = 1.0 / v.max(1.0);
         let alpha = libm::atan2(wa, ua);
-        let beta = libm::asin((va / v_nd).clamp(-1.0, 1.0));
-        let qbar = 0.5 * frozen.air.density_kgpm3 * v * v;
-        let qs = qbar * self.s_m2;
+        let beta = libm::asin((va * inv_v).clamp(-1.0, 1.0));
+        let qs = frozen.half_rho_s_kgpm * v2;
         let (b, c) = (self.b_m, self.c_m);
-        let p_hat = omega[0] * b / (2.0 * v_nd);
-        let q_hat = omega[1] * c / (2.0 * v_nd);
-        let r_hat = omega[2] * b / (2.0 * v_nd);
+        let half_b_over_v = 0.5 * b * inv_v;
+        let half_c_over_v = 0.5 * c * inv_v;
+        let p_hat = omega[0] * half_b_over_v;
+        let q_hat = omega[1] * half_c_over_v;
+        let r_hat = omega[2] * half_b_over_v;
 
         let mut cl_eta = 0.0;
         let mut cm_eta = 0.0;
@@ -567,20 +733,14 @@ impl Model {
         let cd = a.cd0 + a.k_induced * cl * cl + a.cd_beta2 * beta * beta + l[1];
         let cy = a.cy_beta * beta + a.cy_p * p_hat + a.cy_r * r_hat + l[2];
         // sin α and cos α from the velocity itself: no trigonometry on the hot path.
-        let v_xz = libm::sqrt(ua * ua + wa * wa).max(1e-9);
-        let (sa, ca) = (wa / v_xz, ua / v_xz);
-        let aero_force = [
-            qs * (-cd * ca + cl * sa),
-            qs * cy,
-            qs * (-cd * sa - cl * ca),
+        let inv_v_xz = 1.0 / libm::sqrt(v_xz2).max(1e-9);
+        let (sa, ca) = (wa * inv_v_xz, ua * inv_v_xz);
+        let inv_m = self.inv_mass;
+        let specific_force = [
+            (qs * (-cd * ca + cl * sa) + frozen.thrust_force_n) * inv_m,
+            qs * cy * inv_m,
+            qs * (-cd * sa - cl * ca) * inv_m,
         ];
-        let force = [
-            aero_force[0] + frozen.thrust_force_n,
-            aero_force[1],
-            aero_force[2],
-        ];
-        let inv_m = 1.0 / self.mass_kg;
-        let specific_force = [force[0] * inv_m, force[1] * inv_m, force[2] * inv_m];
         let g_b = [
             c_nb[2][0] * G0_MPS2,
             c_nb[2][1] * G0_MPS2,
@@ -593,8 +753,8 @@ impl Model {
             specific_force[2] + g_b[2] - wxv[2],
         ];
         // α̇ from the air-relative velocity (wind held over the step).
-        let alpha_dot = (ua * vel_dot[2] - wa * vel_dot[0]) / (ua * ua + wa * wa).max(1.0);
-        let alpha_dot_hat = alpha_dot * c / (2.0 * v_nd);
+        let alpha_dot = (ua * vel_dot[2] - wa * vel_dot[0]) / v_xz2.max(1.0);
+        let alpha_dot_hat = alpha_dot * half_c_over_v;
 
         let cm = a.cm0
             + a.cm_alpha * alpha
@@ -619,21 +779,20 @@ impl Model {
         let mm = moment[1] - gyro[1];
         let nm = moment[2] - gyro[2];
         let omega_dot = [
-            (self.izz * lm + self.ixz * nm) / self.gamma,
-            mm / self.iyy,
-            (self.ixz * lm + self.ixx * nm) / self.gamma,
+            self.izz_over_gamma * lm + self.ixz_over_gamma * nm,
+            mm * self.inv_iyy,
+            self.ixz_over_gamma * lm + self.ixx_over_gamma * nm,
         ];
 
         let v_ned = mat_vec(&c_nb, vel);
-        let radius = EARTH_RADIUS_M + x[ix::ALT];
+        let inv_radius = 1.0 / (EARTH_RADIUS_M + x[ix::ALT]);
         let (slat, clat) = frozen.sin_cos_lat;
-        let lat_dot = v_ned[0] / radius;
-        let lon_dot = v_ned[1] / (radius * clat.max(1e-9));
+        let lat_dot = v_ned[0] * inv_radius;
+        let lon_dot = v_ned[1] * inv_radius / clat.max(1e-9);
         let omega_en = [lon_dot * clat, -lat_dot, -lon_dot * slat];
         let en_b = mat_t_vec(&c_nb, omega_en);
         let (pr, qr, rr) = (omega[0] - en_b[0], omega[1] - en_b[1], omega[2] - en_b[2]);
 
-        let mut dx = [0.0; STATE_COUNT];
         dx[ix::LAT] = lat_dot;
         dx[ix::LON] = lon_dot;
         dx[ix::ALT] = -v_ned[2];
@@ -652,29 +811,28 @@ impl Model {
             let m = &self.modes[k];
             let generalized = qs
                 * (m.q_alpha * alpha
-                    + m.q_eta_dot * eta_dot[k] / v_nd
+                    + m.q_eta_dot * eta_dot[k] * inv_v
                     + m.q_q * q_hat
                     + m.q_p * p_hat
                     + l[6 + k])
                 + frozen.thrust_modal_n[k];
             eta_ddot[k] = generalized * m.inv_mass
-                - 2.0 * m.zeta * m.omega_rad_s * eta_dot[k]
-                - m.omega_rad_s * m.omega_rad_s * eta[k];
+                - m.damping_rad_s * eta_dot[k]
+                - m.stiffness_rad2_s2 * eta[k];
             dx[ix::ETA + k] = eta_dot[k];
             dx[ix::ETA_DOT + k] = eta_ddot[k];
         }
-        let aux = Aux {
+        Aux {
             airspeed_mps: v,
             alpha_rad: alpha,
             beta_rad: beta,
-            mach: v / frozen.air.speed_of_sound_mps,
-            qbar_pa: qbar,
+            mach: v * frozen.inv_speed_of_sound_spm,
+            qbar_pa: 0.5 * frozen.air.density_kgpm3 * v2,
             specific_force_mps2: specific_force,
             omega_dot_rad_s2: omega_dot,
             eta_ddot,
             velocity_ned_mps: v_ned,
-        };
-        (dx, aux)
+        }
     }
 
     /// One classical RK4 step of `h_s` from `x`, with surface loads `start` at the step's start
@@ -688,27 +846,48 @@ impl Model {
         x: &StateVector,
         h_s: f64,
     ) -> (StateVector, Aux) {
-        let mid = Loads::mid(start, end);
-        let add = |x: &StateVector, k: &StateVector, f: f64| -> StateVector {
-            core::array::from_fn(|i| x[i] + f * k[i])
-        };
-        let (k1, aux) = self.derivative(frozen, start, x);
-        let (k2, _) = self.derivative(frozen, &mid, &add(x, &k1, 0.5 * h_s));
-        let (k3, _) = self.derivative(frozen, &mid, &add(x, &k2, 0.5 * h_s));
-        let (k4, _) = self.derivative(frozen, end, &add(x, &k3, h_s));
-        let mut out: StateVector = core::array::from_fn(|i| {
-            x[i] + h_s / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        });
-        let norm = libm::sqrt(
-            out[ix::Q0] * out[ix::Q0]
-                + out[ix::Q1] * out[ix::Q1]
-                + out[ix::Q2] * out[ix::Q2]
-                + out[ix::Q3] * out[ix::Q3],
-        );
-        for component in &mut out[ix::Q0..=ix::Q3] {
-            *component /= norm;
-        }
+        let mut out = *x;
+        let aux = self.rk4_mut(frozen, start, end, &mut out, h_s);
         (out, aux)
+    }
+
+    /// [`rk4`](Self::rk4) in place on `x`.
+    pub fn rk4_mut(
+        &self,
+        frozen: &Frozen,
+        start: &Loads,
+        end: &Loads,
+        x: &mut StateVector,
+        h_s: f64,
+    ) -> Aux {
+        let mid = Loads::mid(start, end);
+        let half = 0.5 * h_s;
+        let mut k1 = [0.0; STATE_COUNT];
+        let mut k2 = [0.0; STATE_COUNT];
+        let mut k3 = [0.0; STATE_COUNT];
+        let mut k4 = [0.0; STATE_COUNT];
+        let aux = self.derivative_mut(frozen, start, x, &mut k1);
+        let stage: StateVector = core::array::from_fn(|i| x[i] + half * k1[i]);
+        self.derivative_mut(frozen, &mid, &stage, &mut k2);
+        let stage: StateVector = core::array::from_fn(|i| x[i] + half * k2[i]);
+        self.derivative_mut(frozen, &mid, &stage, &mut k3);
+        let stage: StateVector = core::array::from_fn(|i| x[i] + h_s * k3[i]);
+        self.derivative_mut(frozen, end, &stage, &mut k4);
+        let sixth = h_s / 6.0;
+        for i in 0..STATE_COUNT {
+            x[i] += sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        let norm = libm::sqrt(
+            x[ix::Q0] * x[ix::Q0]
+                + x[ix::Q1] * x[ix::Q1]
+                + x[ix::Q2] * x[ix::Q2]
+                + x[ix::Q3] * x[ix::Q3],
+        );
+        let inv_norm = 1.0 / norm;
+        for component in &mut x[ix::Q0..=ix::Q3] {
+            *component *= inv_norm;
+        }
+        aux
     }
 }
 
@@ -729,14 +908,9 @@ mod tests {
         };
         let frozen = Frozen {
             air,
-            wind_body_mps: [0.0; 3],
-            aero: AeroPoint::default(),
-            effects: [[0.0; LOAD_COUNT]; SURFACE_COUNT],
-            thrust_force_n: 0.0,
-            thrust_moment_nm: [0.0; 3],
-            thrust_modal_n: [0.0; MODE_COUNT],
-            thrust_n: [0.0; 4],
+            inv_speed_of_sound_spm: 1.0 / air.speed_of_sound_mps,
             sin_cos_lat: (0.0, 1.0),
+            ..Frozen::default()
         };
         (model, frozen)
     }
@@ -866,6 +1040,37 @@ mod tests {
                 "{}: ζ {zeta_measured}",
                 mode.name
             );
+        }
+    }
+
+    #[test]
+    fn mach_table_reproduces_the_data_interpolation_and_the_surface_effects() {
+        // The tables are piecewise linear in Mach at any flap angle (see `MachTable`), so the
+        // tabulated coefficients and effects equal the direct interpolation to rounding, at
+        // breakpoints, between them, between flap settings and beyond the ends.
+        let data = AircraftData::b747().expect("data");
+        for flaps in [0.0, 12.5, 30.0] {
+            let model = Model::new(&data, 270_000.0, flaps);
+            for mach in [0.1, 0.2, 0.3, 0.65, 0.7, 0.8, 0.9, 0.95] {
+                let direct = data.aero_at(mach, flaps);
+                let effects = model.surface_effects(&direct);
+                let mut aero = AeroPoint::default();
+                let mut table = [[0.0; LOAD_COUNT]; SURFACE_COUNT];
+                model.mach_table.at(mach, &mut aero, &mut table);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+                assert!(
+                    close(aero.cm_alpha, direct.cm_alpha)
+                        && close(aero.cl_delta_a, direct.cl_delta_a)
+                        && close(aero.spoiler_scale, direct.spoiler_scale)
+                        && close(aero.cd0, direct.cd0),
+                    "flaps {flaps}, M {mach}"
+                );
+                for (row, want) in table.iter().zip(effects.iter()) {
+                    for (a, b) in row.iter().zip(want.iter()) {
+                        assert!(close(*a, *b), "flaps {flaps}, M {mach}: {a} vs {b}");
+                    }
+                }
+            }
         }
     }
 }

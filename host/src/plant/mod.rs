@@ -39,7 +39,7 @@ pub use turbulence::{DiscreteGust, EnvironmentConfig, TurbulenceSeverity};
 
 use actuators::ActuatorBank;
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
-use dynamics::{euler_from_quaternion, ix, Aux, Loads, Model, StateVector, MODE_COUNT};
+use dynamics::{euler_from_quaternion, ix, Aux, Frozen, Loads, Model, StateVector, MODE_COUNT};
 use faults::CHANNEL_COUNT;
 use fcc::inputs::{Input, INPUT_COUNT};
 use sensors::Sensors;
@@ -183,10 +183,14 @@ pub struct Plant {
     sensors: Sensors,
     x: StateVector,
     aux: Aux,
+    /// What the current step holds constant, rebuilt in place at each step's start.
+    frozen: Frozen,
     thrust_n: [f64; 4],
     step_s: f64,
     plant_rate_hz: f64,
     steps_per_command: u64,
+    /// Steps left until the next command sample (0: sample at this step).
+    steps_to_sample: u64,
     command_period_s: f64,
     step_index: u64,
 }
@@ -247,17 +251,19 @@ impl Plant {
             ),
             x,
             aux: Aux::default(),
+            frozen: Frozen::default(),
             thrust_n: [0.0; 4],
             step_s,
             plant_rate_hz: config.plant_rate_hz,
             steps_per_command: steps_per_command as u64,
+            steps_to_sample: 0,
             command_period_s: config.command_period_s,
             step_index: 0,
         };
-        let (frozen, loads) = plant.freeze();
-        let (_, aux) = plant.model.derivative(&frozen, &loads, &plant.x);
+        let loads = plant.freeze();
+        let (_, aux) = plant.model.derivative(&plant.frozen, &loads, &plant.x);
         plant.aux = aux;
-        plant.thrust_n = frozen.thrust_n;
+        plant.thrust_n = plant.frozen.thrust_n;
         let truth = plant.truth();
         plant.sensors = Sensors::new(
             config.sensors,
@@ -302,9 +308,11 @@ impl Plant {
         (self.environment.wind_ned_mps, gust)
     }
 
-    fn freeze(&self) -> (dynamics::Frozen, Loads) {
+    /// Rebuild `self.frozen` for a step from the current state; the surface loads now.
+    fn freeze(&mut self) -> Loads {
         let (wind, gust) = self.wind_and_gusts();
-        let frozen = self.model.freeze(
+        self.model.freeze_mut(
+            &mut self.frozen,
             &self.atmosphere,
             &self.x,
             wind,
@@ -313,34 +321,36 @@ impl Plant {
             self.actuators.efficiency(),
             self.actuators.flamed_out(),
         );
-        let loads = self.model.loads(&frozen, self.actuators.effective());
-        (frozen, loads)
+        self.model.loads(&self.frozen, self.actuators.effective())
     }
 
     /// Advance one plant step with the FCC's commands `commands` (held: they are sampled only
     /// at the start of each command period).
     pub fn step(&mut self, commands: &[f64; INPUT_COUNT]) {
-        if self.step_index % self.steps_per_command == 0 {
+        let sample = self.steps_to_sample == 0;
+        if sample {
             self.actuators
                 .latch_commands(commands, self.command_period_s);
+            self.steps_to_sample = self.steps_per_command;
         }
+        self.steps_to_sample -= 1;
         let h = self.step_s;
         self.turbulence
             .advance(h, self.aux.airspeed_mps, self.x[ix::ALT]);
-        let (frozen, start) = self.freeze();
+        let start = self.freeze();
         let t_end = (self.step_index + 1) as f64 * h;
         self.actuators
             .advance(h, t_end, self.aux.alpha_rad, self.aux.beta_rad);
-        let end = self.model.loads(&frozen, self.actuators.effective());
-        let (x, aux) = self.model.rk4(&frozen, &start, &end, &self.x, h);
-        self.x = x;
-        self.aux = aux;
-        self.thrust_n = frozen.thrust_n;
+        let end = self.model.loads(&self.frozen, self.actuators.effective());
+        self.aux = self
+            .model
+            .rk4_mut(&self.frozen, &start, &end, &mut self.x, h);
+        self.thrust_n = self.frozen.thrust_n;
         self.step_index += 1;
         // The sensor lags see the truth once per command period (held between): the air data
         // lags are 50 ms and slower, so this costs nothing in accuracy and saves the air-data
         // computations on nine steps in ten.
-        if self.step_index % self.steps_per_command == 0 {
+        if self.steps_to_sample == 0 {
             let truth = self.truth();
             self.sensors.advance(self.command_period_s, &truth);
         }
