@@ -19,7 +19,7 @@
 
 use super::aircraft::AircraftData;
 use super::faults::{is_active, ActuatorFault, ActuatorFaultKind, OscillationMode};
-use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT, SURFACE_COUNT};
+use fcc::inputs::{Input, ACTUATORS, INPUT_COUNT, SURFACE_COUNT};
 
 /// Time constant with which a disconnected surface settles at its float angle (s): an
 /// undamped surface would flutter, but the actuator's damping orifices keep it a lag. [E]
@@ -35,13 +35,19 @@ struct FaultRuntime {
 /// The actuators of all 24 inputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ActuatorBank {
-    applied: [Option<f64>; INPUT_COUNT],
+    /// ũ of each input, valid once `latched` (the first command has been sampled).
+    applied: [f64; INPUT_COUNT],
+    latched: bool,
     state: [f64; INPUT_COUNT],
     position: [f64; INPUT_COUNT],
     effective: [f64; INPUT_COUNT],
     flamed_out: [bool; 4],
     efficiency: [f64; INPUT_COUNT],
     surface_gain: [f64; INPUT_COUNT],
+    /// Position limits (min, max) and rate limit per second of each input, from
+    /// `fcc::inputs::ACTUATORS`.
+    limits: [(f64, f64); INPUT_COUNT],
+    rate_max: [f64; INPUT_COUNT],
     faults: Vec<ActuatorFault>,
     runtime: Vec<FaultRuntime>,
     spool_tau_idle_s: f64,
@@ -83,13 +89,16 @@ impl ActuatorBank {
             faults.len()
         ];
         Self {
-            applied: [None; INPUT_COUNT],
+            applied: *positions,
+            latched: false,
             state: *positions,
             position: *positions,
             effective: *positions,
             flamed_out: [false; 4],
             efficiency: [1.0; INPUT_COUNT],
             surface_gain,
+            limits: core::array::from_fn(|i| limits(Input::ALL[i])),
+            rate_max: core::array::from_fn(|i| f64::from(ACTUATORS[i].rate_max)),
             faults,
             runtime,
             spool_tau_idle_s: e.spool_tau_idle_s,
@@ -104,155 +113,192 @@ impl ActuatorBank {
     /// from the previous ũ to u̇_max·Ts. A command that is not a number holds the previous ũ
     /// (or the middle of the range before any), as the FCC's own model does.
     pub fn latch_commands(&mut self, commands: &[f64; INPUT_COUNT], period_s: f64) {
-        for (i, input) in Input::ALL.iter().enumerate() {
-            let (min, max) = limits(*input);
-            let step = f64::from(input.actuator().rate_max) * period_s;
-            let (Some(slot), Some(&u)) = (self.applied.get_mut(i), commands.get(i)) else {
-                continue;
-            };
+        for (i, (&u, slot)) in commands.iter().zip(self.applied.iter_mut()).enumerate() {
+            let (min, max) = self.limits[i];
+            let step = self.rate_max[i] * period_s;
             let limited = if u.is_nan() {
-                slot.unwrap_or(0.5 * (min + max))
+                if self.latched {
+                    *slot
+                } else {
+                    0.5 * (min + max)
+                }
             } else {
                 u.clamp(min, max)
             };
-            *slot = Some(match *slot {
-                None => limited,
-                Some(previous) => limited.clamp(previous - step, previous + step),
-            });
+            *slot = if self.latched {
+                limited.clamp(*slot - step, *slot + step)
+            } else {
+                limited
+            };
         }
+        self.latched = true;
     }
 
     /// The applied inputs ũ (the trimmed positions before any command).
     pub fn applied(&self) -> [f64; INPUT_COUNT] {
-        let mut out = self.state;
-        for (o, a) in out.iter_mut().zip(self.applied.iter()) {
-            if let Some(a) = a {
-                *o = *a;
-            }
+        if self.latched {
+            self.applied
+        } else {
+            self.state
         }
-        out
     }
 
     /// Advance every actuator over one plant step of `step_s` ending at time `t_end_s`, with
     /// the aircraft at angle of attack `alpha_rad` and sideslip `beta_rad` (for floating
     /// surfaces).
     pub fn advance(&mut self, step_s: f64, t_end_s: f64, alpha_rad: f64, beta_rad: f64) {
-        let applied = self.applied();
-        let mut loe = [1.0; INPUT_COUNT];
-        let mut kind_now: [Option<(usize, ActuatorFaultKind)>; INPUT_COUNT] = [None; INPUT_COUNT];
+        self.efficiency = [1.0; INPUT_COUNT];
+        // Per input, the schedule index of the fault that decides its motion.
+        let mut governing: [Option<usize>; INPUT_COUNT] = [None; INPUT_COUNT];
         for (k, (fault, rt)) in self.faults.iter().zip(self.runtime.iter_mut()).enumerate() {
             let i = fault.input.index();
             let active = is_active(t_end_s, fault.t_on_s, fault.t_off_s);
             if active && !rt.active {
                 rt.captured = match fault.kind {
-                    ActuatorFaultKind::ThrottleStuck => applied.get(i).copied().unwrap_or(0.0),
+                    ActuatorFaultKind::ThrottleStuck => if self.latched {
+                        self.applied.get(i)
+                    } else {
+                        self.state.get(i)
+                    }
+                    .copied()
+                    .unwrap_or(0.0),
                     _ => self.position.get(i).copied().unwrap_or(0.0),
                 };
             }
             rt.active = active;
             if active {
                 if let ActuatorFaultKind::LossOfEfficiency { factor } = fault.kind {
-                    if let Some(l) = loe.get_mut(i) {
+                    if let Some(l) = self.efficiency.get_mut(i) {
                         *l *= factor;
                     }
-                } else if let Some(slot) = kind_now.get_mut(i) {
+                } else if let Some(slot) = governing.get_mut(i) {
                     // The first scheduled active fault on an input decides its motion.
                     if slot.is_none() {
-                        *slot = Some((k, fault.kind));
+                        *slot = Some(k);
                     }
                 }
             }
         }
-        self.efficiency = loe;
-        for (i, input) in Input::ALL.iter().enumerate() {
-            let (min, max) = limits(*input);
-            let throttle = input.kind() == InputKind::Throttle;
-            let (Some(x), Some(pos), Some(&u_tilde)) =
-                (self.state.get(i), self.position.get(i), applied.get(i))
-            else {
+        let applied = if self.latched {
+            &self.applied
+        } else {
+            &self.state
+        };
+        let mut state = [0.0; INPUT_COUNT];
+        for i in 0..SURFACE_COUNT {
+            // The healthy surface: x ← x + (1 − e^(−h/τ))·(ũ − x).
+            let x = self.state[i];
+            state[i] = x + self.surface_gain[i] * (applied[i] - x);
+        }
+        for i in SURFACE_COUNT..INPUT_COUNT {
+            let x = self.state[i];
+            state[i] = x + self.spool_gain(x, step_s) * (applied[i] - x);
+        }
+        let mut position = state;
+        self.flamed_out = [false; 4];
+        for (i, k) in governing.iter().enumerate() {
+            let Some(k) = *k else {
                 continue;
             };
-            let (mut x, pos_prev) = (*x, *pos);
-            let healthy_gain = if throttle {
-                let n = x.clamp(0.0, 1.0);
-                let tau =
-                    self.spool_tau_idle_s + (self.spool_tau_max_s - self.spool_tau_idle_s) * n;
-                1.0 - libm::exp(-step_s / tau)
-            } else {
-                self.surface_gain.get(i).copied().unwrap_or(1.0)
-            };
-            let fault = kind_now.get(i).copied().flatten();
-            let captured = fault
-                .and_then(|(k, _)| self.runtime.get(k))
-                .map_or(0.0, |r| r.captured);
-            let t_on = fault
-                .and_then(|(k, _)| self.faults.get(k))
-                .map_or(0.0, |f| f.t_on_s);
-            let mut flamed = false;
-            let position = match fault.map(|(_, kind)| kind) {
-                None | Some(ActuatorFaultKind::LossOfEfficiency { .. }) => {
-                    x += healthy_gain * (u_tilde - x);
-                    x
-                }
-                Some(ActuatorFaultKind::StuckCurrent) => {
-                    x = captured;
-                    x
-                }
-                Some(ActuatorFaultKind::StuckAt { position }) => {
-                    x = position.clamp(min, max);
-                    x
-                }
-                Some(ActuatorFaultKind::Runaway { rate }) => {
-                    x = (pos_prev + rate * step_s).clamp(min, max);
-                    x
-                }
-                Some(ActuatorFaultKind::Oscillatory {
-                    mode,
-                    amplitude,
-                    frequency_hz,
-                }) => {
-                    x += healthy_gain * (u_tilde - x);
-                    let phase = 2.0 * core::f64::consts::PI * frequency_hz * (t_end_s - t_on);
-                    let oscillation = amplitude * libm::sin(phase);
-                    match mode {
-                        OscillationMode::Liquid => (x + oscillation).clamp(min, max),
-                        OscillationMode::Solid => oscillation.clamp(min, max),
-                    }
-                }
-                Some(ActuatorFaultKind::Disconnected) => {
-                    let angle = if *input == Input::Rudder {
-                        beta_rad
-                    } else {
-                        alpha_rad
-                    };
-                    let target = self.float_per_alpha.get(i).copied().unwrap_or(0.0) * angle;
-                    x += (1.0 - libm::exp(-step_s / FLOAT_TAU_S)) * (target.clamp(min, max) - x);
-                    x
-                }
-                Some(ActuatorFaultKind::FlameOut) => {
-                    flamed = true;
-                    x += (1.0 - libm::exp(-step_s / self.spool_down_tau_s))
-                        * (self.windmill_fraction - x);
-                    x
-                }
-                Some(ActuatorFaultKind::ThrottleStuck) => {
-                    x += healthy_gain * (captured - x);
-                    x
-                }
-            };
-            if let Some(s) = self.state.get_mut(i) {
-                *s = x;
+            let (x, p, flamed) = self.faulty(i, k, state[i], step_s, t_end_s, alpha_rad, beta_rad);
+            state[i] = x;
+            position[i] = p;
+            if let Some(f) = i
+                .checked_sub(SURFACE_COUNT)
+                .and_then(|e| self.flamed_out.get_mut(e))
+            {
+                *f = flamed;
             }
-            if let Some(p) = self.position.get_mut(i) {
-                *p = position;
+        }
+        self.state = state;
+        self.position = position;
+        for ((e, p), l) in self
+            .effective
+            .iter_mut()
+            .zip(self.position.iter())
+            .zip(self.efficiency.iter())
+        {
+            *e = p * l;
+        }
+    }
+
+    /// The healthy engine's spool gain over `step_s` at N1 fraction `x`: τ(n) = τ_idle +
+    /// (τ_max − τ_idle)·n.
+    fn spool_gain(&self, x: f64, step_s: f64) -> f64 {
+        let n = x.clamp(0.0, 1.0);
+        let tau = self.spool_tau_idle_s + (self.spool_tau_max_s - self.spool_tau_idle_s) * n;
+        1.0 - libm::exp(-step_s / tau)
+    }
+
+    /// The state x_act, the position and whether the engine is flamed out at the end of the
+    /// step for input `i` under fault `k` (schedule index), from the state and position at
+    /// the step's start; `healthy` is the state the input would reach without the fault.
+    #[allow(clippy::too_many_arguments)]
+    fn faulty(
+        &self,
+        i: usize,
+        k: usize,
+        healthy: f64,
+        step_s: f64,
+        t_end_s: f64,
+        alpha_rad: f64,
+        beta_rad: f64,
+    ) -> (f64, f64, bool) {
+        let (Some(fault), Some(rt), Some(&input), Some(&x0), Some(&pos_prev), Some(&(min, max))) = (
+            self.faults.get(k),
+            self.runtime.get(k),
+            Input::ALL.get(i),
+            self.state.get(i),
+            self.position.get(i),
+            self.limits.get(i),
+        ) else {
+            return (healthy, healthy, false);
+        };
+        let captured = rt.captured;
+        match fault.kind {
+            ActuatorFaultKind::LossOfEfficiency { .. } => (healthy, healthy, false),
+            ActuatorFaultKind::StuckCurrent => (captured, captured, false),
+            ActuatorFaultKind::StuckAt { position } => {
+                let x = position.clamp(min, max);
+                (x, x, false)
             }
-            if let Some(e) = self.effective.get_mut(i) {
-                *e = position * loe.get(i).copied().unwrap_or(1.0);
+            ActuatorFaultKind::Runaway { rate } => {
+                let x = (pos_prev + rate * step_s).clamp(min, max);
+                (x, x, false)
             }
-            if throttle {
-                if let Some(f) = self.flamed_out.get_mut(i - SURFACE_COUNT) {
-                    *f = flamed;
-                }
+            ActuatorFaultKind::Oscillatory {
+                mode,
+                amplitude,
+                frequency_hz,
+            } => {
+                let phase = 2.0 * core::f64::consts::PI * frequency_hz * (t_end_s - fault.t_on_s);
+                let oscillation = amplitude * libm::sin(phase);
+                let position = match mode {
+                    OscillationMode::Liquid => (healthy + oscillation).clamp(min, max),
+                    OscillationMode::Solid => oscillation.clamp(min, max),
+                };
+                (healthy, position, false)
+            }
+            ActuatorFaultKind::Disconnected => {
+                let angle = if input == Input::Rudder {
+                    beta_rad
+                } else {
+                    alpha_rad
+                };
+                let target = self.float_per_alpha.get(i).copied().unwrap_or(0.0) * angle;
+                let x =
+                    x0 + (1.0 - libm::exp(-step_s / FLOAT_TAU_S)) * (target.clamp(min, max) - x0);
+                (x, x, false)
+            }
+            ActuatorFaultKind::FlameOut => {
+                let x = x0
+                    + (1.0 - libm::exp(-step_s / self.spool_down_tau_s))
+                        * (self.windmill_fraction - x0);
+                (x, x, true)
+            }
+            ActuatorFaultKind::ThrottleStuck => {
+                let x = x0 + self.spool_gain(x0, step_s) * (captured - x0);
+                (x, x, false)
             }
         }
     }
@@ -319,7 +365,11 @@ impl ActuatorBank {
 
     /// Raw states for hashing: ũ (NaN before the first command), x_act, position, effective.
     pub fn push_bits(&self, out: &mut Vec<u64>) {
-        out.extend(self.applied.iter().map(|a| a.unwrap_or(f64::NAN).to_bits()));
+        out.extend(
+            self.applied
+                .iter()
+                .map(|&a| if self.latched { a } else { f64::NAN }.to_bits()),
+        );
         out.extend(self.state.iter().map(|x| x.to_bits()));
         out.extend(self.position.iter().map(|x| x.to_bits()));
         out.extend(self.effective.iter().map(|x| x.to_bits()));
