@@ -3,6 +3,7 @@
 pub mod fault;
 pub mod fdd;
 pub mod hil;
+pub mod run;
 pub mod trim;
 
 use clap::{Parser, Subcommand};
@@ -20,6 +21,11 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Runs the source document's Fig. 7 scenario: a stuck aileron, detected, isolated,
+    /// identified, compensated and re-admitted.
+    Demo(run::DemoArgs),
+    /// Flies a scenario in closed loop: plant, sensors and FCC over the in-memory bus.
+    Run(run::RunArgs),
     /// Injects or clears an actuator fault in a running `--viz` simulation, over the network.
     #[command(subcommand)]
     Fault(fault::FaultCommand),
@@ -35,6 +41,8 @@ pub enum Command {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Demo(args) => run::demo(&args),
+        Command::Run(args) => run::run(&args),
         Command::Fault(command) => fault::run(command),
         Command::Fdd(command) => fdd::run(command),
         Command::Hil(args) => hil::run(&args),

@@ -5,5 +5,170 @@
 //! - [`run`]: the in-process loop over the in-memory bus, one FCC cycle at a time.
 
 pub mod nodes;
+pub mod output;
 pub mod run;
 pub mod scenario;
+pub mod summary;
+
+use std::path::PathBuf;
+
+use fcc::inputs::Input;
+
+use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
+use crate::sim::run::Simulation;
+use crate::sim::scenario::LoadedScenario;
+use crate::sim::summary::{fnv1a, Assessment, Summary};
+
+/// How a run reports.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Where to write the log, the summary and the plots; nothing is written without it.
+    pub out: Option<PathBuf>,
+    /// Show a progress bar (only drawn when standard error is a terminal).
+    pub progress: bool,
+    /// Do not fly the fault-free reference: the deviations are then reported as zero (for
+    /// campaigns and tests that only assess detection).
+    pub skip_reference: bool,
+}
+
+/// A finished run.
+#[derive(Clone, Debug)]
+pub struct RunOutcome {
+    /// What `summary.json` holds.
+    pub summary: Summary,
+    /// Simulated cycles.
+    pub cycles: u64,
+    /// Frames that crossed the bus.
+    pub frames: u64,
+}
+
+/// The same scenario without its faults: the reference the deviations are measured against.
+pub fn fault_free(loaded: &LoadedScenario) -> LoadedScenario {
+    let mut reference = loaded.clone();
+    reference.scenario.actuator_fault.clear();
+    reference.scenario.sensor_fault.clear();
+    reference
+}
+
+/// The hash of a simulation's final state: every plant state's bits and the last commands.
+pub fn state_hash(sim: &Simulation) -> u64 {
+    let commands = sim
+        .record()
+        .map(|r| r.fcc.commands)
+        .unwrap_or([0.0; fcc::inputs::INPUT_COUNT]);
+    fnv1a(
+        sim.plant()
+            .state_bits()
+            .into_iter()
+            .chain(commands.iter().map(|c| u64::from(c.to_bits()))),
+    )
+}
+
+/// Flies `loaded` in closed loop (and its fault-free reference, when it has faults), writing
+/// the log, the summary and the plots to `options.out`.
+pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Result<RunOutcome> {
+    let scenario = &loaded.scenario;
+    let mut sim = Simulation::new(loaded)?;
+    let has_faults = !scenario.actuator_fault.is_empty() || !scenario.sensor_fault.is_empty();
+    let mut reference = if has_faults && !options.skip_reference {
+        Some(Simulation::new(&fault_free(loaded))?)
+    } else {
+        None
+    };
+    let mut assessment = Assessment::new(scenario);
+    let mut log = match &options.out {
+        Some(dir) => {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", dir.display()))?;
+            Some(CsvLog::create(&dir.join("log.csv"))?)
+        }
+        None => None,
+    };
+    // The plotted inputs: the faulty ones, or the inner left aileron of the paper's Fig. 7.
+    let mut plotted: Vec<Input> = scenario.actuator_fault.iter().map(|f| f.input).collect();
+    plotted.dedup();
+    if plotted.is_empty() {
+        plotted.push(Input::AileronInnerLeft);
+    }
+    let mut traces = vec![ChannelTrace::default(); plotted.len()];
+    let mut flight = FlightTrace::default();
+    let bar = if options.progress {
+        let bar = indicatif::ProgressBar::new(sim.total_cycles());
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} {msg} [{bar:40}] {percent:>3}% simulated, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar.set_message(scenario.name.clone());
+        Some(bar)
+    } else {
+        None
+    };
+    while !sim.finished() {
+        let record = *sim.step();
+        let reference_record = reference.as_mut().map(|r| *r.step());
+        assessment.observe(&record, reference_record.as_ref());
+        if let Some(log) = log.as_mut() {
+            log.write(&record)?;
+        }
+        if options.out.is_some() {
+            for (trace, input) in traces.iter_mut().zip(&plotted) {
+                trace.push(&record, *input);
+            }
+            flight.push(&record);
+        }
+        if let Some(bar) = &bar {
+            if sim.cycle() % 256 == 0 {
+                bar.set_position(sim.cycle());
+            }
+        }
+    }
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    let summary = assessment.finish(state_hash(&sim));
+    if let Some(dir) = &options.out {
+        if let Some(log) = log.as_mut() {
+            log.flush()?;
+        }
+        output::write_summary(&dir.join("summary.json"), &summary)?;
+        for (trace, input) in traces.iter().zip(&plotted) {
+            let events = events_of(&summary, *input);
+            output::plot_channel(
+                dir,
+                &format!("fdd_{}", input.name()),
+                &format!("{}: {}", scenario.name, input.name()),
+                trace,
+                &events,
+            )?;
+        }
+        output::plot_flight(dir, &scenario.name, &flight)?;
+    }
+    Ok(RunOutcome {
+        summary,
+        cycles: sim.cycle(),
+        frames: sim.frames_exchanged(),
+    })
+}
+
+/// The Fig. 7 event times of the faults on `input`.
+pub fn events_of(summary: &Summary, input: Input) -> Vec<Event> {
+    let mut events = Vec::new();
+    for fault in summary.faults.iter().filter(|f| f.actuator == input.name()) {
+        let mut add = |label: &str, t: Option<f64>| {
+            if let Some(t) = t {
+                events.push(Event {
+                    label: label.to_string(),
+                    t,
+                });
+            }
+        };
+        add("t_f,act", Some(fault.t_on));
+        add("t_f,det", fault.t_detect);
+        add("t_f,id", fault.t_identify);
+        add("t_f,dea", fault.t_off);
+        add("t_norm", fault.t_reintegrated);
+    }
+    events
+}

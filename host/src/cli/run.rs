@@ -1,0 +1,123 @@
+//! `ftc run SCENARIO` and `ftc demo`: the closed loop in one process.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::sim::scenario::{self, LoadedScenario};
+use crate::sim::summary::Summary;
+use crate::sim::{run_scenario, RunOptions};
+
+/// The demo scenario: the source document's Fig. 7 stuck aileron.
+pub const DEMO_SCENARIO: &str = include_str!("../../../scenarios/fig7-stuck-aileron.toml");
+
+/// Arguments of `ftc run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Where to write log.csv, summary.json and the plots.
+    #[arg(long, default_value = "out/run")]
+    pub out: PathBuf,
+}
+
+/// Arguments of `ftc demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Where to write log.csv, summary.json and the plots.
+    #[arg(long, default_value = "out/demo")]
+    pub out: PathBuf,
+}
+
+fn fly(loaded: &LoadedScenario, out: PathBuf) -> anyhow::Result<Summary> {
+    let started = std::time::Instant::now();
+    let outcome = run_scenario(
+        loaded,
+        &RunOptions {
+            out: Some(out.clone()),
+            progress: std::io::stderr().is_terminal(),
+            skip_reference: false,
+        },
+    )?;
+    let wall = started.elapsed().as_secs_f64();
+    println!(
+        "{}: {:.0} s simulated in {:.2} s ({:.0}x real time, reference flight included), {} bus frames; wrote {}",
+        loaded.scenario.name,
+        loaded.scenario.duration_s,
+        wall,
+        loaded.scenario.duration_s / wall,
+        outcome.frames,
+        out.display()
+    );
+    Ok(outcome.summary)
+}
+
+fn time(t: Option<f64>) -> String {
+    t.map(|t| format!("{t:.2} s")).unwrap_or_else(|| "-".into())
+}
+
+/// The table `ftc demo` and `ftc run` print.
+pub fn table(summary: &Summary) -> String {
+    let mut text = String::new();
+    for fault in &summary.faults {
+        let identified = fault
+            .identified
+            .as_ref()
+            .map(|i| match i.fault_type.as_str() {
+                "stuck" => format!("stuck at {:.3} deg", i.value.to_degrees()),
+                "runaway" => format!("runaway at {:.3} deg/s", i.value.to_degrees()),
+                "oscillatory" => format!(
+                    "oscillatory {:.3} deg at {:.2} Hz",
+                    i.value.to_degrees(),
+                    i.frequency_hz.unwrap_or(0.0)
+                ),
+                other => format!("{other} {:.3}", i.value),
+            })
+            .unwrap_or_else(|| "-".into());
+        text.push_str(&format!(
+            "{} {}\n  t_f,act  {}\n  t_f,det  {}\n  t_isol   {}\n  t_f,id   {}  ({identified})\n  t_f,dea  {}\n  t_clear  {}\n  t_norm   {}\n",
+            fault.actuator,
+            fault.fault_type,
+            time(Some(fault.t_on)),
+            time(fault.t_detect),
+            time(fault.t_isolate),
+            time(fault.t_identify),
+            time(fault.t_off),
+            time(fault.t_cleared),
+            time(fault.t_reintegrated),
+        ));
+    }
+    let d = &summary.max_deviation;
+    text.push_str(&format!(
+        "largest deviations from the fault-free flight: bank {:.2} deg, pitch {:.2} deg, heading {:.2} deg, altitude {:.1} m, airspeed {:.2} m/s\n",
+        d.bank_deg, d.pitch_deg, d.heading_deg, d.altitude_m, d.airspeed_mps
+    ));
+    text.push_str(&format!(
+        "false alarms: {}; loss of control: {}; state hash {}\n",
+        summary.false_alarms.len(),
+        if summary.loss_of_control { "YES" } else { "no" },
+        summary.state_hash
+    ));
+    text
+}
+
+/// Runs `ftc run`.
+pub fn run(args: &RunArgs) -> anyhow::Result<()> {
+    let loaded = scenario::load(&args.scenario)?;
+    let summary = fly(&loaded, args.out.clone())?;
+    print!("{}", table(&summary));
+    Ok(())
+}
+
+/// Runs `ftc demo`.
+pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
+    let loaded = scenario::from_text(DEMO_SCENARIO, "fig7-stuck-aileron (built in)")?;
+    let summary = fly(&loaded, args.out.clone())?;
+    print!("{}", table(&summary));
+    println!(
+        "plot: {}",
+        args.out.join("fdd_aileron_inner_left.png").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,252 @@
+//! The closed loop end to end: the Fig. 7 demo, the fault matrix, long fault-free flights,
+//! and determinism. Every run goes through the same path as `ftc run`: plant, sensors and FCC
+//! meeting over the in-memory bus.
+
+use fcc::inputs::Input;
+use ftc_host::sim::run::Simulation;
+use ftc_host::sim::scenario::{from_text, LoadedScenario};
+use ftc_host::sim::{run_scenario, state_hash, RunOptions};
+
+const DEMO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
+
+fn quiet() -> RunOptions {
+    RunOptions::default()
+}
+
+/// The demo, with the true stuck position read from the plant at the fault's activation.
+#[test]
+fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
+    let loaded = from_text(DEMO, "demo").unwrap();
+    let fault = loaded.scenario.actuator_fault[0];
+    assert_eq!(fault.input, Input::AileronInnerLeft);
+
+    // The position the aileron holds: fly to t_on and read the plant.
+    let mut sim = Simulation::new(&loaded).unwrap();
+    let mut stuck_at = f64::NAN;
+    while !sim.finished() {
+        let record = *sim.step();
+        if record.t_s > fault.t_on_s + 0.5 {
+            stuck_at = record.plant.actuator_positions[fault.input.index()];
+            break;
+        }
+    }
+
+    let outcome = run_scenario(&loaded, &quiet()).unwrap();
+    let summary = &outcome.summary;
+    let f = &summary.faults[0];
+    let detect = f.t_detect.expect("detected");
+    // Bound: within 0.5 s of activation (the stuck position differs from the command by a
+    // few degrees; the 0.5 s window crosses J_th = 4e-6 rad^2 s within a few tenths).
+    assert!(
+        detect - f.t_on <= 0.5,
+        "detected {:.2} s after activation",
+        detect - f.t_on
+    );
+    assert!(f.t_isolate.unwrap() - detect <= 0.06);
+    let identified = f.identified.as_ref().expect("identified");
+    assert_eq!(identified.fault_type, "stuck");
+    assert!(
+        (identified.value - stuck_at).abs().to_degrees() < 0.1,
+        "identified {:.3} deg, stuck at {:.3} deg",
+        identified.value.to_degrees(),
+        stuck_at.to_degrees()
+    );
+    // Freed at t_off: cleared after the 0.5 s window and 1 s dwell, re-admitted after that.
+    let cleared = f.t_cleared.expect("cleared");
+    assert!(cleared > f.t_off.unwrap() && cleared < f.t_off.unwrap() + 2.0);
+    assert!(f.t_reintegrated.expect("re-admitted") >= cleared);
+    assert!(
+        summary.false_alarms.is_empty(),
+        "{:?}",
+        summary.false_alarms
+    );
+    assert!(!summary.loss_of_control);
+    // Bounds on what the fault may do to the flight, against the same flight without it.
+    let d = summary.max_deviation;
+    assert!(d.bank_deg < 5.0, "bank {:.2}", d.bank_deg);
+    assert!(d.pitch_deg < 2.0, "pitch {:.2}", d.pitch_deg);
+    assert!(d.altitude_m < 30.0, "altitude {:.1}", d.altitude_m);
+}
+
+fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64) -> LoadedScenario {
+    // A jam where the surface rests would be latent: a retracted spoiler stuck retracted, or a
+    // surface stuck at the neutral its command returns to, shows nothing at component level
+    // until it is commanded away. So each surface jams off its rest position: 3 degrees
+    // (spoilers up, others trailing edge down), the stabilizer 2 degrees from neutral.
+    let stuck_rad = if input == Input::Stabilizer {
+        0.0349
+    } else {
+        0.0524
+    };
+    let fault = match kind {
+        "stuck" => format!("kind = \"stuck_at\"\nposition = {stuck_rad}"),
+        // 5 deg/s towards the stop; spoilers can only run up.
+        "runaway" => "kind = \"runaway\"\nrate = 0.0873".to_string(),
+        "oscillatory" => {
+            "kind = \"oscillatory\"\nmode = \"liquid\"\namplitude = 0.035\nfrequency_hz = 2.0"
+                .to_string()
+        }
+        _ => unreachable!(),
+    };
+    let text = format!(
+        "name = \"matrix-{name}-{kind}-{altitude_m}\"\nseed = 3\nduration_s = 16.0\n\
+         [initial]\naltitude_m = {altitude_m}\nairspeed_mps = {airspeed_mps}\n\
+         [environment]\nturbulence = \"light\"\n\
+         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 20.0\n\
+         [[actuator_fault]]\ninput = \"{name}\"\n{fault}\nt_on_s = 6.0\n",
+        name = input.name()
+    );
+    from_text(&text, "matrix").unwrap()
+}
+
+/// Every surface, stuck, running away and oscillating, in cruise and at low altitude: detected
+/// within 2 s (the stabilizer within 10 s) and isolated on the right input, with no other input
+/// isolated and no loss of control.
+#[test]
+fn fault_matrix_every_surface_three_faults_two_conditions() {
+    let conditions = [(10_000.0, 240.0), (3_000.0, 150.0)];
+    let mut cases = Vec::new();
+    for (altitude, airspeed) in conditions {
+        for input in Input::ALL.into_iter().filter(|i| i.is_surface()) {
+            for kind in ["stuck", "runaway", "oscillatory"] {
+                cases.push((input, kind, altitude, airspeed));
+            }
+        }
+    }
+    let failures: Vec<String> = std::thread::scope(|scope| {
+        let chunks: Vec<_> = cases.chunks(cases.len().div_ceil(2)).collect();
+        let handles: Vec<_> = chunks
+            .into_iter()
+            .map(|chunk| {
+                scope.spawn(move || {
+                    let mut failures = Vec::new();
+                    for &(input, kind, altitude, airspeed) in chunk {
+                        let loaded = matrix_scenario(input, kind, altitude, airspeed);
+                        let options = RunOptions {
+                            skip_reference: true,
+                            ..RunOptions::default()
+                        };
+                        let s = run_scenario(&loaded, &options).unwrap().summary;
+                        let f = &s.faults[0];
+                        let case = format!("{} {kind} at {altitude} m", input.name());
+                        if f.t_isolate.is_none() {
+                            failures.push(format!("{case}: not isolated"));
+                        }
+                        // The stabilizer is a 0.5 deg/s screw-jack trim: its command, and so
+                        // its residual, builds up slowly.
+                        let bound = if input == Input::Stabilizer {
+                            10.0
+                        } else {
+                            2.0
+                        };
+                        if let Some(t) = f.t_detect {
+                            if t - f.t_on > bound {
+                                failures
+                                    .push(format!("{case}: detected after {:.2} s", t - f.t_on));
+                            }
+                        }
+                        if !s.false_alarms.is_empty() {
+                            failures.push(format!(
+                                "{case}: other inputs isolated {:?}",
+                                s.false_alarms
+                            ));
+                        }
+                        if s.loss_of_control {
+                            failures.push(format!("{case}: loss of control"));
+                        }
+                    }
+                    failures
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    assert_eq!(cases.len(), 120);
+    assert!(
+        failures.is_empty(),
+        "{} of 120 cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// Ten simulated hours without faults, in moderate turbulence with sensor noise, in cruise and
+/// at low altitude where moderate turbulence is strongest: no input is ever isolated.
+#[test]
+fn ten_fault_free_hours_in_moderate_turbulence_give_no_false_alarm() {
+    let flights: Vec<(u64, f64, f64)> = (0..10)
+        .map(|k| {
+            if k % 2 == 0 {
+                (100 + k, 10_000.0, 240.0)
+            } else {
+                (100 + k, 3_000.0, 150.0)
+            }
+        })
+        .collect();
+    let summaries: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = flights
+            .chunks(5)
+            .map(|chunk| {
+                scope.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&(seed, altitude, airspeed)| {
+                            let text = format!(
+                                "name = \"hour-{seed}\"\nseed = {seed}\nduration_s = 3600.0\n\
+                                 [initial]\naltitude_m = {altitude}\nairspeed_mps = {airspeed}\n\
+                                 [environment]\nturbulence = \"moderate\"\n\
+                                 [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n\
+                                 [[mission]]\nt_s = 600.0\nheading_deg = 90.0\n\
+                                 [[mission]]\nt_s = 1800.0\nheading_deg = 270.0\n"
+                            );
+                            let loaded = from_text(&text, "hour").unwrap();
+                            run_scenario(&loaded, &RunOptions::default())
+                                .unwrap()
+                                .summary
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    let hours: f64 = summaries.iter().map(|s| s.duration_s).sum::<f64>() / 3600.0;
+    assert!(hours >= 10.0);
+    for s in &summaries {
+        assert!(
+            s.false_alarms.is_empty(),
+            "{}: {:?}",
+            s.scenario,
+            s.false_alarms
+        );
+        assert!(!s.loss_of_control, "{}", s.scenario);
+    }
+}
+
+#[test]
+fn same_seed_same_hash_other_seed_other_trajectory() {
+    let text = DEMO.replace("duration_s = 70.0", "duration_s = 20.0");
+    let run = |seed: u64| {
+        let t = text.replace("seed = 7", &format!("seed = {seed}"));
+        let loaded = from_text(&t, "determinism").unwrap();
+        let mut sim = Simulation::new(&loaded).unwrap();
+        while !sim.finished() {
+            sim.step();
+        }
+        state_hash(&sim)
+    };
+    assert_eq!(run(7), run(7));
+    assert_ne!(run(7), run(8));
+    // And through run_scenario, as summary.json reports it.
+    let loaded = from_text(&text, "determinism").unwrap();
+    let a = run_scenario(&loaded, &quiet()).unwrap().summary.state_hash;
+    let b = run_scenario(&loaded, &quiet()).unwrap().summary.state_hash;
+    assert_eq!(a, b);
+    assert_eq!(a, format!("{:016x}", run(7)));
+}
