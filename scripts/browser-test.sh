@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The browser test of the visualisation (tests/browser/run.mjs): headless Debian Chromium,
-# driven by playwright-core, against the real closed loop (host/examples/viz_harness).
+# driven by playwright-core, against the real closed loop (`ftc run ... --viz --realtime`).
 # Installs nothing: it needs Chromium (`apt-get install chromium`) and Node.js with npm; the
 # test's only npm package comes from the registry through `npm ci`. Screenshots go to
 # out/browser-test/. Also checks that the committed front end (host/web/dist) is what
@@ -23,7 +23,7 @@ if ! git diff --quiet --exit-code -- host/web/dist; then
   exit 1
 fi
 
-cargo build -p ftc-host --example viz_harness
+cargo build --release -p ftc-host --bin ftc
 target=${CARGO_TARGET_DIR:-target}
 (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
-CHROMIUM="$CHROMIUM" FTC_VIZ_HARNESS="$target/debug/examples/viz_harness" node tests/browser/run.mjs
+CHROMIUM="$CHROMIUM" FTC="$target/release/ftc" node tests/browser/run.mjs

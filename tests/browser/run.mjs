@@ -1,13 +1,14 @@
 // Browser test of the visualisation: Debian's headless Chromium, driven by playwright-core,
-// against the real closed loop (host/examples/viz_harness: plant + FCC at 100 Hz on the wall
-// clock behind a VizServer).
+// against the real closed loop: `ftc run scenarios/viz-cruise.toml --viz --realtime` (plant
+// and FCC over the bus at 100 Hz on the wall clock, behind the VizServer).
 //
 // Checks: the 3-D canvas renders non-blank pixels in mono, side-by-side and anaglyph; a fault
 // injected from the panel turns that surface red in the 3-D view and shows in the fault
 // monitoring display within a second; a key press reaches the server as pilot input and comes
 // back in the next state message. Screenshots go to out/browser-test/.
 //
-// Environment: FTC_VIZ_HARNESS (the harness binary), CHROMIUM (default /usr/bin/chromium).
+// Environment: FTC (the ftc binary, default target/release/ftc), CHROMIUM (default
+// /usr/bin/chromium).
 
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
@@ -17,8 +18,8 @@ import { chromium } from 'playwright-core';
 
 const ROOT = resolve(import.meta.dirname, '..', '..');
 const OUT = join(ROOT, 'out', 'browser-test');
-const HARNESS = process.env.FTC_VIZ_HARNESS ||
-  join(process.env.CARGO_TARGET_DIR || join(ROOT, 'target'), 'debug', 'examples', 'viz_harness');
+const FTC = process.env.FTC ||
+  join(process.env.CARGO_TARGET_DIR || join(ROOT, 'target'), 'release', 'ftc');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
@@ -31,18 +32,21 @@ function check(name, ok, detail = '') {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ` — ${detail}` : ''}`);
 }
 
-function startHarness() {
+function startRun() {
   return new Promise((resolveStart, reject) => {
-    const child = spawn(HARNESS, ['--bind', '127.0.0.1:0'], { stdio: ['ignore', 'pipe', 'inherit'] });
-    const timer = setTimeout(() => reject(new Error('harness did not start in 20 s')), 20000);
+    const child = spawn(FTC, ['run', join(ROOT, 'scenarios', 'viz-cruise.toml'), '--out',
+      join(ROOT, 'out', 'browser-test', 'run'), '--viz', '--viz-bind', '127.0.0.1:0', '--realtime'],
+      { stdio: ['ignore', 'inherit', 'pipe'] });
+    const timer = setTimeout(() => reject(new Error('ftc run --viz did not start in 20 s')), 20000);
     let buffer = '';
-    child.stdout.on('data', (d) => {
+    child.stderr.on('data', (d) => {
       buffer += d;
-      const m = buffer.match(/listening on (http:\/\/\S+)/);
+      process.stderr.write(d);
+      const m = buffer.match(/visualisation on (http:\/\/\S+)/);
       if (m) { clearTimeout(timer); resolveStart({ child, url: m[1] }); }
     });
     child.on('error', (e) => { clearTimeout(timer); reject(e); });
-    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`harness exited (${code})`)); });
+    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`ftc run exited (${code})`)); });
   });
 }
 
@@ -83,7 +87,7 @@ async function canvasStats(page) {
 
 async function main() {
   mkdirSync(OUT, { recursive: true });
-  const { child, url } = await startHarness();
+  const { child, url } = await startRun();
   const profile = mkdtempSync(join(tmpdir(), 'ftc-chromium-'));
   let context;
   try {

@@ -20,6 +20,44 @@ pub struct RunArgs {
     /// Where to write log.csv, summary.json and the plots.
     #[arg(long, default_value = "out/run")]
     pub out: PathBuf,
+    /// The live view and controls.
+    #[command(flatten)]
+    pub live: LiveArgs,
+}
+
+/// Flags of a live run: visualisation, fault control panel, FlightGear, pacing.
+#[derive(Debug, Args, Clone)]
+pub struct LiveArgs {
+    /// Serve the 3-D view, cockpit displays and fault control panel while the run goes.
+    #[arg(long)]
+    pub viz: bool,
+    /// Address the visualisation listens on (off loopback it needs --viz-token).
+    #[arg(long, default_value = "127.0.0.1:8080")]
+    pub viz_bind: std::net::SocketAddr,
+    /// Token clients must present (required for a non-loopback --viz-bind).
+    #[arg(long)]
+    pub viz_token: Option<String>,
+    /// Origins allowed besides the server's own (for a panel served elsewhere).
+    #[arg(long)]
+    pub viz_origin: Vec<String>,
+    /// Stream FlightGear's native FDM (version 24) over UDP to HOST:PORT.
+    #[arg(long, value_name = "HOST:PORT")]
+    pub fgfs: Option<std::net::SocketAddr>,
+    /// Pace the run to the wall clock (with --viz: pause and resume from the panel).
+    #[arg(long)]
+    pub realtime: bool,
+}
+
+impl LiveArgs {
+    /// The visualisation configuration, if a live view was asked for.
+    pub fn viz_config(&self) -> Option<crate::viz::VizConfig> {
+        (self.viz || self.fgfs.is_some()).then(|| crate::viz::VizConfig {
+            bind: self.viz_bind,
+            token: self.viz_token.clone(),
+            allowed_origins: self.viz_origin.clone(),
+            fgfs: self.fgfs,
+        })
+    }
 }
 
 /// Arguments of `ftc demo`.
@@ -30,14 +68,30 @@ pub struct DemoArgs {
     pub out: PathBuf,
 }
 
-fn fly(loaded: &LoadedScenario, out: PathBuf) -> anyhow::Result<Summary> {
+fn fly(loaded: &LoadedScenario, out: PathBuf, live: Option<&LiveArgs>) -> anyhow::Result<Summary> {
     let started = std::time::Instant::now();
+    let realtime = live.is_some_and(|l| l.realtime);
+    let viz = match live.map(LiveArgs::viz_config) {
+        Some(Some(config)) => {
+            if !config.bind.ip().is_loopback() && config.token.as_deref().unwrap_or("").is_empty() {
+                return Err(crate::error::InputError::new(format!(
+                    "--viz-bind {} is not a loopback address: give --viz-token",
+                    config.bind
+                ))
+                .into());
+            }
+            Some(config)
+        }
+        _ => None,
+    };
     let outcome = run_scenario(
         loaded,
         &RunOptions {
             out: Some(out.clone()),
-            progress: std::io::stderr().is_terminal(),
+            progress: std::io::stderr().is_terminal() && !realtime,
             skip_reference: false,
+            viz,
+            realtime,
         },
     )?;
     let wall = started.elapsed().as_secs_f64();
@@ -105,7 +159,7 @@ pub fn table(summary: &Summary) -> String {
 /// Runs `ftc run`.
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let loaded = scenario::load(&args.scenario)?;
-    let summary = fly(&loaded, args.out.clone())?;
+    let summary = fly(&loaded, args.out.clone(), Some(&args.live))?;
     print!("{}", table(&summary));
     Ok(())
 }
@@ -113,7 +167,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
 /// Runs `ftc demo`.
 pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
     let loaded = scenario::from_text(DEMO_SCENARIO, "fig7-stuck-aileron (built in)")?;
-    let summary = fly(&loaded, args.out.clone())?;
+    let summary = fly(&loaded, args.out.clone(), None)?;
     print!("{}", table(&summary));
     println!(
         "plot: {}",

@@ -29,6 +29,120 @@ pub struct RunOptions {
     /// Do not fly the fault-free reference: the deviations are then reported as zero (for
     /// campaigns and tests that only assess detection).
     pub skip_reference: bool,
+    /// Serve the visualisation, cockpit and fault control panel (and FlightGear output) while
+    /// the run goes; its requests (faults, pilot inputs, modes, pause) act on the run.
+    pub viz: Option<crate::viz::VizConfig>,
+    /// Pace the run to the wall clock, one FCC period per period.
+    pub realtime: bool,
+}
+
+/// The live side of a run: the visualisation server, the cockpit it may take over, pacing.
+struct Live {
+    server: Option<crate::viz::VizServer>,
+    cockpit: Option<crate::sim::nodes::CockpitInputs>,
+    paused: bool,
+    realtime: bool,
+    period: std::time::Duration,
+    start: std::time::Instant,
+    paced_cycles: u64,
+}
+
+impl Live {
+    fn start(options: &RunOptions, period_s: f64) -> anyhow::Result<Live> {
+        let server = match &options.viz {
+            Some(config) => {
+                let server = crate::viz::VizServer::start(config.clone())?;
+                eprintln!("visualisation on http://{}", server.local_addr());
+                Some(server)
+            }
+            None => None,
+        };
+        Ok(Live {
+            server,
+            cockpit: None,
+            paused: false,
+            realtime: options.realtime,
+            period: std::time::Duration::from_secs_f64(period_s),
+            start: std::time::Instant::now(),
+            paced_cycles: 0,
+        })
+    }
+
+    /// Applies the requests that arrived; returns the faults injected, for the assessment.
+    fn handle_requests(&mut self, sim: &mut Simulation) -> Vec<crate::plant::ActuatorFault> {
+        use crate::viz::Request;
+        let mut injected = Vec::new();
+        let Some(server) = &self.server else {
+            return injected;
+        };
+        for request in server.drain_requests() {
+            let t_s = sim.plant().time_s();
+            match request {
+                Request::InjectFault(fault) => {
+                    match sim.aircraft_mut().plant_mut().inject_fault(fault) {
+                        Ok(()) => injected.push(crate::plant::ActuatorFault {
+                            t_on_s: t_s,
+                            ..fault
+                        }),
+                        Err(e) => eprintln!("fault on {} refused: {e}", fault.input.name()),
+                    }
+                }
+                Request::ClearFault(input) => sim.aircraft_mut().plant_mut().clear_fault(input),
+                Request::Pilot(pilot) => {
+                    let mut cockpit = self.cockpit.unwrap_or_else(|| sim.scripted_cockpit(t_s));
+                    cockpit.pilot = pilot;
+                    self.cockpit = Some(cockpit);
+                }
+                Request::Modes(modes) => {
+                    let mut cockpit = self.cockpit.unwrap_or_else(|| sim.scripted_cockpit(t_s));
+                    cockpit.modes = modes;
+                    self.cockpit = Some(cockpit);
+                }
+                Request::Pause => self.paused = true,
+                Request::Resume => {
+                    self.paused = false;
+                    // Pacing restarts from now: the pause is not made up for by running fast.
+                    self.start = std::time::Instant::now();
+                    self.paced_cycles = 0;
+                }
+            }
+        }
+        if self.cockpit.is_some() {
+            sim.set_cockpit(self.cockpit);
+        }
+        injected
+    }
+
+    fn publish(&self, sim: &Simulation) {
+        if let (Some(server), Some(record)) = (&self.server, sim.record()) {
+            let snapshot = crate::viz::Snapshot::new(
+                record.t_s,
+                &record.plant,
+                &record.fcc,
+                &record.cockpit.pilot,
+                &record.cockpit.modes,
+                self.paused,
+            )
+            .with_faults(&sim.plant().active_faults());
+            server.publish(&snapshot);
+        }
+    }
+
+    /// Sleeps to the next absolute deadline when paced (never accumulating drift).
+    fn pace(&mut self) {
+        if self.realtime || self.paused {
+            let pause_poll = std::time::Duration::from_millis(20);
+            if self.paused {
+                std::thread::sleep(pause_poll);
+                return;
+            }
+            self.paced_cycles += 1;
+            let due = self.start + self.period.mul_f64(self.paced_cycles as f64);
+            if let Some(wait) = due.checked_duration_since(std::time::Instant::now()) {
+                std::thread::sleep(wait);
+            }
+        }
+    }
 }
 
 /// A finished run.
@@ -105,7 +219,16 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
     } else {
         None
     };
+    let mut live = Live::start(options, scenario.fcc_period_s())?;
     while !sim.finished() {
+        for fault in live.handle_requests(&mut sim) {
+            assessment.add_fault(&fault);
+        }
+        if live.paused {
+            live.publish(&sim);
+            live.pace();
+            continue;
+        }
         let record = *sim.step();
         let reference_record = reference.as_mut().map(|r| *r.step());
         assessment.observe(&record, reference_record.as_ref());
@@ -123,6 +246,8 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
                 bar.set_position(sim.cycle());
             }
         }
+        live.publish(&sim);
+        live.pace();
     }
     if let Some(bar) = bar {
         bar.finish_and_clear();

@@ -198,6 +198,26 @@ impl Assessment {
                 .any(|f| position_sensor_of(f.sensor) == Some(input) && f.t_on_s <= t_s)
     }
 
+    /// A fault injected while the run goes (from the fault control panel): it is reported like
+    /// a scheduled one, and the reference flight does not have it.
+    pub fn add_fault(&mut self, fault: &ActuatorFault) {
+        let (fault_type, params) = kind_and_params(fault);
+        self.scenario.actuator_fault.push(*fault);
+        self.faults.push(FaultSummary {
+            actuator: fault.input.name().to_string(),
+            fault_type,
+            params,
+            t_on: fault.t_on_s,
+            t_off: fault.t_off_s,
+            t_detect: None,
+            t_isolate: None,
+            t_identify: None,
+            identified: None,
+            t_cleared: None,
+            t_reintegrated: None,
+        });
+    }
+
     /// One cycle of the faulty run, and the same cycle of the fault-free reference (None when
     /// the scenario has no faults).
     pub fn observe(&mut self, record: &CycleRecord, reference: Option<&CycleRecord>) {
