@@ -24,7 +24,9 @@ fn main() -> anyhow::Result<()> {
     let mut t = 0.0;
     let mut heading = 0.0;
     while t < seconds {
-        text.push_str(&format!("[[mission]]\nt_s = {t}\nheading_deg = {heading}\n"));
+        text.push_str(&format!(
+            "[[mission]]\nt_s = {t}\nheading_deg = {heading}\n"
+        ));
         t += 120.0;
         heading = if heading == 0.0 { 30.0 } else { 0.0 };
     }
