@@ -4,6 +4,9 @@
 //! surface is stuck, so that its identifier collects and evaluates its window. Inputs are
 //! precomputed and system construction is not timed; criterion reports the time per step.
 
+// A measurement harness, not the control path: the core's no-panic lints do not apply.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
+
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};

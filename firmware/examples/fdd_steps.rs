@@ -7,6 +7,9 @@
 //! the difference in N, so start-up and construction cancel out; `baseline` runs the same loop
 //! without the FDD, to subtract the cost of making the inputs.
 
+// A measurement harness, not the control path: the core's no-panic lints do not apply.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
+
 use std::hint::black_box;
 
 use fcc::fdd::residual::InputNonlinearity;
