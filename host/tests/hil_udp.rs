@@ -312,6 +312,8 @@ fn a_session_over_its_budget_exits_with_code_3_from_both_binaries() {
         .args(["hil", scenario, "--mode", "lockstep", "--duration-s", "0.5"])
         .args(["--udp", &host_address, &fcc_address])
         .args(["--budget-latency-p99-us", "0.001"])
+        .arg("--fcc-report")
+        .arg(&report)
         .arg("--out")
         .arg(&dir)
         .output()
@@ -330,6 +332,7 @@ fn a_session_over_its_budget_exits_with_code_3_from_both_binaries() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["timing"]["cycles"], 50);
+    assert!(summary["state_hash"].is_string(), "{summary}");
     assert!(!summary["timing"]["budget"]["exceeded"]
         .as_array()
         .unwrap()

@@ -15,7 +15,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use ftc_host::cli::hil::{budget_of, timing_text};
+use ftc_host::cli::hil::{budget_of, timing_text, write_atomically};
 use ftc_host::error::{InputError, EXIT_BAD_INPUT};
 use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
 use ftc_host::hil::timing::Budget;
@@ -94,7 +94,7 @@ fn run(args: &Args) -> anyhow::Result<bool> {
         },
     )?;
     if let Some(path) = &args.report {
-        std::fs::write(path, serde_json::to_string_pretty(&report)? + "\n")?;
+        write_atomically(path, &(serde_json::to_string_pretty(&report)? + "\n"))?;
     }
     println!("outputs_digest {}", report.outputs_digest);
     print!("{}", timing_text(&report.timing));

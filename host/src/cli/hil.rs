@@ -11,6 +11,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use crate::hil::fcc_side::FccReport;
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
 use crate::hil::timing::{Budget, TimingReport};
 use crate::hil::{load_budget, session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
@@ -46,6 +47,14 @@ pub struct HilArgs {
     /// period after its release; the rest of the period is the plant's.
     #[arg(long, default_value_t = 0.75)]
     pub command_window: f64,
+    /// fcc-hil's report of the same session (`fcc-hil --report`), read once it appears (for
+    /// up to `--fcc-report-wait-s`): it completes the summary with `ftc run`'s state hash and
+    /// the FCC's fault times.
+    #[arg(long)]
+    pub fcc_report: Option<PathBuf>,
+    /// Seconds to wait for `--fcc-report` to appear after the session.
+    #[arg(long, default_value_t = 10.0)]
+    pub fcc_report_wait_s: f64,
     /// A TOML file whose `[timing]` table sets the budget.
     #[arg(long)]
     pub budget: Option<PathBuf>,
@@ -115,6 +124,32 @@ pub fn budget_of(file: Option<&PathBuf>, flags: &Budget) -> anyhow::Result<Budge
     Ok(base.overridden_by(flags))
 }
 
+/// Reads fcc-hil's report, waiting up to `wait_s` for it to appear (it is written by rename,
+/// so a file that exists is whole).
+pub fn read_fcc_report(path: &std::path::Path, wait_s: f64) -> anyhow::Result<FccReport> {
+    let until = std::time::Instant::now() + std::time::Duration::from_secs_f64(wait_s.max(0.0));
+    loop {
+        match std::fs::read_to_string(path) {
+            Ok(text) => {
+                return serde_json::from_str(&text)
+                    .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
+            }
+            Err(_) if std::time::Instant::now() < until => {
+                std::thread::sleep(std::time::Duration::from_millis(50))
+            }
+            Err(e) => anyhow::bail!("{}: fcc-hil's report did not appear: {e}", path.display()),
+        }
+    }
+}
+
+/// Writes `text` to `path` whole or not at all (a temporary file renamed over it).
+pub fn write_atomically(path: &std::path::Path, text: &str) -> std::io::Result<()> {
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(".partial");
+    std::fs::write(&temporary, text)?;
+    std::fs::rename(&temporary, path)
+}
+
 /// Runs the session.
 pub fn run(args: &HilArgs) -> anyhow::Result<()> {
     let loaded = scenario::load(&args.scenario)?;
@@ -128,7 +163,7 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         ),
         budget: budget_of(args.budget.as_ref(), &args.limits)?,
     };
-    let summary: HilSummary = with_bus(
+    let mut summary: HilSummary = with_bus(
         &args.bus,
         HostSession {
             loaded: &loaded,
@@ -136,6 +171,9 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
             bus: args.bus.describe(),
         },
     )?;
+    if let Some(path) = &args.fcc_report {
+        summary.complete_with(&read_fcc_report(path, args.fcc_report_wait_s)?);
+    }
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)?;
         std::fs::write(

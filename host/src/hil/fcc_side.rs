@@ -7,10 +7,12 @@
 //!   when the cycle timeout passes (then on what it has, as a real FCC would); a message gone
 //!   stale is not waited for until it is heard again. Its time is
 //!   `Instant::of_step(k, T)`, so it computes what the in-process `FccNode` computes.
-//! - **Real time**: the schedule is anchored at the arrival of the first measurement frame;
-//!   release j is `anchor + phase + j·T` and runs cycle `k0 + j` (k0: that frame's cycle) on
-//!   whatever arrived. A release the loop wakes too late for is skipped and counted; the FCC's
-//!   time stays the release's, k·T.
+//! - **Real time**: release j is `anchor + phase + j·T` and runs cycle `k0 + j` (k0: the
+//!   first measurement frame's cycle) on whatever arrived. The anchor follows the aircraft's
+//!   schedule: it is the earliest `arrival(k) − (k − k0)·T` seen so far, where arrival(k) is
+//!   when the receive thread queued the first frame of cycle k, so one late cycle of the
+//!   aircraft's does not shift the FCC's phase for good. A release the loop wakes too late for
+//!   is skipped and counted; the FCC's time stays the release's, k·T.
 //!
 //! The cockpit (sidestick, throttle levers, flight control panel) is wired to the FCC, not to
 //! the bus: its inputs are the scenario's script, the same function of k·T the in-process run
@@ -342,7 +344,11 @@ pub fn run<P: BusPort>(
         Mode::Lockstep => 0,
         Mode::Realtime => u64::from(first.unwrap_or(0)),
     };
-    let schedule = Schedule::new(anchor_ns.saturating_add(config.phase_ns), period_ns);
+    let mut schedule = Schedule::new(anchor_ns.saturating_add(config.phase_ns), period_ns);
+    if let Some(first) = first {
+        // The first cycle's arrival was taken by the wait above; the anchor is its pop time.
+        let _ = link.take_first_arrival(first);
+    }
     let mut ended_early = false;
     let mut j = 0u64;
     while k0 + j < cycles {
@@ -385,6 +391,19 @@ pub fn run<P: BusPort>(
         if start.saturating_sub(progress.last_frame_ns) > config.idle_timeout_ns {
             ended_early = true;
             break;
+        }
+        if config.mode == Mode::Realtime {
+            // Half the counter space away from this cycle: no arrival older than that is kept.
+            let _ = link.take_first_arrival(counter.wrapping_add(128));
+            if let Some(arrival) = link.take_first_arrival(counter) {
+                let anchor = arrival
+                    .saturating_sub(j.saturating_mul(period_ns))
+                    .saturating_add(config.phase_ns);
+                // Earlier by less than a period: the aircraft's schedule, not a stray frame.
+                if anchor < schedule.start_ns && schedule.start_ns - anchor < period_ns {
+                    schedule.start_ns = anchor;
+                }
+            }
         }
         let frames = side.step(k);
         let report = link.send(&frames);

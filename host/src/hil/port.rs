@@ -19,15 +19,15 @@ use std::collections::VecDeque;
 use std::io;
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
 use std::os::fd::{AsFd, OwnedFd};
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 use std::time::Duration;
 
 use embedded_can::nb::Can;
-use hil_bridge::transport::{drain_into, send_cycle, RxQueue, SendReport};
+use hil_bridge::transport::{poll_frames, send_cycle, RxQueue, SendReport};
 use hil_bridge::wire::udp::{decode_datagram, encode_datagram, MAX_DATAGRAM_LEN};
-use hil_bridge::Frame;
+use hil_bridge::{Frame, Repr};
 use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
 
 use super::clock::now_ns;
@@ -209,6 +209,8 @@ struct Arrivals {
 struct Shared<P> {
     port: Mutex<P>,
     queue: RxQueue<QUEUE_CAPACITY>,
+    // Per rolling-counter value: when a frame carrying it was first queued (ns, 0 = none).
+    first_arrival_ns: [AtomicU64; 256],
     arrivals: Mutex<Arrivals>,
     arrived: Condvar,
     stop: AtomicBool,
@@ -245,6 +247,7 @@ impl<P: BusPort> Link<P> {
         let shared = Arc::new(Shared {
             port: Mutex::new(port),
             queue: RxQueue::new(),
+            first_arrival_ns: std::array::from_fn(|_| AtomicU64::new(0)),
             arrivals: Mutex::new(Arrivals::default()),
             arrived: Condvar::new(),
             stop: AtomicBool::new(false),
@@ -292,6 +295,13 @@ impl<P: BusPort> Link<P> {
         }
     }
 
+    /// When the receive thread first queued a valid message carrying rolling counter
+    /// `counter` since the last call for it (ns); clears it for the counter's next use.
+    pub fn take_first_arrival(&self, counter: u8) -> Option<u64> {
+        let slot = self.shared.first_arrival_ns.get(usize::from(counter))?;
+        Some(slot.swap(0, Ordering::Relaxed)).filter(|&t| t != 0)
+    }
+
     /// Frames dropped because the queue was full.
     pub fn overflows(&self) -> u32 {
         self.shared.queue.overflows()
@@ -330,7 +340,17 @@ fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
                 continue;
             }
         }
-        let report = drain_into(&mut *lock(&shared.port), &shared.queue, DRAIN_BATCH);
+        let now = now_ns();
+        let report = poll_frames(&mut *lock(&shared.port), DRAIN_BATCH, |frame| {
+            if let Some(slot) = Repr::parse(&frame)
+                .ok()
+                .and_then(|repr| shared.first_arrival_ns.get(usize::from(repr.counter)))
+            {
+                let _ = slot.compare_exchange(0, now, Ordering::Relaxed, Ordering::Relaxed);
+            }
+            // A full queue counts the overflow itself.
+            let _ = shared.queue.push(frame);
+        });
         if report.errors > 0 {
             shared
                 .receive_errors
