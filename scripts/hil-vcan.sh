@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# The HIL sessions over SocketCAN, in the QEMU guest of hil-bridge/vcan-vm/run.sh (or directly
+# where the kernel has vcan):
+#   1. hil-bridge's vcan tests;
+#   2. a lockstep session of scenarios/fig7-stuck-aileron.toml, fcc-hil and ftc hil both on
+#      vcan0, with unknown-identifier and malformed frames injected by cansend during it: the
+#      state hash and the fault times must equal `ftc run`'s (computed here, before the guest);
+#   3. a real-time session at 100 Hz for 60 s held to a budget, with cansend injecting a
+#      malformed frame, an unknown identifier and a replayed (repeated, hence old) measurement
+#      frame at t = 20 s: each must be counted and rejected by the FCC and cause no isolation.
+# Every figure is printed; the guest's summaries come back on the serial console between
+# HIL-JSON markers and are saved in $HIL_VCAN_OUT (default target/hil-vcan).
+#
+# Usage: scripts/hil-vcan.sh [run.sh options, e.g. --timeout 600]
+# Needs: apt-get install -y qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio jq
+# Exit status: 0 all checks passed; 1 a check failed; run.sh's codes otherwise (2 missing
+# requirement, 124 timeout).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/.." && pwd)
+cd "$repo"
+command -v jq >/dev/null || { echo "hil-vcan: needs jq" >&2; exit 2; }
+started=$(date +%s)
+target=${CARGO_TARGET_DIR:-$repo/target}
+out=${HIL_VCAN_OUT:-$target/hil-vcan}
+rm -rf "$out" && mkdir -p "$out"
+scenario=scenarios/fig7-stuck-aileron.toml
+# The real-time budget of the 1-vCPU TCG guest at 100 Hz (docs/hil.md): at most 2 % of the
+# 6,000 cycles missed (measured 1 %: an emulated vCPU on a shared machine stalls up to ~30 ms),
+# and a p99 latency inside the command window (FCC phase 5 ms, window 0.9 T = 9 ms).
+realtime_budget=(--budget-missed-deadlines "${HIL_VCAN_MAX_MISSED:-120}" --budget-latency-p99-us "${HIL_VCAN_MAX_P99_US:-9000}")
+
+echo "hil-vcan: building (release)" >&2
+cargo build --release -p ftc-host --bins
+vcan_tests=$(cargo test -p hil-bridge --features socketcan --test vcan --no-run --message-format=json 2>/dev/null \
+  | sed -n 's/.*"executable":"\([^"]*\)".*/\1/p' | tail -n 1)
+[[ -n "$vcan_tests" ]] || { echo "hil-vcan: building the vcan tests failed" >&2; exit 1; }
+ftc="$target/release/ftc"
+fcc_hil="$target/release/fcc-hil"
+
+echo "hil-vcan: the in-process reference (ftc run)" >&2
+"$ftc" run "$scenario" --out "$out/run" >/dev/null
+jq '{state_hash, faults}' "$out/run/summary.json" > "$out/reference.json"
+
+guest="$out/guest.sh"
+cat > "$guest" <<GUEST
+#!/bin/sh
+# Runs inside the guest (chrooted into this machine's root, /run writable).
+set -u
+w=/run/hil && mkdir -p \$w
+fail=0
+check() { if [ "\$2" = "\$3" ]; then echo "HIL-CHECK ok   \$1: \$2"; else echo "HIL-CHECK FAIL \$1: got \$2, want \$3"; fail=1; fi; }
+emit() { echo "HIL-JSON-BEGIN \$1"; cat "\$2"; echo "HIL-JSON-END \$1"; }
+
+echo "== hil-bridge vcan tests"
+"$vcan_tests" --ignored --test-threads=1 || fail=1
+
+echo "== lockstep over vcan0, with injected unknown-id and malformed frames"
+t0=\$(date +%s)
+"$fcc_hil" --scenario $scenario --can vcan0 --mode lockstep --report \$w/fcc-lockstep.json > \$w/fcc-lockstep.txt 2>&1 &
+fcc=\$!
+( sleep 3; cansend vcan0 7FF#0011223344556677; cansend vcan0 136#0102; sleep 2; cansend vcan0 1F4#00 ) &
+"$ftc" hil $scenario --can vcan0 --mode lockstep --fcc-report \$w/fcc-lockstep.json --out \$w/lockstep || fail=1
+wait \$fcc || fail=1
+cat \$w/fcc-lockstep.txt
+echo "HIL-TIME lockstep \$((\$(date +%s) - t0)) s"
+jq '{timing, state_hash, faults, plant_state_hash}' \$w/lockstep/summary.json > \$w/lockstep.json
+emit lockstep \$w/lockstep.json
+emit fcc-lockstep \$w/fcc-lockstep.json
+check "lockstep state_hash" "\$(jq -r .state_hash \$w/lockstep/summary.json)" "$(jq -r .state_hash "$out/reference.json")"
+check "lockstep fault times" "\$(jq -c .faults \$w/lockstep/summary.json)" '$(jq -c .faults "$out/reference.json")'
+check "lockstep incomplete cycles" "\$(jq .timing.incomplete_cycles \$w/lockstep/summary.json)" 0
+check "lockstep FCC unknown ids (2 injected)" "\$(jq .timing.frames.unknown_id \$w/fcc-lockstep.json)" 2
+check "lockstep FCC malformed (1 injected)" "\$(jq .timing.frames.malformed \$w/fcc-lockstep.json)" 1
+
+echo "== real time at 100 Hz for 60 s, cansend injections at t = 20 s"
+t0=\$(date +%s)
+chrt -f 50 "$fcc_hil" --scenario $scenario --can vcan0 --mode realtime --duration-s 60 --phase-us 5000 --report \$w/fcc-realtime.json > \$w/fcc-realtime.txt 2>&1 &
+fcc=\$!
+( sleep 20
+  cansend vcan0 136#0102
+  cansend vcan0 7FF#0011223344556677
+  # A measurement frame replayed: a repeat of its counter, or older by the time it is back.
+  frame=\$(candump -L -n 1 vcan0,136:7FF | cut -d' ' -f3)
+  cansend vcan0 "\$frame"
+  echo "injected 136#0102, 7FF#0011223344556677 and a replay of \$frame" ) &
+inject=\$!
+chrt -f 40 "$ftc" hil $scenario --can vcan0 --mode realtime --duration-s 60 --command-window 0.9 --fcc-report \$w/fcc-realtime.json --out \$w/realtime ${realtime_budget[*]}
+status=\$?
+wait \$fcc; wait \$inject
+cat \$w/fcc-realtime.txt
+echo "HIL-TIME realtime \$((\$(date +%s) - t0)) s"
+jq '{timing, faults, bus_fault_states}' \$w/realtime/summary.json > \$w/realtime.json
+emit realtime \$w/realtime.json
+emit fcc-realtime \$w/fcc-realtime.json
+check "realtime budget (exit status)" \$status 0
+check "realtime FCC unknown ids (1 injected)" "\$(jq .timing.frames.unknown_id \$w/fcc-realtime.json)" 1
+check "realtime FCC malformed (1 injected)" "\$(jq .timing.frames.malformed \$w/fcc-realtime.json)" 1
+check "realtime FCC replay rejected" "\$(jq '.timing.frames.repeated + .timing.frames.out_of_order' \$w/fcc-realtime.json)" 1
+echo "HIL-FIGURE realtime false alarms \$(jq '.false_alarms | length' \$w/fcc-realtime.json)"
+exit \$fail
+GUEST
+chmod +x "$guest"
+
+echo "hil-vcan: into the guest" >&2
+set +e
+# QEMU runs at SCHED_FIFO priority HIL_VCAN_CHRT (default 10; empty: normal scheduling). On a
+# loaded machine an ordinary QEMU is descheduled for up to half a second, which the guest sees
+# as a stalled clock; the kernel's RT throttling still leaves 5 % of each CPU to the rest.
+prefix=()
+chrt_priority=${HIL_VCAN_CHRT-10}
+[[ -n "$chrt_priority" ]] && prefix=(chrt -f "$chrt_priority")
+"${prefix[@]}" "$repo/hil-bridge/vcan-vm/run.sh" "$@" -- /bin/sh "$guest" 2>&1 | tee "$out/console.log"
+status=${PIPESTATUS[0]}
+set -e
+# The guest's summaries, back from the console.
+for name in lockstep fcc-lockstep realtime fcc-realtime; do
+  tr -d '\r' < "$out/console.log" | sed -n "/^HIL-JSON-BEGIN $name\$/,/^HIL-JSON-END $name\$/p" | sed '1d;$d' > "$out/$name.json" || true
+done
+grep -a "HIL-CHECK" "$out/console.log" | tr -d '\r' >&2 || true
+echo "hil-vcan: $(( $(date +%s) - started )) s in all; results in $out" >&2
+exit "$status"
