@@ -109,6 +109,21 @@ impl ActuatorBank {
         }
     }
 
+    /// Scales the surfaces' time constants τ by `scale` (a plant that differs from the FCC's
+    /// nominal actuator models); a scale that is not positive and finite leaves τ nominal.
+    pub fn scale_surface_tau(&mut self, scale: &[f64; SURFACE_COUNT], step_s: f64) {
+        for ((gain, spec), &k) in self
+            .surface_gain
+            .iter_mut()
+            .zip(ACTUATORS.iter())
+            .zip(scale)
+        {
+            if k.is_finite() && k > 0.0 {
+                *gain = 1.0 - libm::exp(-step_s / (k * f64::from(spec.tau_s)));
+            }
+        }
+    }
+
     /// Sample the FCC's commands (eq. 8): clamp to the position limits, then limit the change
     /// from the previous ũ to u̇_max·Ts. A command that is not a number holds the previous ũ
     /// (or the middle of the range before any), as the FCC's own model does.

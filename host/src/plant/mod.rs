@@ -41,7 +41,7 @@ use actuators::ActuatorBank;
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
 use dynamics::{euler_from_quaternion, ix, Aux, Frozen, Loads, Model, StateVector, MODE_COUNT};
 use faults::CHANNEL_COUNT;
-use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
 use sensors::Sensors;
 use serde::{Deserialize, Serialize};
 use turbulence::Turbulence;
@@ -68,6 +68,14 @@ pub struct PlantConfig {
     pub plant_rate_hz: f64,
     /// The FCC's command period Ts (s): commands are sampled and held at this period.
     pub command_period_s: f64,
+    /// Scale of each surface actuator's time constant τ against `fcc::inputs::ACTUATORS`
+    /// (parametric uncertainty: the FCC's actuator models keep the nominal τ); default 1.
+    #[serde(default = "nominal_tau_scale")]
+    pub surface_tau_scale: [f64; SURFACE_COUNT],
+}
+
+fn nominal_tau_scale() -> [f64; SURFACE_COUNT] {
+    [1.0; SURFACE_COUNT]
 }
 
 /// Default plant rate (Hz).
@@ -94,6 +102,7 @@ impl PlantConfig {
             sensors: SensorConfig::default(),
             plant_rate_hz: DEFAULT_PLANT_RATE_HZ,
             command_period_s: DEFAULT_COMMAND_PERIOD_S,
+            surface_tau_scale: nominal_tau_scale(),
         })
     }
 }
@@ -230,12 +239,13 @@ impl Plant {
         let atmosphere = Atmosphere {
             temperature_offset_k: config.environment.temperature_offset_k,
         };
-        let actuators = ActuatorBank::new(
+        let mut actuators = ActuatorBank::new(
             &config.aircraft,
             &config.initial.inputs,
             config.actuator_faults.clone(),
             step_s,
         );
+        actuators.scale_surface_tau(&config.surface_tau_scale, step_s);
         let turbulence = Turbulence::new(config.environment.turbulence, config.environment.seed);
         let mut plant = Plant {
             model,

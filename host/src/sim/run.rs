@@ -6,14 +6,14 @@
 
 use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
 use fcc::fcc::{FccConfig, FccOutputs};
-use fcc::inputs::INPUT_COUNT;
+use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
 use hil_bridge::transport::MemoryBus;
 use hil_bridge::Frame;
 
 use crate::error::InputError;
-use crate::plant::{Plant, PlantConfig, PlantState, SensorConfig};
+use crate::plant::{AircraftData, Plant, PlantConfig, PlantState, SensorConfig, Trim};
 use crate::sim::nodes::{AircraftNode, CockpitInputs, FccNode};
-use crate::sim::scenario::LoadedScenario;
+use crate::sim::scenario::{LoadedScenario, Scenario};
 
 /// Frames one direction of the bus holds: more than a cycle's worth either way.
 const BUS_CAPACITY: usize = 32;
@@ -62,8 +62,7 @@ impl Simulation {
     pub fn new(loaded: &LoadedScenario) -> Result<Simulation, InputError> {
         let scenario = &loaded.scenario;
         let origin = &scenario.name;
-        let mut config = PlantConfig::trimmed(&scenario.trim_conditions(), scenario.seed)
-            .map_err(|e| InputError::new(format!("{origin}: initial condition: {e}")))?;
+        let mut config = plant_config(scenario)?;
         config.environment = scenario.environment_config();
         config.actuator_faults = scenario.actuator_fault.clone();
         config.sensor_faults = scenario.sensor_fault.clone();
@@ -210,6 +209,33 @@ impl Simulation {
             cockpit,
         })
     }
+}
+
+/// The plant's configuration before the run's environment, faults and rates: the aircraft as
+/// the scenario's `[uncertainty]` makes it (nominal without one), trimmed as it truly is. The
+/// FCC is not told: its models stay nominal.
+pub fn plant_config(scenario: &Scenario) -> Result<PlantConfig, InputError> {
+    let origin = &scenario.name;
+    let bad = |e: String| InputError::new(format!("{origin}: initial condition: {e}"));
+    let Some(uncertainty) = scenario.uncertainty else {
+        return PlantConfig::trimmed(&scenario.trim_conditions(), scenario.seed)
+            .map_err(|e| bad(e.to_string()));
+    };
+    let nominal = AircraftData::b747().map_err(|e| bad(e.to_string()))?;
+    let aircraft = uncertainty.apply(&nominal);
+    let initial =
+        Trim::solve(&aircraft, &scenario.trim_conditions()).map_err(|e| bad(e.to_string()))?;
+    Ok(PlantConfig {
+        aircraft,
+        initial,
+        environment: scenario.environment_config(),
+        actuator_faults: Vec::new(),
+        sensor_faults: Vec::new(),
+        sensors: SensorConfig::default(),
+        plant_rate_hz: scenario.plant_rate_hz,
+        command_period_s: scenario.fcc_period_s(),
+        surface_tau_scale: [uncertainty.actuator_tau_scale; SURFACE_COUNT],
+    })
 }
 
 /// The pressure altitude the air-data sensor reports at geometric altitude `altitude_m` (the

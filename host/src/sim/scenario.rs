@@ -36,6 +36,13 @@
 //! t_end_s = 8.0
 //! stick_roll = 0.5               # sidestick roll -1..1 (flies in manual lateral mode)
 //!
+//! [uncertainty]                  # the simulated aircraft only; the FCC's models stay nominal
+//! mass_scale = 1.03              # true mass = weight_kg × mass_scale
+//! cg_shift_m = -0.4              # centre of gravity, forward positive (body x)
+//! inertia_scale = [1.1, 0.95, 1.0]  # Ixx, Iyy, Izz (Ixz by the root of Ixx's and Izz's)
+//! actuator_tau_scale = 1.2       # every surface actuator's τ
+//! aero_scale = { cm_alpha = 0.9, cl_p = 1.1, cn_beta = 0.85, control_effectiveness = 0.95 }
+//!
 //! [[actuator_fault]]
 //! input = "aileron_inner_left"
 //! kind = "stuck_at"              # stuck_current | stuck_at | runaway | loss_of_efficiency |
@@ -142,6 +149,185 @@ pub struct PilotSegment {
     pub pedals: f64,
 }
 
+/// Scale factors of named aerodynamic derivatives (every Mach point and flap setting).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AeroScale {
+    /// Cmα (static stability).
+    #[serde(default = "one")]
+    pub cm_alpha: f64,
+    /// Cmq (pitch damping).
+    #[serde(default = "one")]
+    pub cm_q: f64,
+    /// Clβ (dihedral effect).
+    #[serde(default = "one")]
+    pub cl_beta: f64,
+    /// Clp (roll damping).
+    #[serde(default = "one")]
+    pub cl_p: f64,
+    /// Cnβ (directional stability).
+    #[serde(default = "one")]
+    pub cn_beta: f64,
+    /// Cnr (yaw damping).
+    #[serde(default = "one")]
+    pub cn_r: f64,
+    /// Every control derivative: ailerons, spoilers, elevators, stabilizer, rudder.
+    #[serde(default = "one")]
+    pub control_effectiveness: f64,
+}
+
+impl Default for AeroScale {
+    fn default() -> Self {
+        Self {
+            cm_alpha: 1.0,
+            cm_q: 1.0,
+            cl_beta: 1.0,
+            cl_p: 1.0,
+            cn_beta: 1.0,
+            cn_r: 1.0,
+            control_effectiveness: 1.0,
+        }
+    }
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn ones3() -> [f64; 3] {
+    [1.0; 3]
+}
+
+/// Parametric uncertainty of the simulated aircraft against its data file. It changes the plant
+/// only (the aircraft is trimmed as it truly is); the FCC's on-board model stays nominal, which
+/// is what a robustness assessment needs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Uncertainty {
+    /// True mass over `initial.weight_kg` (the inertia follows the mass table at the true mass).
+    #[serde(default = "one")]
+    pub mass_scale: f64,
+    /// Centre of gravity shift from the data's reference, forward positive (m). The moments of
+    /// the aerodynamic forces are transferred to the shifted point (Cm −= Δx/c̄·CL terms,
+    /// Cn −= Δx/b·CY terms), the surfaces', engines' and sensor's arms move by Δx; the inertia's
+    /// parallel-axis change (m·Δx², under 0.1 % for a metre) is neglected.
+    #[serde(default)]
+    pub cg_shift_m: f64,
+    /// Ixx, Iyy, Izz scale factors.
+    #[serde(default = "ones3")]
+    pub inertia_scale: [f64; 3],
+    /// Aerodynamic derivative scale factors.
+    #[serde(default)]
+    pub aero_scale: AeroScale,
+    /// Scale of every surface actuator's time constant τ.
+    #[serde(default = "one")]
+    pub actuator_tau_scale: f64,
+}
+
+impl Default for Uncertainty {
+    fn default() -> Self {
+        Self {
+            mass_scale: 1.0,
+            cg_shift_m: 0.0,
+            inertia_scale: [1.0; 3],
+            aero_scale: AeroScale::default(),
+            actuator_tau_scale: 1.0,
+        }
+    }
+}
+
+impl Uncertainty {
+    /// Checks that every factor is positive and finite and the shift finite.
+    pub fn check(&self) -> Result<(), String> {
+        let a = &self.aero_scale;
+        let factors = [
+            ("mass_scale", self.mass_scale),
+            ("inertia_scale[0]", self.inertia_scale[0]),
+            ("inertia_scale[1]", self.inertia_scale[1]),
+            ("inertia_scale[2]", self.inertia_scale[2]),
+            ("actuator_tau_scale", self.actuator_tau_scale),
+            ("aero_scale.cm_alpha", a.cm_alpha),
+            ("aero_scale.cm_q", a.cm_q),
+            ("aero_scale.cl_beta", a.cl_beta),
+            ("aero_scale.cl_p", a.cl_p),
+            ("aero_scale.cn_beta", a.cn_beta),
+            ("aero_scale.cn_r", a.cn_r),
+            ("aero_scale.control_effectiveness", a.control_effectiveness),
+        ];
+        for (name, value) in factors {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(format!("{name} = {value} must be positive and finite"));
+            }
+        }
+        if !(self.cg_shift_m.is_finite() && self.cg_shift_m.abs() <= 5.0) {
+            return Err(format!(
+                "cg_shift_m = {} must be within ±5 m",
+                self.cg_shift_m
+            ));
+        }
+        Ok(())
+    }
+
+    /// The aircraft as it truly is: `nominal` with these factors applied.
+    pub fn apply(&self, nominal: &crate::plant::AircraftData) -> crate::plant::AircraftData {
+        let mut data = nominal.clone();
+        let [sx, sy, sz] = self.inertia_scale;
+        for m in &mut data.mass {
+            m.ixx_kgm2 *= sx;
+            m.iyy_kgm2 *= sy;
+            m.izz_kgm2 *= sz;
+            m.ixz_kgm2 *= (sx * sz).sqrt();
+        }
+        let dx = self.cg_shift_m;
+        let (kc, kb) = (
+            dx / data.geometry.mean_chord_m,
+            dx / data.geometry.wing_span_m,
+        );
+        let a = &self.aero_scale;
+        for point in data.aero.iter_mut().flat_map(|c| c.point.iter_mut()) {
+            point.cm_alpha *= a.cm_alpha;
+            point.cm_q *= a.cm_q;
+            point.cl_beta *= a.cl_beta;
+            point.cl_p *= a.cl_p;
+            point.cn_beta *= a.cn_beta;
+            point.cn_r *= a.cn_r;
+            let e = a.control_effectiveness;
+            for d in [
+                &mut point.cl_delta_a,
+                &mut point.cn_delta_a,
+                &mut point.cl_delta_e,
+                &mut point.cm_delta_e,
+                &mut point.cl_ih,
+                &mut point.cm_ih,
+                &mut point.cy_delta_r,
+                &mut point.cll_delta_r,
+                &mut point.cn_delta_r,
+                &mut point.spoiler_scale,
+            ] {
+                *d *= e;
+            }
+            // M about a point Δx ahead of the reference: M − Δx·L (and N − Δx·Y).
+            point.cm0 -= kc * point.cl0;
+            point.cm_alpha -= kc * point.cl_alpha;
+            point.cm_q -= kc * point.cl_q;
+            point.cm_delta_e -= kc * point.cl_delta_e;
+            point.cm_ih -= kc * point.cl_ih;
+            point.cn_beta -= kb * point.cy_beta;
+            point.cn_p -= kb * point.cy_p;
+            point.cn_r -= kb * point.cy_r;
+            point.cn_delta_r -= kb * point.cy_delta_r;
+        }
+        for surface in &mut data.surface {
+            surface.x_arm_m += dx;
+        }
+        for engine in &mut data.engines.position {
+            engine.x_m -= dx;
+        }
+        data.sensor_station.x_m -= dx;
+        data
+    }
+}
+
 /// A scenario file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -178,6 +364,9 @@ pub struct Scenario {
     /// Sensor faults.
     #[serde(default)]
     pub sensor_fault: Vec<SensorFault>,
+    /// Parametric uncertainty of the simulated aircraft; absent: the nominal data.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<Uncertainty>,
 }
 
 fn default_fcc_rate() -> u32 {
@@ -274,6 +463,11 @@ impl Scenario {
                 ))
             })?;
         }
+        if let Some(uncertainty) = &self.uncertainty {
+            uncertainty
+                .check()
+                .map_err(|e| InputError::new(format!("{origin}: uncertainty: {e}")))?;
+        }
         for (k, fault) in self.sensor_fault.iter().enumerate() {
             fault
                 .check(k)
@@ -287,12 +481,13 @@ impl Scenario {
         1.0 / f64::from(self.fcc_rate_hz)
     }
 
-    /// The trim conditions of the initial state.
+    /// The trim conditions of the initial state (at the true mass, under uncertainty).
     pub fn trim_conditions(&self) -> TrimConditions {
+        let mass_scale = self.uncertainty.map_or(1.0, |u| u.mass_scale);
         TrimConditions {
             altitude_m: self.initial.altitude_m,
             airspeed_mps: self.initial.airspeed_mps,
-            weight_kg: self.initial.weight_kg,
+            weight_kg: self.initial.weight_kg * mass_scale,
             flaps_deg: self.initial.flaps_deg,
             temperature_offset_k: self.environment.temperature_offset_k,
             latitude_rad: 0.0,
