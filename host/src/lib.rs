@@ -4,6 +4,7 @@
 //! The FCC core itself is the `fcc` crate; nothing here reaches into it except through its
 //! public step functions and, in the closed loop, through the bus's frames.
 
+pub mod campaign;
 pub mod cli;
 pub mod error;
 pub mod fdd_file;

@@ -1,5 +1,6 @@
 //! The `ftc` command line: one module per subcommand, each with its arguments and its `run`.
 
+pub mod campaign;
 pub mod fault;
 pub mod fdd;
 pub mod hil;
@@ -21,6 +22,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Monte Carlo campaigns: `ftc campaign CAMPAIGN.toml --out DIR`, resumable, shardable;
+    /// `merge` combines shards, `bench` measures runs per second.
+    Campaign(campaign::CampaignArgs),
     /// Runs the source document's Fig. 7 scenario: a stuck aileron, detected, isolated,
     /// identified, compensated and re-admitted.
     Demo(run::DemoArgs),
@@ -41,6 +45,7 @@ pub enum Command {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Campaign(args) => campaign::run(args),
         Command::Demo(args) => run::demo(&args),
         Command::Run(args) => run::run(&args),
         Command::Fault(command) => fault::run(command),

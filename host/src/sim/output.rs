@@ -162,7 +162,7 @@ pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
 /// The font the plots use (DejaVu Sans, shipped with the project: see its license file).
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
-fn ensure_font() {
+pub(crate) fn ensure_font() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // The bytes are valid TrueType; a failure would only lose the labels.

@@ -1,0 +1,165 @@
+//! `ftc campaign`: Monte Carlo campaigns (run, resume, shard, merge, bench).
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand};
+
+use crate::campaign::{self, spec::Campaign, Plan, Shard};
+
+/// `ftc campaign CAMPAIGN.toml --out DIR`, or one of its subcommands.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct CampaignArgs {
+    /// A subcommand; without one, flies the campaign.
+    #[command(subcommand)]
+    pub command: Option<CampaignCommand>,
+    /// Flying a campaign.
+    #[command(flatten)]
+    pub run: CampaignRunArgs,
+}
+
+/// Flying a campaign.
+#[derive(Debug, Args)]
+pub struct CampaignRunArgs {
+    /// The campaign file.
+    pub campaign: Option<PathBuf>,
+    /// The campaign directory (finished runs in it are kept: a second call resumes).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Fly only shard I of N (`I/N`; `N` alone takes I from SLURM_ARRAY_TASK_ID or
+    /// JOB_COMPLETION_INDEX).
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Fly at most this many unfinished runs, then stop (run again to resume).
+    #[arg(long)]
+    pub max_runs: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The campaign subcommands.
+#[derive(Debug, Subcommand)]
+pub enum CampaignCommand {
+    /// Merges shard results (files, or directories holding shard-*.parquet) into one report.
+    Merge {
+        /// Shard files or directories.
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// Where the merged results, metrics and report go.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Measures runs per second on 1, 2, ... threads (nothing is written).
+    Bench {
+        /// The campaign file.
+        campaign: PathBuf,
+        /// Runs flown per measurement.
+        #[arg(long, default_value_t = 200)]
+        runs: usize,
+        /// Thread counts to measure, comma separated.
+        #[arg(long, default_value = "1,2", value_delimiter = ',')]
+        threads: Vec<usize>,
+    },
+}
+
+fn print_metrics(metrics: &campaign::metrics::Metrics) {
+    println!(
+        "{} runs ({} failed), {} with a fault: false alarms {} ({:.2}/h over {:.3} h), missed \
+         {:.1} %, detection delay median {} s, isolation correct {:.1} %, loss of control {}",
+        metrics.runs,
+        metrics.failed_runs,
+        metrics.fault_runs,
+        metrics.false_alarms,
+        metrics.false_alarm_rate_per_h,
+        metrics.exposure_h,
+        100.0 * metrics.missed_detection_rate,
+        metrics
+            .detection_delay_s
+            .p50
+            .map_or("-".into(), |v| format!("{v:.3}")),
+        100.0 * metrics.isolation_correct_rate,
+        metrics.control.loss_of_control
+    );
+}
+
+/// Runs `ftc campaign`.
+pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
+    match args.command {
+        Some(CampaignCommand::Merge { inputs, out }) => {
+            let metrics = campaign::merge(&inputs, &out)?;
+            print_metrics(&metrics);
+            println!("merged into {}", out.display());
+            Ok(())
+        }
+        Some(CampaignCommand::Bench {
+            campaign: path,
+            runs,
+            threads,
+        }) => {
+            let campaign = Campaign::load(&path)?;
+            let mut base = None;
+            println!("threads  runs/s  speed-up");
+            for t in threads {
+                let rate = campaign::bench(&campaign, runs, t)?;
+                let first = *base.get_or_insert(rate);
+                println!("{t:>7}  {rate:>6.1}  {:>7.2}", rate / first);
+            }
+            Ok(())
+        }
+        None => fly(&args.run),
+    }
+}
+
+fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
+    let missing = |what: &str| crate::error::InputError::new(format!("ftc campaign: {what}"));
+    let path = args
+        .campaign
+        .as_ref()
+        .ok_or_else(|| missing("give the campaign file"))?;
+    let out = args
+        .out
+        .as_ref()
+        .ok_or_else(|| missing("give the campaign directory with --out DIR"))?;
+    let campaign = Campaign::load(path)?;
+    let shard = match &args.shard {
+        Some(text) => Shard::parse(text, |k| std::env::var(k).ok())?,
+        None => Shard::WHOLE,
+    };
+    let plan = Plan {
+        threads: args.threads,
+        shard,
+        max_runs: args.max_runs,
+        progress: !args.quiet,
+    };
+    let outcome = campaign::run(&campaign, out, &plan)?;
+    let finished = outcome.kept + outcome.flown;
+    println!(
+        "shard {}/{}: {} runs, {} kept, {} flown in {:.1} s ({:.1} runs/s)",
+        shard.index,
+        shard.count,
+        outcome.shard_runs,
+        outcome.kept,
+        outcome.flown,
+        outcome.wall_s,
+        outcome.flown as f64 / outcome.wall_s.max(1e-9)
+    );
+    match (&outcome.metrics, &outcome.records) {
+        (Some(metrics), _) => {
+            print_metrics(metrics);
+            println!("report: {}", out.join("report.md").display());
+        }
+        (None, Some(_)) => println!(
+            "shard complete: {}; merge the shards with `ftc campaign merge`",
+            out.join(shard.file_name()).display()
+        ),
+        (None, None) => println!(
+            "{finished} of {} runs finished; run the same command again to resume",
+            outcome.shard_runs
+        ),
+    }
+    Ok(())
+}

@@ -1,0 +1,287 @@
+//! Campaigns end to end: a thousand short runs give the same metrics on one thread and on two,
+//! as one shard and as three shards merged; an interrupted campaign resumes without losing a
+//! finished run; every run replays from its own scenario file; a malformed campaign file is
+//! refused with an error that names the problem (exit code 2).
+
+use std::path::{Path, PathBuf};
+
+use ftc_host::campaign::{self, spec::Campaign, Plan, Shard};
+use ftc_host::error::InputError;
+use ftc_host::sim::scenario::{from_text, load};
+use ftc_host::sim::{run_scenario, RunOptions};
+
+fn campaign_text(runs: usize) -> String {
+    format!(
+        r#"
+name = "identity"
+seed = 2024
+runs = {runs}
+duration_s = 3.0
+fault_free_fraction = 0.2
+
+[flight]
+altitude_m = [4000.0, 11000.0]
+airspeed_mps = [200.0, 250.0]
+weight_kg = [262000.0, 282000.0]
+heading_deg = [0.0, 360.0]
+temperature_offset_k = [-10.0, 10.0]
+turbulence = ["none", "light", "moderate"]
+
+[fault]
+kinds = ["stuck_at", "runaway", "oscillatory", "loss_of_efficiency"]
+onset_s = [0.3, 1.0]
+[fault.size]
+stuck_at = [0.001, 0.05]
+runaway = [0.002, 0.05]
+oscillatory = [0.001, 0.02]
+loss_of_efficiency = [0.1, 0.9]
+oscillation_hz = [0.5, 3.0]
+
+[uncertainty]
+mass_scale = [0.99, 1.01]
+cg_shift_m = [-0.5, 0.5]
+inertia_scale = [0.9, 1.1]
+aero_scale = [0.9, 1.1]
+actuator_tau_scale = [0.8, 1.25]
+"#
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ftc-campaign-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn parse(text: &str) -> Campaign {
+    Campaign::parse(text, "test.toml", Path::new(".")).expect("campaign parses")
+}
+
+#[test]
+fn a_thousand_runs_give_the_same_metrics_on_one_and_two_threads_and_on_three_shards() {
+    let campaign = parse(&campaign_text(1000));
+    let start = std::time::Instant::now();
+
+    let whole = scratch("whole");
+    let one = campaign::run(
+        &campaign,
+        &whole,
+        &Plan {
+            threads: 1,
+            ..Plan::default()
+        },
+    )
+    .unwrap();
+    let one_thread_s = start.elapsed().as_secs_f64();
+    let metrics = one.metrics.expect("a whole campaign has metrics");
+    assert_eq!(metrics.runs, 1000);
+    assert_eq!(metrics.failed_runs, 0, "every drawn run flies");
+
+    let sharded = scratch("sharded");
+    for index in 0..3 {
+        let outcome = campaign::run(
+            &campaign,
+            &sharded,
+            &Plan {
+                threads: 2,
+                shard: Shard { index, count: 3 },
+                ..Plan::default()
+            },
+        )
+        .unwrap();
+        assert!(outcome.records.is_some() && outcome.metrics.is_none());
+    }
+    let merged_dir = sharded.join("merged");
+    let merged = campaign::merge(std::slice::from_ref(&sharded), &merged_dir).unwrap();
+    eprintln!(
+        "1000 runs: {one_thread_s:.1} s on 1 thread; 3 shards on 2 threads {:.1} s",
+        start.elapsed().as_secs_f64() - one_thread_s
+    );
+    assert_eq!(metrics, merged);
+    let (a, _) = campaign::table::read(&whole.join("results.parquet")).unwrap();
+    let (b, _) = campaign::table::read(&merged_dir.join("results.parquet")).unwrap();
+    assert_eq!(a, b, "every run's record is the same");
+    assert_eq!(
+        std::fs::read(whole.join("metrics.json")).unwrap(),
+        std::fs::read(merged_dir.join("metrics.json")).unwrap()
+    );
+
+    // The campaign assesses something: faults detected, few missed outside the latent kinds.
+    eprintln!(
+        "{}",
+        std::fs::read_to_string(whole.join("report.md")).unwrap()
+    );
+    assert!(metrics.fault_runs > 700);
+    assert!(metrics.detection_delay_s.count > 300);
+    for file in ["report.md", "detection_delay.png", "fault_matrix.svg"] {
+        assert!(whole.join(file).exists(), "{file}");
+    }
+
+    // Run 42 replays from its own scenario file, bit for bit.
+    let replay = load(&campaign::run_file(&whole, 42)).unwrap();
+    let outcome = run_scenario(
+        &replay,
+        &RunOptions {
+            skip_reference: true,
+            ..RunOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(outcome.summary.state_hash, a[42].state_hash);
+    assert_eq!(
+        outcome.summary.faults.first().and_then(|f| f.t_detect),
+        a[42].t_detect
+    );
+
+    let _ = std::fs::remove_dir_all(&whole);
+    let _ = std::fs::remove_dir_all(&sharded);
+}
+
+#[test]
+fn an_interrupted_campaign_resumes_and_keeps_its_finished_runs() {
+    let campaign = parse(&campaign_text(30));
+    let dir = scratch("resume");
+    let partial = campaign::run(
+        &campaign,
+        &dir,
+        &Plan {
+            threads: 2,
+            max_runs: Some(12),
+            ..Plan::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((partial.kept, partial.flown), (0, 12));
+    assert!(partial.records.is_none() && partial.metrics.is_none());
+    let results = dir.join("results");
+    let mut before: Vec<(PathBuf, Vec<u8>)> = std::fs::read_dir(&results)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            let bytes = std::fs::read(&p).unwrap();
+            (p, bytes)
+        })
+        .collect();
+    before.sort();
+    assert_eq!(before.len(), 12);
+
+    let resumed = campaign::run(
+        &campaign,
+        &dir,
+        &Plan {
+            threads: 2,
+            ..Plan::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((resumed.kept, resumed.flown), (12, 18));
+    for (path, bytes) in &before {
+        assert_eq!(
+            &std::fs::read(path).unwrap(),
+            bytes,
+            "{} kept",
+            path.display()
+        );
+    }
+
+    let fresh_dir = scratch("fresh");
+    let fresh = campaign::run(&campaign, &fresh_dir, &Plan::default()).unwrap();
+    assert_eq!(resumed.metrics.unwrap(), fresh.metrics.unwrap());
+    assert_eq!(resumed.records, fresh.records);
+
+    // Another campaign in the same directory is refused, not mixed in.
+    let other = parse(&campaign_text(31));
+    let error = campaign::run(&other, &dir, &Plan::default()).unwrap_err();
+    assert!(error.downcast_ref::<InputError>().is_some(), "{error:#}");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&fresh_dir);
+}
+
+#[test]
+fn a_malformed_campaign_is_refused_naming_the_problem() {
+    let cases = [
+        (
+            campaign_text(10).replace("runs = 10", "runs = 0"),
+            "runs = 0",
+        ),
+        (
+            campaign_text(10).replace("fault_free_fraction", "fault_free_fractoin"),
+            "fault_free_fractoin",
+        ),
+        (
+            campaign_text(10).replace("onset_s = [0.3, 1.0]", "onset_s = [0.3, 5.0]"),
+            "fault.onset_s",
+        ),
+        (
+            campaign_text(10).replace("kinds = [", "inputs = [\"aileron_middle\"]\nkinds = ["),
+            "aileron_middle",
+        ),
+        (
+            campaign_text(10).replace("stuck_at = [0.001, 0.05]\n", ""),
+            "fault.size.stuck_at",
+        ),
+        (
+            campaign_text(10).replace("mass_scale = [0.99, 1.01]", "mass_scale = [0.5, 1.5]"),
+            "mass_scale",
+        ),
+    ];
+    for (text, named) in cases {
+        let error = Campaign::parse(&text, "bad.toml", Path::new(".")).unwrap_err();
+        let message = error.to_string();
+        assert!(
+            message.contains("bad.toml") && message.contains(named),
+            "{message}"
+        );
+    }
+    // Through the command line, the error is an InputError: `ftc` exits with code 2 for it.
+    let dir = scratch("malformed");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.toml");
+    std::fs::write(&file, campaign_text(10).replace("runs = 10", "runs = -1")).unwrap();
+    let args = ftc_host::cli::campaign::CampaignArgs {
+        command: None,
+        run: ftc_host::cli::campaign::CampaignRunArgs {
+            campaign: Some(file),
+            out: Some(dir.join("out")),
+            threads: 1,
+            shard: None,
+            max_runs: None,
+            quiet: true,
+        },
+    };
+    let error = ftc_host::cli::campaign::run(args).unwrap_err();
+    assert!(error.downcast_ref::<InputError>().is_some(), "{error:#}");
+    assert!(format!("{error:#}").contains("runs"), "{error:#}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn uncertainty_changes_the_plant_only_and_nominal_factors_change_nothing() {
+    let base = "name = \"u\"\nseed = 3\nduration_s = 2.0\n[initial]\naltitude_m = 9000.0\nairspeed_mps = 230.0\n";
+    let hash = |text: &str| {
+        let loaded = from_text(text, "u").unwrap();
+        run_scenario(&loaded, &RunOptions::default())
+            .unwrap()
+            .summary
+            .state_hash
+    };
+    let nominal = hash(base);
+    let ones = "mass_scale = 1.0\ncg_shift_m = 0.0\ninertia_scale = [1.0, 1.0, 1.0]\n\
+                actuator_tau_scale = 1.0\naero_scale = { cm_alpha = 1.0, cl_p = 1.0 }\n";
+    assert_eq!(hash(&format!("{base}[uncertainty]\n{ones}")), nominal);
+    for table in [
+        "mass_scale = 1.01",
+        "cg_shift_m = 0.5",
+        "inertia_scale = [1.1, 1.0, 1.0]",
+        "actuator_tau_scale = 1.3",
+        "aero_scale = { cm_alpha = 0.9 }",
+    ] {
+        assert_ne!(
+            hash(&format!("{base}[uncertainty]\n{table}\n")),
+            nominal,
+            "{table}"
+        );
+    }
+    let error = from_text(&format!("{base}[uncertainty]\nmass_scale = -1.0\n"), "u").unwrap_err();
+    assert!(error.to_string().contains("mass_scale"), "{error}");
+}
