@@ -7,7 +7,7 @@ use clap::Args;
 
 use crate::sim::scenario::{self, LoadedScenario};
 use crate::sim::summary::Summary;
-use crate::sim::{run_scenario, RunOptions};
+use crate::sim::{run_scenario, LogFormat, RunOptions};
 
 /// The demo scenario: the source document's Fig. 7 stuck aileron.
 pub const DEMO_SCENARIO: &str = include_str!("../../../scenarios/fig7-stuck-aileron.toml");
@@ -17,9 +17,12 @@ pub const DEMO_SCENARIO: &str = include_str!("../../../scenarios/fig7-stuck-aile
 pub struct RunArgs {
     /// The scenario file (TOML).
     pub scenario: PathBuf,
-    /// Where to write log.csv, summary.json and the plots.
+    /// Where to write the log, summary.json and the plots.
     #[arg(long, default_value = "out/run")]
     pub out: PathBuf,
+    /// The time-series log's format (parquet for long runs).
+    #[arg(long, value_enum, default_value = "csv")]
+    pub log: LogFormat,
     /// The live view and controls.
     #[command(flatten)]
     pub live: LiveArgs,
@@ -68,7 +71,12 @@ pub struct DemoArgs {
     pub out: PathBuf,
 }
 
-fn fly(loaded: &LoadedScenario, out: PathBuf, live: Option<&LiveArgs>) -> anyhow::Result<Summary> {
+fn fly(
+    loaded: &LoadedScenario,
+    out: PathBuf,
+    log_format: LogFormat,
+    live: Option<&LiveArgs>,
+) -> anyhow::Result<Summary> {
     let started = std::time::Instant::now();
     let realtime = live.is_some_and(|l| l.realtime);
     let viz = match live.map(LiveArgs::viz_config) {
@@ -92,6 +100,7 @@ fn fly(loaded: &LoadedScenario, out: PathBuf, live: Option<&LiveArgs>) -> anyhow
             skip_reference: false,
             viz,
             realtime,
+            log_format,
         },
     )?;
     let wall = started.elapsed().as_secs_f64();
@@ -159,7 +168,7 @@ pub fn table(summary: &Summary) -> String {
 /// Runs `ftc run`.
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let loaded = scenario::load(&args.scenario)?;
-    let summary = fly(&loaded, args.out.clone(), Some(&args.live))?;
+    let summary = fly(&loaded, args.out.clone(), args.log, Some(&args.live))?;
     print!("{}", table(&summary));
     Ok(())
 }
@@ -167,7 +176,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
 /// Runs `ftc demo`.
 pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
     let loaded = scenario::from_text(DEMO_SCENARIO, "fig7-stuck-aileron (built in)")?;
-    let summary = fly(&loaded, args.out.clone(), None)?;
+    let summary = fly(&loaded, args.out.clone(), LogFormat::Csv, None)?;
     print!("{}", table(&summary));
     println!(
         "plot: {}",

@@ -34,6 +34,48 @@ pub struct RunOptions {
     pub viz: Option<crate::viz::VizConfig>,
     /// Pace the run to the wall clock, one FCC period per period.
     pub realtime: bool,
+    /// The time-series log's format.
+    pub log_format: LogFormat,
+}
+
+/// The format of the time-series log.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogFormat {
+    /// `log.csv`.
+    #[default]
+    Csv,
+    /// `log.parquet`: columnar, compact, for long runs.
+    Parquet,
+}
+
+enum Log {
+    Csv(CsvLog),
+    Parquet(output::ParquetLog),
+}
+
+impl Log {
+    fn create(dir: &std::path::Path, format: LogFormat) -> std::io::Result<Log> {
+        Ok(match format {
+            LogFormat::Csv => Log::Csv(CsvLog::create(&dir.join("log.csv"))?),
+            LogFormat::Parquet => {
+                Log::Parquet(output::ParquetLog::create(&dir.join("log.parquet"))?)
+            }
+        })
+    }
+
+    fn write(&mut self, record: &run::CycleRecord) -> std::io::Result<()> {
+        match self {
+            Log::Csv(log) => log.write(record),
+            Log::Parquet(log) => log.write(record),
+        }
+    }
+
+    fn finish(self) -> std::io::Result<()> {
+        match self {
+            Log::Csv(mut log) => log.flush(),
+            Log::Parquet(log) => log.finish(),
+        }
+    }
 }
 
 /// The live side of a run: the visualisation server, the cockpit it may take over, pacing.
@@ -194,7 +236,7 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
         Some(dir) => {
             std::fs::create_dir_all(dir)
                 .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", dir.display()))?;
-            Some(CsvLog::create(&dir.join("log.csv"))?)
+            Some(Log::create(dir, options.log_format)?)
         }
         None => None,
     };
@@ -254,8 +296,8 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
     }
     let summary = assessment.finish(state_hash(&sim));
     if let Some(dir) = &options.out {
-        if let Some(log) = log.as_mut() {
-            log.flush()?;
+        if let Some(log) = log.take() {
+            log.finish()?;
         }
         output::write_summary(&dir.join("summary.json"), &summary)?;
         for (trace, input) in traces.iter().zip(&plotted) {

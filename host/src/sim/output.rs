@@ -1,12 +1,14 @@
 //! What a run writes to its output directory: the time-series log (`log.csv`), the summary
 //! (`summary.json`) and plots (`*.png`, `*.svg`).
 //!
-//! `log.csv` has one row per FCC cycle: `t`; per input `<name>.u` (command), `.u_applied` (ũ,
-//! after the limits of eq. 8), `.u_ac` (measured position as the FCC received it), `.r`,
-//! `.theta`, `.j_th`, `.i`, `.state` (FDD) and `.stage` (reconfiguration); then the aircraft:
-//! latitude and longitude (deg), altitude (m), Euler angles (deg), body rates (deg/s), TAS and
-//! CAS (m/s), Mach, α and β (deg), the elastic coordinates η1..η4, engine N1 (%). Rows are
-//! written as the run goes, so an interrupted run keeps what it flew.
+//! `log.csv` (or `log.parquet` for long runs) has one row per FCC cycle: `t`; per input
+//! `<name>.u` (command), `.u_applied` (ũ, after the limits of eq. 8), `.u_ac` (measured position
+//! as the FCC received it), `.r`, `.theta`, `.j_th`, `.i`, `.state` (FDD) and `.stage`
+//! (reconfiguration); then the aircraft: latitude and longitude (deg), altitude (m), Euler
+//! angles (deg), body rates (deg/s), TAS and CAS (m/s), Mach, α and β (deg), the elastic
+//! coordinates η1..η4, engine N1 (%), the lateral mode, the unmet roll and pitch demand. Rows
+//! are written as the run goes, so an interrupted run keeps what it flew (Parquet: up to the
+//! last complete row group).
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -19,16 +21,16 @@ use plotters::style::{register_font, FontStyle};
 use crate::sim::run::CycleRecord;
 use crate::sim::summary::Summary;
 
-/// The time-series log being written.
-pub struct CsvLog {
-    writer: csv::Writer<BufWriter<File>>,
-    row: Vec<String>,
-}
-
-impl std::fmt::Debug for CsvLog {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("CsvLog")
-    }
+/// One value of a log row: a number, a named state (its code in Parquet, its name in CSV), or
+/// nothing (a channel the FDD does not monitor).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A number.
+    Num(f64),
+    /// A state: its code and its name.
+    Code(u8, &'static str),
+    /// No value.
+    Missing,
 }
 
 const CHANNEL_FIELDS: [&str; 9] = [
@@ -66,88 +68,238 @@ const STATE_COLUMNS: [&str; 25] = [
     "n1_2_pct",
     "n1_3_pct",
     "n1_4_pct",
-    "bank_cmd_mode",
+    "lateral_mode",
     "unmet_roll_nm",
     "unmet_pitch_nm",
 ];
+
+/// The log's column names, in order.
+pub fn log_columns() -> Vec<String> {
+    let mut names = vec!["t".to_string()];
+    for input in Input::ALL {
+        for field in CHANNEL_FIELDS {
+            names.push(format!("{}.{field}", input.name()));
+        }
+    }
+    names.extend(STATE_COLUMNS.iter().map(|s| s.to_string()));
+    names
+}
+
+fn channel_state_code(state: fcc::fdd::ChannelState) -> u8 {
+    use fcc::fdd::ChannelState::*;
+    match state {
+        Healthy => 0,
+        Detected => 1,
+        Isolated => 2,
+        Identified => 3,
+        Cleared => 4,
+    }
+}
+
+fn stage_code(stage: fcc::control::reconfiguration::Stage) -> u8 {
+    use fcc::control::reconfiguration::Stage::*;
+    match stage {
+        Nominal => 0,
+        Excluded => 1,
+        Compensated => 2,
+        AwaitingNormal => 3,
+        Readmitting => 4,
+    }
+}
+
+/// Fills `row` with the values of one cycle, in the order of [`log_columns`].
+pub fn log_row(record: &CycleRecord, row: &mut Vec<Cell>) {
+    use Cell::{Code, Missing, Num};
+    row.clear();
+    row.push(Num(record.t_s));
+    let status = &record.fcc.status;
+    for k in 0..INPUT_COUNT {
+        row.push(Num(f64::from(record.fcc.commands[k])));
+        let measured = Num(f64::from(record.measured_positions[k]));
+        match status.channels[k] {
+            Some(c) => row.extend([
+                Num(f64::from(c.applied)),
+                measured,
+                Num(f64::from(c.residual)),
+                Num(f64::from(c.theta)),
+                Num(f64::from(c.threshold)),
+                Num(f64::from(u8::from(c.decision))),
+                Code(channel_state_code(c.state), c.state.name()),
+            ]),
+            None => row.extend([
+                Missing, measured, Missing, Missing, Missing, Missing, Missing,
+            ]),
+        }
+        let stage = status.reconfiguration[k].stage;
+        row.push(Code(stage_code(stage), stage.name()));
+    }
+    let p = &record.plant;
+    row.push(Num(p.latitude_rad.to_degrees()));
+    row.push(Num(p.longitude_rad.to_degrees()));
+    row.push(Num(p.altitude_m));
+    row.extend(p.euler_rad.iter().map(|v| Num(v.to_degrees())));
+    row.extend(p.body_rates_rad_s.iter().map(|v| Num(v.to_degrees())));
+    row.push(Num(p.true_airspeed_mps));
+    row.push(Num(p.calibrated_airspeed_mps));
+    row.push(Num(p.mach));
+    row.push(Num(p.alpha_rad.to_degrees()));
+    row.push(Num(p.beta_rad.to_degrees()));
+    row.extend(p.eta.iter().map(|v| Num(*v)));
+    row.extend(p.n1_pct.iter().map(|v| Num(*v)));
+    row.push(match record.cockpit.modes.lateral {
+        fcc::control::autopilot::LateralMode::RateCommandBankHold => Code(0, "rate_command"),
+        fcc::control::autopilot::LateralMode::HeadingHold { .. } => Code(1, "heading_hold"),
+    });
+    row.push(Num(f64::from(status.unmet.roll_nm)));
+    row.push(Num(f64::from(status.unmet.pitch_nm)));
+}
+
+/// The time-series log as CSV.
+pub struct CsvLog {
+    writer: csv::Writer<BufWriter<File>>,
+    cells: Vec<Cell>,
+    text: Vec<String>,
+}
+
+impl std::fmt::Debug for CsvLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("CsvLog")
+    }
+}
 
 impl CsvLog {
     /// Creates `path` and writes the header.
     pub fn create(path: &Path) -> std::io::Result<CsvLog> {
         let file = File::create(path)?;
         let mut writer = csv::Writer::from_writer(BufWriter::new(file));
-        let mut header = vec!["t".to_string()];
-        for input in Input::ALL {
-            for field in CHANNEL_FIELDS {
-                header.push(format!("{}.{field}", input.name()));
-            }
-        }
-        header.extend(STATE_COLUMNS.iter().map(|s| s.to_string()));
+        let header = log_columns();
         writer.write_record(&header)?;
         Ok(CsvLog {
             writer,
-            row: Vec::with_capacity(header.len()),
+            cells: Vec::with_capacity(header.len()),
+            text: Vec::with_capacity(header.len()),
         })
     }
 
     /// Appends one cycle.
     pub fn write(&mut self, record: &CycleRecord) -> std::io::Result<()> {
-        let row = &mut self.row;
-        row.clear();
-        row.push(format!("{:.3}", record.t_s));
-        let status = &record.fcc.status;
-        for k in 0..INPUT_COUNT {
-            row.push(format!("{:e}", record.fcc.commands[k]));
-            match status.channels[k] {
-                Some(c) => {
-                    row.push(format!("{:e}", c.applied));
-                    row.push(format!("{:e}", record.measured_positions[k]));
-                    row.push(format!("{:e}", c.residual));
-                    row.push(format!("{:e}", c.theta));
-                    row.push(format!("{:e}", c.threshold));
-                    row.push(u8::from(c.decision).to_string());
-                    row.push(c.state.name().to_string());
-                }
-                None => {
-                    row.push(String::new());
-                    row.push(format!("{:e}", record.measured_positions[k]));
-                    for _ in 0..5 {
-                        row.push(String::new());
-                    }
-                }
-            }
-            row.push(status.reconfiguration[k].stage.name().to_string());
-        }
-        let p = &record.plant;
-        let deg = |v: f64| format!("{:.6}", v.to_degrees());
-        row.push(format!("{:.9}", p.latitude_rad.to_degrees()));
-        row.push(format!("{:.9}", p.longitude_rad.to_degrees()));
-        row.push(format!("{:.3}", p.altitude_m));
-        row.extend(p.euler_rad.iter().map(|v| deg(*v)));
-        row.extend(p.body_rates_rad_s.iter().map(|v| deg(*v)));
-        row.push(format!("{:.4}", p.true_airspeed_mps));
-        row.push(format!("{:.4}", p.calibrated_airspeed_mps));
-        row.push(format!("{:.5}", p.mach));
-        row.push(deg(p.alpha_rad));
-        row.push(deg(p.beta_rad));
-        row.extend(p.eta.iter().map(|v| format!("{v:e}")));
-        row.extend(p.n1_pct.iter().map(|v| format!("{v:.3}")));
-        row.push(
-            match record.cockpit.modes.lateral {
-                fcc::control::autopilot::LateralMode::RateCommandBankHold => "rate_command",
-                fcc::control::autopilot::LateralMode::HeadingHold { .. } => "heading_hold",
-            }
-            .to_string(),
-        );
-        row.push(format!("{:e}", status.unmet.roll_nm));
-        row.push(format!("{:e}", status.unmet.pitch_nm));
-        self.writer.write_record(&*row)?;
+        log_row(record, &mut self.cells);
+        self.text.clear();
+        // Shortest representation that reads back to the same f64.
+        self.text.extend(self.cells.iter().map(|cell| match cell {
+            Cell::Num(v) => format!("{v}"),
+            Cell::Code(_, name) => (*name).to_string(),
+            Cell::Missing => String::new(),
+        }));
+        self.writer.write_record(&self.text)?;
         Ok(())
     }
 
     /// Flushes what was written.
     pub fn flush(&mut self) -> std::io::Result<()> {
         self.writer.flush()
+    }
+}
+
+/// The time-series log as Parquet, for long runs: the same columns as the CSV, every one a
+/// DOUBLE (states as their codes: FDD 0 healthy, 1 detected, 2 isolated, 3 identified,
+/// 4 cleared; stage 0 nominal, 1 excluded, 2 compensated, 3 awaiting_normal, 4 readmitting;
+/// lateral mode 0 rate command, 1 heading hold; a missing value is NaN). Rows are buffered and
+/// written a row group at a time, so memory stays bounded over any length of flight.
+pub struct ParquetLog {
+    writer: parquet::file::writer::SerializedFileWriter<File>,
+    columns: Vec<Vec<f64>>,
+    cells: Vec<Cell>,
+}
+
+impl std::fmt::Debug for ParquetLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ParquetLog")
+    }
+}
+
+/// Rows in one Parquet row group (a minute of flight at 100 Hz).
+const ROW_GROUP: usize = 6000;
+
+fn parquet_error(e: parquet::errors::ParquetError) -> std::io::Error {
+    std::io::Error::other(e)
+}
+
+impl ParquetLog {
+    /// Creates `path`.
+    pub fn create(path: &Path) -> std::io::Result<ParquetLog> {
+        use parquet::basic::{Repetition, Type as PhysicalType};
+        use parquet::schema::types::Type;
+        use std::sync::Arc;
+        let names = log_columns();
+        let mut fields = Vec::with_capacity(names.len());
+        for name in &names {
+            fields.push(Arc::new(
+                Type::primitive_type_builder(name, PhysicalType::DOUBLE)
+                    .with_repetition(Repetition::REQUIRED)
+                    .build()
+                    .map_err(parquet_error)?,
+            ));
+        }
+        let schema = Type::group_type_builder("cycle")
+            .with_fields(fields)
+            .build()
+            .map_err(parquet_error)?;
+        let properties = parquet::file::properties::WriterProperties::builder().build();
+        let writer = parquet::file::writer::SerializedFileWriter::new(
+            File::create(path)?,
+            Arc::new(schema),
+            Arc::new(properties),
+        )
+        .map_err(parquet_error)?;
+        Ok(ParquetLog {
+            writer,
+            columns: vec![Vec::with_capacity(ROW_GROUP); names.len()],
+            cells: Vec::with_capacity(names.len()),
+        })
+    }
+
+    /// Appends one cycle.
+    pub fn write(&mut self, record: &CycleRecord) -> std::io::Result<()> {
+        log_row(record, &mut self.cells);
+        for (column, cell) in self.columns.iter_mut().zip(&self.cells) {
+            column.push(match cell {
+                Cell::Num(v) => *v,
+                Cell::Code(code, _) => f64::from(*code),
+                Cell::Missing => f64::NAN,
+            });
+        }
+        if self.columns.first().is_some_and(|c| c.len() >= ROW_GROUP) {
+            self.write_group()?;
+        }
+        Ok(())
+    }
+
+    fn write_group(&mut self) -> std::io::Result<()> {
+        if self.columns.first().is_none_or(|c| c.is_empty()) {
+            return Ok(());
+        }
+        let mut group = self.writer.next_row_group().map_err(parquet_error)?;
+        for values in &mut self.columns {
+            let Some(mut column) = group.next_column().map_err(parquet_error)? else {
+                break;
+            };
+            column
+                .typed::<parquet::data_type::DoubleType>()
+                .write_batch(values, None, None)
+                .map_err(parquet_error)?;
+            column.close().map_err(parquet_error)?;
+            values.clear();
+        }
+        group.close().map_err(parquet_error)?;
+        Ok(())
+    }
+
+    /// Writes the last rows and the file's footer.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.write_group()?;
+        self.writer.close().map_err(parquet_error)?;
+        Ok(())
     }
 }
 
@@ -458,4 +610,61 @@ pub fn plot_flight(dir: &Path, title: &str, trace: &FlightTrace) -> anyhow::Resu
     )
     .map_err(|e| anyhow::anyhow!("{}: {e}", svg.display()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::run::Simulation;
+    use crate::sim::scenario::from_text;
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::RowAccessor;
+
+    #[test]
+    fn parquet_and_csv_logs_hold_every_cycle_with_the_same_values() {
+        let text = "name = \"log\"\nseed = 2\nduration_s = 62.0\n\
+                    [initial]\naltitude_m = 10000.0\nairspeed_mps = 240.0\n\
+                    [[actuator_fault]]\ninput = \"rudder\"\nkind = \"stuck_at\"\nposition = 0.05\nt_on_s = 1.0\n";
+        let loaded = from_text(text, "log").unwrap();
+        let dir = std::env::temp_dir().join(format!("ftc-log-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut csv_log = CsvLog::create(&dir.join("log.csv")).unwrap();
+        let mut parquet_log = ParquetLog::create(&dir.join("log.parquet")).unwrap();
+        let mut sim = Simulation::new(&loaded).unwrap();
+        let mut rudder_theta = Vec::new();
+        while !sim.finished() {
+            let record = *sim.step();
+            csv_log.write(&record).unwrap();
+            parquet_log.write(&record).unwrap();
+            rudder_theta.push(f64::from(
+                record.fcc.status.channels[fcc::inputs::Input::Rudder.index()]
+                    .unwrap()
+                    .theta,
+            ));
+        }
+        csv_log.flush().unwrap();
+        parquet_log.finish().unwrap();
+        // 6200 cycles: one full row group of 6000 and the rest.
+        let reader =
+            SerializedFileReader::new(File::open(dir.join("log.parquet")).unwrap()).unwrap();
+        let metadata = reader.metadata();
+        assert_eq!(metadata.file_metadata().num_rows(), 6200);
+        assert_eq!(metadata.num_row_groups(), 2);
+        let columns = log_columns();
+        let theta = columns.iter().position(|c| c == "rudder.theta").unwrap();
+        let state = columns.iter().position(|c| c == "rudder.state").unwrap();
+        let mut theta_read = Vec::new();
+        let mut last_state = f64::NAN;
+        for row in reader.get_row_iter(None).unwrap() {
+            let row = row.unwrap();
+            theta_read.push(row.get_double(theta).unwrap());
+            last_state = row.get_double(state).unwrap();
+        }
+        assert_eq!(theta_read, rudder_theta);
+        // The stuck rudder ends the run identified (code 3).
+        assert_eq!(last_state, 3.0);
+        let csv = std::fs::read_to_string(dir.join("log.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 6201);
+        assert!(csv.lines().last().unwrap().contains("identified"));
+    }
 }
