@@ -285,3 +285,54 @@ fn uncertainty_changes_the_plant_only_and_nominal_factors_change_nothing() {
     let error = from_text(&format!("{base}[uncertainty]\nmass_scale = -1.0\n"), "u").unwrap_err();
     assert!(error.to_string().contains("mass_scale"), "{error}");
 }
+
+#[test]
+fn tune_writes_a_deterministic_fdd_file_that_runs_load() {
+    let text = campaign_text(80).replace(
+        "kinds = [",
+        "inputs = [\"aileron_inner_left\", \"rudder\"]\nkinds = [",
+    );
+    let campaign = parse(&text);
+    let search = campaign::tune::Search {
+        population: 8,
+        generations: 3,
+        seed: 5,
+    };
+    let out = scratch("tune");
+    let outcome = campaign::tune::tune(&campaign, &out, None, 2, &search).unwrap();
+    assert_eq!(outcome.fronts.len(), 2);
+    for f in &outcome.fronts {
+        let chosen = f.front[f.chosen].1;
+        // The base's own parameters are in the first population: the choice is never worse
+        // than the base in false alarms.
+        assert!(chosen.false_alarms_per_h <= f.base_objectives.false_alarms_per_h);
+    }
+    let tuned = std::fs::read_to_string(out.join("fdd-tuned.toml")).unwrap();
+    let again = scratch("tune-again");
+    campaign::tune::tune(&campaign, &again, None, 1, &search).unwrap();
+    assert_eq!(
+        tuned,
+        std::fs::read_to_string(again.join("fdd-tuned.toml")).unwrap()
+    );
+
+    // The FDD file loads as ftc run and the HIL load it, and the image as the firmware does.
+    let loaded = ftc_host::fdd_file::load(&out.join("fdd-tuned.toml")).unwrap();
+    assert_eq!(loaded, outcome.config);
+    let image = std::fs::read(out.join("fdd-tuned.img")).unwrap();
+    assert_eq!(
+        fcc::fdd::FddConfig::read_image(&image).unwrap(),
+        outcome.config
+    );
+    let scenario = out.join("tuned-run.toml");
+    std::fs::write(
+        &scenario,
+        "name = \"tuned\"\nseed = 1\nduration_s = 1.0\nfdd = \"fdd-tuned.toml\"\n[initial]\naltitude_m = 9000.0\nairspeed_mps = 230.0\n",
+    )
+    .unwrap();
+    let run = load(&scenario).unwrap();
+    assert_eq!(run.fdd, outcome.config);
+    run_scenario(&run, &RunOptions::default()).unwrap();
+    assert!(out.join("pareto.png").exists() && out.join("pareto.svg").exists());
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&again);
+}

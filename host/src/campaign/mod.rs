@@ -4,6 +4,7 @@
 //! - [`spec`]: the campaign file and the scenario of each run (drawn from the run's own stream).
 //! - [`record`], [`table`]: one run's result as a row; rows as Parquet.
 //! - [`metrics`], [`report`]: the figures and the report (Markdown table, PNG and SVG plots).
+//! - [`tune`]: multi-objective tuning of each FDD channel by replaying recorded flights.
 //!
 //! A campaign directory holds `campaign.toml` (the campaign as run), `fdd.toml` (its FDD file,
 //! if it names one), `runs/NNNNN.toml` (every run's scenario, replayable with `ftc run`),
@@ -18,6 +19,7 @@ pub mod record;
 pub mod report;
 pub mod spec;
 pub mod table;
+pub mod tune;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};

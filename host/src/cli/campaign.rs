@@ -1,4 +1,4 @@
-//! `ftc campaign`: Monte Carlo campaigns (run, resume, shard, merge, bench).
+//! `ftc campaign`: Monte Carlo campaigns (run, resume, shard, merge, bench); `ftc tune`.
 
 use std::path::PathBuf;
 
@@ -161,5 +161,74 @@ fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
             outcome.shard_runs
         ),
     }
+    Ok(())
+}
+
+/// `ftc tune CAMPAIGN.toml --out DIR`.
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    /// The campaign whose flights are recorded (its FDD file, or the standard bank, is the
+    /// starting point; the channels of its fault inputs are tuned).
+    pub campaign: PathBuf,
+    /// Where the tuned FDD file, its image, the fronts and the plot go.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Record only the first N runs of the campaign.
+    #[arg(long)]
+    pub runs: Option<usize>,
+    /// NSGA-II population (even).
+    #[arg(long, default_value_t = 24)]
+    pub population: usize,
+    /// NSGA-II generations.
+    #[arg(long, default_value_t = 15)]
+    pub generations: usize,
+    /// Seed of the search.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}
+
+/// Runs `ftc tune`.
+pub fn tune(args: &TuneArgs) -> anyhow::Result<()> {
+    let campaign = Campaign::load(&args.campaign)?;
+    let search = campaign::tune::Search {
+        population: args.population,
+        generations: args.generations,
+        seed: args.seed,
+    };
+    let outcome = campaign::tune::tune(&campaign, &args.out, args.runs, args.threads, &search)?;
+    println!(
+        "{} flights recorded in {:.1} s; {} channels tuned in {:.1} s",
+        outcome.flights,
+        outcome.record_s,
+        outcome.fronts.len(),
+        outcome.search_s
+    );
+    println!(
+        "{:<22} {:>6} {:>22} {:>22}",
+        "channel", "front", "base delay/FA/MDF", "chosen delay/FA/MDF"
+    );
+    for f in &outcome.fronts {
+        let show = |o: &campaign::tune::Objectives| {
+            format!(
+                "{:.3}/{:.1}/{:.3}",
+                o.delay_s, o.false_alarms_per_h, o.min_detectable
+            )
+        };
+        println!(
+            "{:<22} {:>6} {:>22} {:>22}",
+            f.base.input.name(),
+            f.front.len(),
+            show(&f.base_objectives),
+            f.front.get(f.chosen).map_or("-".into(), |p| show(&p.1))
+        );
+    }
+    println!(
+        "tuned FDD file: {} (image: {})",
+        args.out.join("fdd-tuned.toml").display(),
+        args.out.join("fdd-tuned.img").display()
+    );
     Ok(())
 }

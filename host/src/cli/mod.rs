@@ -38,6 +38,9 @@ pub enum Command {
     Fdd(fdd::FddCommand),
     /// The aircraft side of a hardware-in-the-loop session with `fcc-hil` over CAN or UDP.
     Hil(hil::HilArgs),
+    /// Tunes each FDD channel's free parameters on a campaign's recorded flights (NSGA-II over
+    /// delay, false alarm rate and minimum detectable fault) and writes the chosen FDD file.
+    Tune(campaign::TuneArgs),
     /// Trims the simulated aircraft for steady level flight and prints the state and inputs.
     Trim(trim::TrimArgs),
 }
@@ -52,5 +55,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fdd(command) => fdd::run(command),
         Command::Hil(args) => hil::run(&args),
         Command::Trim(args) => trim::run(&args),
+        Command::Tune(args) => campaign::tune(&args),
     }
 }
