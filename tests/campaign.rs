@@ -336,3 +336,31 @@ fn tune_writes_a_deterministic_fdd_file_that_runs_load() {
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&again);
 }
+
+#[test]
+fn clearance_finds_a_worst_case_it_can_replay() {
+    let text = format!(
+        "{}\n[[clearance.case]]\ninput = \"elevator_left\"\nkind = \"stuck_at\"\nsize = 0.004\nonset_s = 0.5\n",
+        campaign_text(10)
+    );
+    let campaign = parse(&text);
+    let out = scratch("clear");
+    let results = campaign::clear::clear(&campaign, &out, 6, 2).unwrap();
+    assert_eq!(results.len(), 1);
+    let worst = &results[0].worst_delay;
+    assert!(worst.found_at >= 1 && worst.found_at <= 6);
+    // The worst case's scenario file flies to the same delay.
+    let replay = load(&out.join(&worst.scenario)).unwrap();
+    let summary = run_scenario(&replay, &RunOptions::default())
+        .unwrap()
+        .summary;
+    assert_eq!(summary.faults[0].t_detect.map(|t| t - 0.5), worst.delay_s);
+    let again = scratch("clear-again");
+    assert_eq!(
+        campaign::clear::clear(&campaign, &again, 6, 1).unwrap(),
+        results,
+        "deterministic on any thread count"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&again);
+}

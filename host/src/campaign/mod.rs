@@ -5,6 +5,7 @@
 //! - [`record`], [`table`]: one run's result as a row; rows as Parquet.
 //! - [`metrics`], [`report`]: the figures and the report (Markdown table, PNG and SVG plots).
 //! - [`tune`]: multi-objective tuning of each FDD channel by replaying recorded flights.
+//! - [`clear`]: worst-case search over the uncertainty box for each fault.
 //!
 //! A campaign directory holds `campaign.toml` (the campaign as run), `fdd.toml` (its FDD file,
 //! if it names one), `runs/NNNNN.toml` (every run's scenario, replayable with `ftc run`),
@@ -14,6 +15,7 @@
 //! and every run's scenario, depend only on the campaign file: the metrics are the same on any
 //! number of threads or shards.
 
+pub mod clear;
 pub mod metrics;
 pub mod record;
 pub mod report;

@@ -1,4 +1,4 @@
-//! `ftc campaign`: Monte Carlo campaigns (run, resume, shard, merge, bench); `ftc tune`.
+//! `ftc campaign`: Monte Carlo campaigns (run, resume, shard, merge, bench); `ftc tune`; `ftc clear`.
 
 use std::path::PathBuf;
 
@@ -230,5 +230,44 @@ pub fn tune(args: &TuneArgs) -> anyhow::Result<()> {
         args.out.join("fdd-tuned.toml").display(),
         args.out.join("fdd-tuned.img").display()
     );
+    Ok(())
+}
+
+/// `ftc clear CAMPAIGN.toml --out DIR`.
+#[derive(Debug, Args)]
+pub struct ClearArgs {
+    /// The campaign: its box (flight and uncertainty ranges) and its cases
+    /// (`[[clearance.case]]`, or each input and fault kind at the top of its size range).
+    pub campaign: PathBuf,
+    /// Where the clearance report and the worst cases' scenario files go.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Closed-loop runs per case and criterion.
+    #[arg(long, default_value_t = 40)]
+    pub budget: usize,
+    /// Worker threads (default: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}
+
+/// Runs `ftc clear`.
+pub fn clear(args: &ClearArgs) -> anyhow::Result<()> {
+    let campaign = Campaign::load(&args.campaign)?;
+    let results = campaign::clear::clear(&campaign, &args.out, args.budget, args.threads)?;
+    for r in &results {
+        println!(
+            "{} {} {}: worst delay {} ({}), worst deviation {:.2} deg ({})",
+            r.case.input.name(),
+            r.case.kind.name(),
+            r.case.size,
+            r.worst_delay
+                .delay_s
+                .map_or("missed".into(), |d| format!("{d:.3} s")),
+            args.out.join(&r.worst_delay.scenario).display(),
+            r.worst_deviation.deviation_deg[0] + r.worst_deviation.deviation_deg[1],
+            args.out.join(&r.worst_deviation.scenario).display()
+        );
+    }
+    println!("report: {}", args.out.join("clearance.md").display());
     Ok(())
 }

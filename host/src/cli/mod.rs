@@ -25,6 +25,9 @@ pub enum Command {
     /// Monte Carlo campaigns: `ftc campaign CAMPAIGN.toml --out DIR`, resumable, shardable;
     /// `merge` combines shards, `bench` measures runs per second.
     Campaign(campaign::CampaignArgs),
+    /// Worst-case search over a campaign's uncertainty box for each fault: the largest
+    /// detection delay and the largest deviation, each with its scenario file.
+    Clear(campaign::ClearArgs),
     /// Runs the source document's Fig. 7 scenario: a stuck aileron, detected, isolated,
     /// identified, compensated and re-admitted.
     Demo(run::DemoArgs),
@@ -49,6 +52,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Campaign(args) => campaign::run(args),
+        Command::Clear(args) => campaign::clear(&args),
         Command::Demo(args) => run::demo(&args),
         Command::Run(args) => run::run(&args),
         Command::Fault(command) => fault::run(command),
