@@ -7,6 +7,7 @@ use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::campaign::metrics::{Distribution, Metrics};
 use crate::campaign::record::RunRecord;
@@ -218,33 +219,33 @@ fn heat_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, metrics: &Metrics
             kinds.push(&f.kind);
         }
     }
-    let (ni, nk) = (inputs.len().max(1), kinds.len().max(1));
+    let (ni, nk) = (inputs.len().max(1) as i32, kinds.len().max(1) as i32);
     let mut chart = ChartBuilder::on(area)
         .caption("Share of faults detected", ("sans-serif", 22))
         .margin(15)
-        .x_label_area_size(150)
+        .x_label_area_size(160)
         .y_label_area_size(150)
-        .build_cartesian_2d(0.0..ni as f64, 0.0..nk as f64)?;
+        .build_cartesian_2d((0..ni).into_segmented(), (0..nk).into_segmented())?;
+    let name = |names: &[&str], v: &SegmentValue<i32>| match v {
+        SegmentValue::CenterOf(i) => names
+            .get(*i as usize)
+            .map_or(String::new(), |s| s.to_string()),
+        _ => String::new(),
+    };
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_labels(ni)
-        .y_labels(nk)
-        .x_label_formatter(&|x| {
-            inputs
-                .get(x.floor() as usize)
-                .map_or(String::new(), |s| s.to_string())
-        })
-        .y_label_formatter(&|y| {
-            kinds
-                .get(y.floor() as usize)
-                .map_or(String::new(), |s| s.to_string())
-        })
+        .x_labels(ni as usize + 1)
+        .y_labels(nk as usize + 1)
+        .x_label_formatter(&|v| name(&inputs, v))
+        .y_label_formatter(&|v| name(&kinds, v))
         .label_style(("sans-serif", 12))
         .x_label_style(
             ("sans-serif", 12)
                 .into_font()
-                .transform(FontTransform::Rotate90),
+                .transform(FontTransform::Rotate90)
+                .into_text_style(area)
+                .pos(Pos::new(HPos::Right, VPos::Center)),
         )
         .draw()?;
     for f in &metrics.faults {
@@ -254,6 +255,7 @@ fn heat_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, metrics: &Metrics
         ) else {
             continue;
         };
+        let (i, k) = (i as i32, k as i32);
         let share = if f.runs == 0 {
             0.0
         } else {
@@ -265,13 +267,19 @@ fn heat_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, metrics: &Metrics
             60,
         );
         chart.draw_series(std::iter::once(Rectangle::new(
-            [(i as f64, k as f64), (i as f64 + 1.0, k as f64 + 1.0)],
+            [
+                (SegmentValue::Exact(i), SegmentValue::Exact(k)),
+                (SegmentValue::Exact(i + 1), SegmentValue::Exact(k + 1)),
+            ],
             colour.filled(),
         )))?;
         chart.draw_series(std::iter::once(Text::new(
             format!("{}/{}", f.detected, f.runs),
-            (i as f64 + 0.15, k as f64 + 0.55),
-            ("sans-serif", 11),
+            (SegmentValue::CenterOf(i), SegmentValue::CenterOf(k)),
+            ("sans-serif", 11)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Center)),
         )))?;
     }
     Ok(())
