@@ -359,20 +359,7 @@ mod tests {
     const TS: f32 = 0.01;
     const SIGMA: f32 = 0.0003;
 
-    struct Noise(u64);
-    impl Noise {
-        /// Roughly Gaussian with standard deviation `sigma` (sum of 12 uniforms).
-        fn next(&mut self, sigma: f32) -> f32 {
-            let mut sum = 0.0;
-            for _ in 0..12 {
-                self.0 ^= self.0 << 13;
-                self.0 ^= self.0 >> 7;
-                self.0 ^= self.0 << 17;
-                sum += (self.0 >> 40) as f32 / (1u64 << 24) as f32;
-            }
-            (sum - 6.0) * sigma
-        }
-    }
+    use crate::fdd::test_noise::Noise;
 
     fn identify(mut signal: impl FnMut(f32) -> (f32, f32)) -> Option<IdentifiedFault> {
         let mut id = Identifier::new(100, TS, SIGMA, -0.35, 0.35);

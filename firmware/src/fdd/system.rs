@@ -313,20 +313,7 @@ mod tests {
     const TS: f32 = 0.01;
     const PERIOD_US: u64 = 10_000;
 
-    /// Small deterministic Gaussian-ish noise (sum of 12 uniforms).
-    struct Noise(u64);
-    impl Noise {
-        fn next(&mut self, sigma: f32) -> f32 {
-            let mut sum = 0.0;
-            for _ in 0..12 {
-                self.0 ^= self.0 << 13;
-                self.0 ^= self.0 >> 7;
-                self.0 ^= self.0 << 17;
-                sum += (self.0 >> 40) as f32 / (1u64 << 24) as f32;
-            }
-            (sum - 6.0) * sigma
-        }
-    }
+    use crate::fdd::test_noise::Noise;
 
     /// A healthy first-order actuator with limits, or a faulty one, driven at the FCC rate.
     struct Actuator {
