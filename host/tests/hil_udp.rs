@@ -41,6 +41,16 @@ fn fig7(duration_s: f64, faults: bool) -> LoadedScenario {
     loaded
 }
 
+/// The tests of this file take turns: each finds free ports by binding and releasing them, and
+/// two tests doing that at once could hand each other the same port.
+static PORTS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn ports_in_turn() -> std::sync::MutexGuard<'static, ()> {
+    PORTS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 fn free_addresses() -> (String, String) {
     let a = UdpSocket::bind("127.0.0.1:0").unwrap();
     let b = UdpSocket::bind("127.0.0.1:0").unwrap();
@@ -50,12 +60,21 @@ fn free_addresses() -> (String, String) {
     )
 }
 
+/// Two ports bound to each other. The free addresses are found by binding and releasing, so a
+/// test running in parallel can take one in between: try again with fresh ones when it does.
 fn udp_pair() -> (UdpPort, UdpPort) {
-    let (a, b) = free_addresses();
-    (
-        UdpPort::bind(a.as_str(), b.as_str()).unwrap(),
-        UdpPort::bind(b.as_str(), a.as_str()).unwrap(),
-    )
+    let mut last_error = None;
+    for _ in 0..20 {
+        let (a, b) = free_addresses();
+        match (
+            UdpPort::bind(a.as_str(), b.as_str()),
+            UdpPort::bind(b.as_str(), a.as_str()),
+        ) {
+            (Ok(one), Ok(other)) => return (one, other),
+            (Err(e), _) | (_, Err(e)) => last_error = Some(e),
+        }
+    }
+    panic!("no free pair of UDP ports on 127.0.0.1: {last_error:?}");
 }
 
 fn lockstep_fcc() -> FccSessionConfig {
@@ -139,6 +158,7 @@ fn fly_in_process(loaded: &LoadedScenario) -> InProcess {
 
 #[test]
 fn lockstep_over_udp_is_bit_identical_to_the_in_process_run() {
+    let _turn = ports_in_turn();
     let loaded = fig7(20.0, true);
     let (fcc_port, host_port) = udp_pair();
     let (mut host, fcc) = session(&loaded, fcc_port, host_port);
@@ -247,6 +267,7 @@ impl BusPort for SilentFeedback {
 
 #[test]
 fn a_silent_feedback_node_is_isolated_by_the_fcc_over_the_bus() {
+    let _turn = ports_in_turn();
     // No scheduled fault: whatever the FCC isolates, the bus made it do.
     let loaded = fig7(6.0, false);
     let (fcc_port, host_port) = udp_pair();
@@ -285,6 +306,7 @@ fn a_silent_feedback_node_is_isolated_by_the_fcc_over_the_bus() {
 
 #[test]
 fn a_session_over_its_budget_exits_with_code_3_from_both_binaries() {
+    let _turn = ports_in_turn();
     let (fcc_address, host_address) = free_addresses();
     let scenario = concat!(
         env!("CARGO_MANIFEST_DIR"),
