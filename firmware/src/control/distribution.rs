@@ -247,6 +247,18 @@ impl ControlDistribution {
         b: &Effectiveness,
         roles: &[InputRole; INPUT_COUNT],
     ) -> Allocation {
+        self.solve_skipping(demand, b, roles, true)
+    }
+
+    /// [`Self::solve`], with the priority round skipped where it cannot win if `skip_futile`
+    /// (the tests compare both ways bit for bit).
+    fn solve_skipping(
+        &self,
+        demand: &VirtualCommands,
+        b: &Effectiveness,
+        roles: &[InputRole; INPUT_COUNT],
+        skip_futile: bool,
+    ) -> Allocation {
         let held = Allocation {
             commands: self.previous,
             unmet: *demand,
@@ -356,7 +368,15 @@ impl ControlDistribution {
         passes = passes.saturating_add(used);
         let tolerance = PRIORITY_TOLERANCE * (1.0 + priority_error(&target));
         let best_error = priority_error(&best.residual(&boxes));
-        if best_error > tolerance {
+        // The priority round is tried only if it could win: no command inside the boxes
+        // leaves less priority shortfall than `floor` (a throttle at its rate limit, say), so
+        // when the four-axis solve is within the tolerance of it, the round could only be
+        // discarded.
+        let can_win = || {
+            let (floor, rounding) = start.priority_floor(&boxes);
+            floor - rounding + tolerance < best_error
+        };
+        if best_error > tolerance && (!skip_futile || can_win()) {
             let mut priority = start;
             let Some(used) = priority.redistribute(&boxes, &PRIORITY_AXES) else {
                 return held;
@@ -470,6 +490,47 @@ struct Candidate {
 impl Candidate {
     fn residual(&self, boxes: &Boxes) -> [f32; AXES] {
         residual(boxes.target, boxes.columns, &self.commands, boxes.roles)
+    }
+
+    /// The least priority shortfall of any candidate that starts here (its free inputs move
+    /// within their boxes, the rest stay), with a bound on the rounding of it and of any
+    /// candidate's computed shortfall: each priority row's distance from the target to the
+    /// interval the inputs can reach.
+    fn priority_floor(&self, boxes: &Boxes) -> (f32, f32) {
+        let mut reach = [(0.0_f32, 0.0_f32); AXES];
+        let mut size = [0.0_f32; AXES];
+        let lanes = self
+            .commands
+            .iter()
+            .zip(&self.free)
+            .zip(boxes.columns.iter().zip(boxes.roles))
+            .zip(boxes.lower.iter().zip(boxes.upper.iter()));
+        for (((u, is_free), (col, role)), (lo, hi)) in lanes {
+            if !matches!(role, InputRole::Allocated { .. }) {
+                continue;
+            }
+            let (lo, hi) = if *is_free { (*lo, *hi) } else { (*u, *u) };
+            for (((low, high), s), c) in reach.iter_mut().zip(size.iter_mut()).zip(col) {
+                let (a, b) = (c * lo, c * hi);
+                *low += a.min(b);
+                *high += a.max(b);
+                *s += libm::fabsf(a).max(libm::fabsf(b));
+            }
+        }
+        let mut floor = 0.0_f32;
+        let mut scale = 1.0_f32;
+        let rows = boxes.target.iter().zip(reach).zip(size).zip(PRIORITY_AXES);
+        for (((t, (low, high)), s), served) in rows {
+            if served {
+                floor += (low - t).max(t - high).max(0.0);
+                scale += libm::fabsf(*t) + s;
+            }
+        }
+        // Each row is a sum of at most INPUT_COUNT + 1 rounded products, computed twice
+        // (here and in the candidate's residual): 4·(INPUT_COUNT + 1)·ε of the magnitudes
+        // summed bounds both errors.
+        const ROUNDING_TERMS: f32 = 4.0 * (INPUT_COUNT as f32 + 1.0);
+        (floor, ROUNDING_TERMS * f32::EPSILON * scale)
     }
 
     /// Redistribution passes serving `axes`: each solves for the free inputs' step, clamps
@@ -619,14 +680,16 @@ fn solve_weighted(
     r: &[f32; AXES],
     axes: &[bool; AXES],
 ) -> Option<[f32; AXES]> {
+    // Only the lower triangle: the only part the Cholesky solve reads.
     let mut a = [[0.0_f32; AXES]; AXES];
     for ((col, w), is_free) in columns.iter().zip(weight).zip(free) {
         if !*is_free {
             continue;
         }
-        for (row, ci) in a.iter_mut().zip(col) {
-            for (entry, cj) in row.iter_mut().zip(col) {
-                *entry += w * ci * cj;
+        for (i, (row, ci)) in a.iter_mut().zip(col).enumerate() {
+            let wci = w * ci;
+            for (entry, cj) in row.iter_mut().zip(col).take(i.saturating_add(1)) {
+                *entry += wci * cj;
             }
         }
     }
@@ -961,6 +1024,108 @@ pub(crate) mod tests {
                 (spec.min, spec.max)
             );
         }
+    }
+
+    /// A small deterministic generator for the randomised cases (xorshift64*).
+    struct Cases(u64);
+
+    impl Cases {
+        fn unit(&mut self) -> f32 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40;
+            bits as f32 / (1u64 << 24) as f32
+        }
+
+        fn between(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * self.unit()
+        }
+    }
+
+    #[test]
+    fn skipping_a_priority_round_that_cannot_win_changes_no_bit() {
+        // Demands from easy to infeasible on every axis, throttle demands that outrun their
+        // rate limit, excluded, stuck, weakened and re-admitted inputs and a narrowed rudder:
+        // the skipped round would always have been discarded, so the allocations are the same
+        // to the bit, while many cycles save the round.
+        let mut cases = Cases(0x9e37_79b9_7f4a_7c15);
+        let mut saved = 0;
+        for _ in 0..400 {
+            let b = Effectiveness::at(&cruise());
+            let mut roles = nominal_roles();
+            for _ in 0..(cases.unit() * 3.0) as usize {
+                let k = ((cases.unit() * 20.0) as usize).min(19);
+                roles[k] = match (cases.unit() * 3.0) as u32 {
+                    0 => excluded(),
+                    1 => InputRole::Fixed {
+                        command: 0.0,
+                        position: Some(cases.between(-0.2, 0.2)),
+                    },
+                    _ => InputRole::Allocated {
+                        weight_scale: cases.unit(),
+                        efficiency: cases.unit(),
+                    },
+                };
+            }
+            let mut fast = distribution();
+            if cases.unit() < 0.3 {
+                let mut limits = *fast.travel_limits();
+                let travel = crate::inputs::rudder_travel_limit(cases.between(100.0, 250.0));
+                limits[Input::Rudder.index()] = (-travel, travel);
+                fast.set_travel_limits(&limits);
+            }
+            let mut full = fast.clone();
+            for _ in 0..10 {
+                let scale = [0.002, 0.02, 0.2][(cases.unit() * 3.0) as usize % 3];
+                let mut d = demand(
+                    &b,
+                    cases.between(-scale, scale),
+                    cases.between(-scale, scale),
+                    cases.between(-scale, scale),
+                );
+                d.throttle_left = cases.between(0.0, 1.0);
+                d.throttle_right = cases.between(0.0, 1.0);
+                d.speed_brake_rad = cases.between(0.0, 0.1);
+                let a = fast.solve_skipping(&d, &b, &roles, true);
+                let c = full.solve_skipping(&d, &b, &roles, false);
+                for (x, y) in a.commands.iter().zip(&c.commands) {
+                    assert_eq!(x.to_bits(), y.to_bits(), "{a:?} vs {c:?}");
+                }
+                for (x, y) in a.unmet.to_array().iter().zip(&c.unmet.to_array()) {
+                    assert_eq!(x.to_bits(), y.to_bits(), "{a:?} vs {c:?}");
+                }
+                assert_eq!(a.saturated, c.saturated);
+                assert_eq!(a.solved, c.solved);
+                saved += usize::from(c.passes > a.passes);
+                fast.previous = a.commands;
+                full.previous = c.commands;
+            }
+        }
+        assert!(saved > 400, "{saved} of 4,000 cycles saved a round");
+    }
+
+    #[test]
+    fn a_throttle_at_its_rate_limit_takes_no_priority_round() {
+        // The autothrottle asks for more thrust than one cycle's rate limit allows: thrust is
+        // short whatever the surfaces do, so the four-axis solve stands without a second round.
+        let b = Effectiveness::at(&cruise());
+        let mut d = demand(&b, 0.002, 0.01, 0.001);
+        let mut dist = distribution();
+        run(&mut dist, &d, &b, &nominal_roles(), 300);
+        d.throttle_left = 0.9;
+        d.throttle_right = 0.9;
+        let out = dist.solve_skipping(&d, &b, &nominal_roles(), true);
+        let tried = dist.solve_skipping(&d, &b, &nominal_roles(), false);
+        assert!(out.unmet.throttle_left > 0.1, "{:?}", out.unmet);
+        assert!(
+            tried.passes > out.passes,
+            "{} vs {}",
+            tried.passes,
+            out.passes
+        );
+        assert_eq!(out.commands, tried.commands);
+        assert_moments_met(&b, &out.commands, &d, &[], 1e-5);
     }
 
     #[test]
