@@ -11,7 +11,9 @@
 //!
 //! The FCC side depends only on `embedded_can::nb::Can`, so the same cycle code drives a
 //! target's CAN peripheral. [`RxQueue`] is the fixed-capacity queue between a receive
-//! interrupt (or thread) and the cycle, shared under `critical-section`.
+//! interrupt (or thread) and the cycle, shared under `critical-section`; [`MemoryBus`] is two
+//! of them, for ends on two threads; [`LocalBus`] is the same bus for two ends on one thread
+//! (`ftc run`), without the critical sections.
 
 use core::cell::RefCell;
 
@@ -152,6 +154,79 @@ impl<const N: usize> Can for MemoryPort<'_, N> {
     }
 }
 
+/// A point-to-point bus in memory for two ends on one thread: one fixed-capacity queue each
+/// way, as [`MemoryBus`], but neither `Sync` nor under `critical-section`, so a frame costs a
+/// copy in and a copy out. The same frames, in the same order, as over [`MemoryBus`] or CAN.
+#[derive(Debug, Default)]
+pub struct LocalBus<const N: usize> {
+    a_to_b: RefCell<Deque<Frame, N>>,
+    b_to_a: RefCell<Deque<Frame, N>>,
+}
+
+impl<const N: usize> LocalBus<N> {
+    /// An empty bus.
+    pub const fn new() -> Self {
+        LocalBus {
+            a_to_b: RefCell::new(Deque::new()),
+            b_to_a: RefCell::new(Deque::new()),
+        }
+    }
+
+    /// The two ends (for example aircraft and FCC).
+    pub fn split(&self) -> (LocalPort<'_, N>, LocalPort<'_, N>) {
+        (
+            LocalPort {
+                tx: &self.a_to_b,
+                rx: &self.b_to_a,
+            },
+            LocalPort {
+                tx: &self.b_to_a,
+                rx: &self.a_to_b,
+            },
+        )
+    }
+}
+
+/// One end of a [`LocalBus`].
+#[derive(Debug, Clone, Copy)]
+pub struct LocalPort<'a, const N: usize> {
+    tx: &'a RefCell<Deque<Frame, N>>,
+    rx: &'a RefCell<Deque<Frame, N>>,
+}
+
+impl<const N: usize> LocalPort<'_, N> {
+    /// Frames waiting to be received at this end.
+    pub fn pending(&self) -> usize {
+        self.rx.try_borrow().map_or(0, |frames| frames.len())
+    }
+}
+
+impl<const N: usize> Can for LocalPort<'_, N> {
+    type Frame = Frame;
+    type Error = core::convert::Infallible;
+
+    // Every borrow ends within its call and the bus is not `Sync`, so no borrow is ever refused;
+    // a refused one would read as a busy bus, not a panic.
+    fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, Self::Error> {
+        let mut frames = self
+            .tx
+            .try_borrow_mut()
+            .map_err(|_| nb::Error::WouldBlock)?;
+        frames
+            .push_back(*frame)
+            .map(|()| None)
+            .map_err(|_| nb::Error::WouldBlock)
+    }
+
+    fn receive(&mut self) -> nb::Result<Frame, Self::Error> {
+        self.rx
+            .try_borrow_mut()
+            .ok()
+            .and_then(|mut frames| frames.pop_front())
+            .ok_or(nb::Error::WouldBlock)
+    }
+}
+
 /// Why a bounded transmit gave up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TransmitError<E> {
@@ -283,6 +358,42 @@ mod tests {
         // The other direction is its own queue.
         transmit_bounded(&mut aircraft, &Frame::new(1, &[]).unwrap(), 1).unwrap();
         assert_eq!(fcc.pending(), 1);
+    }
+
+    #[test]
+    fn local_bus_carries_the_memory_bus_frames_in_the_same_order() {
+        let memory: MemoryBus<16> = MemoryBus::new();
+        let local: LocalBus<16> = LocalBus::new();
+        let (mut memory_a, mut memory_b) = memory.split();
+        let (mut local_a, mut local_b) = local.split();
+        // Every value distinct, one of them "no value".
+        let mut commands = [0.0f32; 24];
+        for (index, command) in commands.iter_mut().enumerate() {
+            *command = 0.05 * index as f32 - 0.6;
+        }
+        commands[5] = f32::NAN;
+        let frames = encode_commands(&commands, 7);
+        assert_eq!(send_cycle(&mut memory_a, &frames, 1).sent, 8);
+        assert_eq!(send_cycle(&mut local_a, &frames, 1).sent, 8);
+        assert_eq!(local_b.pending(), 8);
+        let mut through_memory: heapless::Vec<Frame, 16> = heapless::Vec::new();
+        let mut through_local: heapless::Vec<Frame, 16> = heapless::Vec::new();
+        poll_frames(&mut memory_b, 100, |f| through_memory.push(f).unwrap());
+        poll_frames(&mut local_b, 100, |f| through_local.push(f).unwrap());
+        assert_eq!(through_local.as_slice(), &frames);
+        assert_eq!(through_local, through_memory);
+        assert_eq!(local_b.receive(), Err(nb::Error::WouldBlock));
+        // The other direction is its own queue, and a full queue answers busy.
+        let small: LocalBus<2> = LocalBus::new();
+        let (mut a, mut b) = small.split();
+        let frame = Frame::new(5, &[1]).unwrap();
+        assert_eq!(
+            send_cycle(&mut b, &[frame; 3], 10),
+            SendReport { sent: 2, failed: 1 }
+        );
+        assert_eq!(a.pending(), 2);
+        assert_eq!(b.pending(), 0);
+        assert_eq!(a.receive(), Ok(frame));
     }
 
     #[test]
