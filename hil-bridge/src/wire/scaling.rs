@@ -51,9 +51,7 @@ impl Scaling {
         if physical.is_nan() {
             return RAW_MISSING;
         }
-        let steps = libm::roundf((physical - self.offset) / self.factor);
-        // `as` saturates (and the clamp keeps RAW_MISSING reserved).
-        steps.clamp(-32_767.0, 32_767.0) as i16
+        round_to_raw((physical - self.offset) / self.factor)
     }
 
     /// The physical value of `raw`; [`RAW_MISSING`] decodes to `NAN`.
@@ -73,6 +71,26 @@ impl Scaling {
     pub fn max(&self) -> f32 {
         self.decode(32_767)
     }
+}
+
+/// `steps` rounded to the nearest integer, halves away from zero, and saturated at ±32767:
+/// `libm::roundf(steps).clamp(-32_767.0, 32_767.0) as i16` to the bit (an infinity saturates,
+/// a `NAN` gives 0), without the call, which was a third of a frame's encoding.
+fn round_to_raw(steps: f32) -> i16 {
+    // Below 2²³ a float less its integer part is exact, so the half-way test is exact too; the
+    // bound is past the saturation, and a `NAN` stays one.
+    let bounded = steps.clamp(-40_000.0, 40_000.0);
+    // Truncates toward zero (`NAN` to 0).
+    let whole = bounded as i32;
+    let fraction = bounded - whole as f32;
+    let rounded = if fraction >= 0.5 {
+        whole + 1
+    } else if fraction <= -0.5 {
+        whole - 1
+    } else {
+        whole
+    };
+    rounded.clamp(-32_767, 32_767) as i16
 }
 
 /// Control surfaces: 3e-5 rad a step.
@@ -178,6 +196,81 @@ mod tests {
         assert_eq!(SURFACE.encode(f32::NEG_INFINITY), -32_767);
         assert_eq!(SURFACE.encode(f32::NAN), RAW_MISSING);
         assert!(SURFACE.decode(RAW_MISSING).is_nan());
+    }
+
+    fn libm_rounding(steps: f32) -> i16 {
+        libm::roundf(steps).clamp(-32_767.0, 32_767.0) as i16
+    }
+
+    #[test]
+    fn rounding_is_libms_at_halves_negatives_saturation_and_nan() {
+        let mut specials = std::vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            0.49999997,
+            -0.49999997,
+            0.50000006,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            32_766.5,
+            -32_766.5,
+            32_767.0,
+            32_767.5,
+            -32_767.5,
+            32_768.0,
+            -32_768.0,
+            39_999.5,
+            40_000.0,
+            40_000.5,
+            -40_000.5,
+            8_388_607.5,
+            8_388_608.0,
+            16_777_217.0,
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            1e-45,
+            -1e-45,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+            f32::from_bits(0x7FC0_0001),
+        ];
+        // Every half-integer of the raw range and past it, and its neighbours a few steps away.
+        for k in -33_000i32..=33_000 {
+            let half = k as f32 + 0.5;
+            let bits = half.to_bits();
+            for d in 0..=3u32 {
+                specials.push(f32::from_bits(bits.wrapping_add(d)));
+                specials.push(f32::from_bits(bits.wrapping_sub(d)));
+            }
+            specials.push(k as f32);
+        }
+        for steps in specials {
+            assert_eq!(round_to_raw(steps), libm_rounding(steps), "{steps:e}");
+        }
+        // A spread over every exponent and sign.
+        for bits in (0..=u32::MAX).step_by(4_099) {
+            let steps = f32::from_bits(bits);
+            assert_eq!(round_to_raw(steps), libm_rounding(steps), "{bits:#x}");
+        }
+    }
+
+    /// Every one of the 2³² floats (about a minute in release:
+    /// `cargo test -p hil-bridge --release -- --ignored every_float`).
+    #[test]
+    #[ignore]
+    fn rounding_is_libms_for_every_float() {
+        for bits in 0..=u32::MAX {
+            let steps = f32::from_bits(bits);
+            assert_eq!(round_to_raw(steps), libm_rounding(steps), "{bits:#x}");
+        }
     }
 
     #[test]
