@@ -71,19 +71,14 @@ pub const NO_PILOT: PilotInputs = PilotInputs {
 };
 
 fn short3(message: Message, counter: u8, values: [f32; 3]) -> Frame {
-    let signals = message.spec().signals;
+    let spec = message.spec();
     let mut raw = [RAW_MISSING; 3];
-    for (index, (slot, value)) in raw.iter_mut().zip(values).enumerate() {
-        if let Some(signal) = signals.get(2 + index) {
+    if let Some(signals) = spec.signals.get(2..5) {
+        for ((slot, value), signal) in raw.iter_mut().zip(values).zip(signals) {
             *slot = signal.scaling().encode(value);
         }
     }
-    Repr {
-        message,
-        counter,
-        body: Body::Short3(raw),
-    }
-    .emit()
+    Repr::emit_short3(spec.id, counter, raw)
 }
 
 fn group_values(values: &[f32; INPUT_COUNT], group: usize) -> [f32; 3] {

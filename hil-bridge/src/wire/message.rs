@@ -986,49 +986,67 @@ impl std::error::Error for ParseError {}
 
 impl Repr {
     /// The message `frame` carries, validated against the table.
+    #[inline]
     pub fn parse(frame: &Frame) -> Result<Repr, ParseError> {
         let id = frame.id();
         let message = Message::from_id(id).ok_or(ParseError::UnknownId(id))?;
         let spec = message.spec();
-        let packet = Packet::new_checked(frame.data()).map_err(|_| ParseError::Length {
-            id,
-            len: frame.len(),
-        })?;
-        if packet.data_type() != spec.data_type.code() {
+        if frame.len() != MAX_DLC {
+            return Err(ParseError::Length {
+                id,
+                len: frame.len(),
+            });
+        }
+        // Eight bytes: the whole data field as one big-endian word, every field of both
+        // layouts (`canas::field`) a shift of it, none a bounds check.
+        let word = u64::from_be_bytes(*frame.raw_data());
+        let byte = |index: u32| (word >> (56 - 8 * index)) as u8;
+        // The big-endian i16 at bytes 2, 4 and 6.
+        let short = |index: u32| (word >> (32 - 16 * index)) as u16 as i16;
+        let data_type = byte(1);
+        if data_type != spec.data_type.code() {
             return Err(ParseError::DataType {
                 id,
-                found: packet.data_type(),
+                found: data_type,
             });
         }
-        if !spec.data_type.is_packed() && packet.node_id() != spec.producer.id() {
-            return Err(ParseError::Node {
-                id,
-                found: packet.node_id(),
+        // Two frames in three are SHORT3: their `Repr` is written on its own path, not
+        // through the match below, whose merged result costs a whole `Body` of moves.
+        if let DataType::Short3 = spec.data_type {
+            return Ok(Repr {
+                message,
+                counter: byte(0),
+                body: Body::Short3([short(0), short(1), short(2)]),
             });
         }
+        let packed = spec.data_type.is_packed();
+        if !packed && byte(0) != spec.producer.id() {
+            return Err(ParseError::Node { id, found: byte(0) });
+        }
+        // Bytes 4..8 (standard layout), bytes 2..8 (packed layout).
+        let payload_u32 = word as u32;
+        let packed_u48 = word & 0xFFFF_FFFF_FFFF;
         let body = match spec.data_type {
-            DataType::Short3 => Body::Short3(packet.packed_i16()),
-            DataType::Float => Body::Float(f32::from_bits(packet.payload_u32())),
+            DataType::Short3 => Body::Short3([short(0), short(1), short(2)]),
+            DataType::Float => Body::Float(f32::from_bits(payload_u32)),
             DataType::ChannelStates => {
-                let word = packet.packed_u48();
                 let mut states = [ChannelState::Healthy; INPUT_COUNT];
                 for (index, state) in states.iter_mut().enumerate() {
                     // Input 0 sits in the two most significant bits of the 48.
                     let shift = 46usize.saturating_sub(index.saturating_mul(2));
-                    *state = ChannelState::from_bits(word >> shift);
+                    *state = ChannelState::from_bits(packed_u48 >> shift);
                 }
                 Body::ChannelStates(states)
             }
             DataType::FccStatus => Body::FccStatus {
-                reconfiguration_stage: packet.service_code(),
-                cycle: packet.payload_u32(),
+                reconfiguration_stage: byte(2),
+                cycle: payload_u32,
             },
             DataType::Uchar4 => {
-                let code = packet.payload_u32().to_be_bytes()[0];
-                Body::Heartbeat(NodeState::from_code(code).ok_or(ParseError::Value { id })?)
+                Body::Heartbeat(NodeState::from_code(byte(4)).ok_or(ParseError::Value { id })?)
             }
             DataType::Evaluation => {
-                let [_, _, input, flags, t0, t1, j0, j1] = packet.packed_u48().to_be_bytes();
+                let (input, flags) = (byte(2), byte(3));
                 let bad = ParseError::Value { id };
                 Body::Evaluation(Evaluation {
                     input: Input::from_index(usize::from(input)).ok_or(bad)?,
@@ -1036,28 +1054,42 @@ impl Repr {
                     stage: stage_of((flags >> 2) & 0b111).ok_or(bad)?,
                     saturated: flags & 0b10 != 0,
                     decision: flags & 0b1 != 0,
-                    theta_log10: i16::from_be_bytes([t0, t1]),
-                    threshold_log10: i16::from_be_bytes([j0, j1]),
+                    theta_log10: short(1),
+                    threshold_log10: short(2),
                 })
             }
             DataType::Identification => {
-                let [_, _, input, flags, v0, v1, f0, f1] = packet.packed_u48().to_be_bytes();
+                let (input, flags) = (byte(2), byte(3));
                 let bad = ParseError::Value { id };
                 // Bits 3..0 of the flags byte are reserved: sent as zero, not read.
                 Body::Identification(Identification {
                     input: Input::from_index(usize::from(input)).ok_or(bad)?,
                     fault_type: fault_type_of(flags >> 5).ok_or(bad)?,
                     confident: flags & 0b1_0000 != 0,
-                    value: i16::from_be_bytes([v0, v1]),
-                    frequency: i16::from_be_bytes([f0, f1]),
+                    value: short(1),
+                    frequency: short(2),
                 })
             }
         };
         Ok(Repr {
             message,
-            counter: packet.message_code(),
+            // The message code: byte 0 of the packed layout, byte 3 of the standard one.
+            counter: if packed { byte(0) } else { byte(3) },
             body,
         })
+    }
+
+    /// The frame of a [`Body::Short3`] message with identifier `id` (one of the table's),
+    /// written straight into its eight bytes: the packed header, then the three values.
+    pub(crate) fn emit_short3(id: u16, counter: u8, values: [i16; 3]) -> Frame {
+        let [a, b, c] = values;
+        let [a0, a1] = a.to_be_bytes();
+        let [b0, b1] = b.to_be_bytes();
+        let [c0, c1] = c.to_be_bytes();
+        Frame::full(
+            id,
+            [counter, DataType::Short3.code(), a0, a1, b0, b1, c0, c1],
+        )
     }
 
     /// The frame of this message. A body of another layout than the message's (a caller's
@@ -1068,10 +1100,7 @@ impl Repr {
         if let Ok(mut packet) = Packet::new_checked(&mut data[..]) {
             let node = spec.producer.id();
             match self.body {
-                Body::Short3(values) => {
-                    packet.set_packed_header(DataType::Short3, self.counter);
-                    packet.set_packed_i16(values);
-                }
+                Body::Short3(values) => return Repr::emit_short3(spec.id, self.counter, values),
                 Body::Float(value) => {
                     packet.set_standard_header(node, DataType::Float, 0, self.counter);
                     packet.set_payload_u32(value.to_bits());
