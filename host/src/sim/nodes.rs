@@ -198,9 +198,8 @@ impl FccNode {
     /// Step 2 of a cycle, last: the FCC runs cycle `k` (at k·T) on what arrived; returns its
     /// outputs and the frames to send: commands, status, cycle k's monitor frames, heartbeat.
     pub fn step(&mut self, k: u64) -> (&FccOutputs, [Frame; FCC_FRAMES]) {
-        let measured = self.assembler.finish_cycle();
+        let measured = self.last_measurements.insert(self.assembler.finish_cycle());
         let now = Instant::of_step(k, self.period_us);
-        self.last_measurements = Some(measured);
         let outputs = self.fcc.step(now, &measured.inputs());
         let counter = k as u8;
         let health = if outputs.status.degraded {

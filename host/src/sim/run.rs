@@ -1,7 +1,9 @@
 //! The closed loop in one process: the aircraft node and the FCC node exchanging their frames
-//! over `hil-bridge`'s in-memory bus, one FCC cycle at a time, deterministically. The cockpit
-//! (the scenario's script, or the pilot at the web page) is on the aircraft's side: its inputs
-//! reach the FCC in the cockpit frames, as in a HIL session.
+//! over `hil-bridge`'s in-memory bus for one thread ([`LocalBus`]: the frames and their order of
+//! a [`hil_bridge::transport::MemoryBus`], without its critical sections), one FCC cycle at a
+//! time, deterministically. The cockpit (the scenario's script, or the pilot at the web page)
+//! is on the aircraft's side: its inputs reach the FCC in the cockpit frames, as in a HIL
+//! session.
 //!
 //! [`Simulation::step`] runs one cycle; [`Simulation::record`] is what the cycle produced (for
 //! logs, plots, the visualisation); [`Assessment`] accumulates what `summary.json` reports.
@@ -9,7 +11,7 @@
 use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
 use fcc::fcc::{FccConfig, FccOutputs};
 use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
-use hil_bridge::transport::MemoryBus;
+use hil_bridge::transport::LocalBus;
 use hil_bridge::Frame;
 
 use crate::error::InputError;
@@ -43,14 +45,16 @@ pub struct Simulation {
     loaded: LoadedScenario,
     aircraft: AircraftNode,
     fcc: FccNode,
-    bus: MemoryBus<BUS_CAPACITY>,
+    bus: LocalBus<BUS_CAPACITY>,
     cycle: u64,
     cycles: u64,
     initial_modes: ModeSelection,
     initial_levers: [f32; 2],
     override_cockpit: Option<CockpitInputs>,
     last_cockpit: CockpitInputs,
-    record: Option<CycleRecord>,
+    // Written field by field in place each cycle (it is a few kilobytes); meaningful once
+    // `cycle` > 0.
+    record: CycleRecord,
     frames_exchanged: u64,
 }
 
@@ -100,18 +104,25 @@ impl Simulation {
             },
         };
         let cycles = (scenario.duration_s / scenario.fcc_period_s()).round() as u64;
+        let record = CycleRecord {
+            t_s: f64::NAN,
+            plant: plant.state(),
+            fcc: *fcc.outputs(),
+            measured_positions: [f32::NAN; INPUT_COUNT],
+            cockpit: CockpitInputs::default(),
+        };
         Ok(Simulation {
             loaded: loaded.clone(),
             aircraft: AircraftNode::new(plant, scenario.fcc_period_s(), initial_commands),
             fcc,
-            bus: MemoryBus::new(),
+            bus: LocalBus::new(),
             cycle: 0,
             cycles,
             initial_modes,
             initial_levers: [throttle; 2],
             override_cockpit: None,
             last_cockpit: CockpitInputs::default(),
-            record: None,
+            record,
             frames_exchanged: 0,
         })
     }
@@ -153,7 +164,7 @@ impl Simulation {
 
     /// The last cycle's record.
     pub fn record(&self) -> Option<&CycleRecord> {
-        self.record.as_ref()
+        (self.cycle > 0).then_some(&self.record)
     }
 
     /// Frames that crossed the bus so far.
@@ -199,24 +210,26 @@ impl Simulation {
     /// Runs one FCC cycle; returns its record.
     pub fn step(&mut self) -> &CycleRecord {
         use embedded_can::nb::Can;
-        let t_s = self.aircraft.plant().time_s();
-        let plant_state = self.aircraft.plant().state();
+        // The record is filled in place as the cycle goes: its plant state and FCC outputs are
+        // copied once each, straight from the nodes.
+        self.record.t_s = self.aircraft.plant().time_s();
+        self.record.plant = self.aircraft.plant().state();
         let frames = self.transmit_aircraft();
         let (mut aircraft_port, mut fcc_port) = self.bus.split();
         let mut exchanged = 0u64;
 
-        for frame in frames {
+        for frame in &frames {
             // The bus holds more than a cycle: a full queue would be a bug, not a bus fault.
-            let _ = aircraft_port.transmit(&frame);
+            let _ = aircraft_port.transmit(frame);
         }
         while let Ok(frame) = fcc_port.receive() {
             let _ = self.fcc.receive(&frame);
             exchanged += 1;
         }
         let (outputs, frames) = self.fcc.step(self.cycle);
-        let outputs = *outputs;
-        for frame in frames {
-            let _ = fcc_port.transmit(&frame);
+        self.record.fcc = *outputs;
+        for frame in &frames {
+            let _ = fcc_port.transmit(frame);
         }
         while let Ok(frame) = aircraft_port.receive() {
             let frame: Frame = frame;
@@ -226,21 +239,15 @@ impl Simulation {
         self.aircraft.advance();
         self.frames_exchanged += exchanged;
         let received = self.fcc.last_measurements();
-        let measured_positions = received
+        self.record.measured_positions = received
             .map(|m| m.measurements.actuator_positions)
             .unwrap_or([f32::NAN; INPUT_COUNT]);
-        let cockpit = received.map_or(self.last_cockpit, |m| CockpitInputs {
+        self.record.cockpit = received.map_or(self.last_cockpit, |m| CockpitInputs {
             pilot: m.pilot,
             modes: m.modes,
         });
         self.cycle += 1;
-        self.record.insert(CycleRecord {
-            t_s,
-            plant: plant_state,
-            fcc: outputs,
-            measured_positions,
-            cockpit,
-        })
+        &self.record
     }
 }
 
