@@ -5,7 +5,8 @@
 //!   outputs, `ftc run`'s state hash and fault times);
 //! - a silent actuator node (every frame of one feedback group dropped by a
 //!   `hil_bridge::inject::FaultInjector`) has its inputs isolated by the FCC, as seen on the bus;
-//! - a session over its budget exits with code 3 from both binaries.
+//! - a session over its budget exits with code 3 from both binaries;
+//! - a real-time session warms up untimed, and only in real time.
 //!
 //! Nothing here asserts wall-clock speed.
 
@@ -21,7 +22,7 @@ use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
 use ftc_host::hil::port::{BusPort, UdpPort};
 use ftc_host::hil::timing::Budget;
-use ftc_host::hil::{Mode, EXIT_BUDGET_EXCEEDED};
+use ftc_host::hil::{Mode, EXIT_BUDGET_EXCEEDED, WARMUP_CYCLES};
 use ftc_host::sim::run::Simulation;
 use ftc_host::sim::scenario::{self, LoadedScenario};
 use ftc_host::sim::summary::{fnv1a, Assessment, FaultSummary};
@@ -305,65 +306,141 @@ fn a_silent_feedback_node_is_isolated_by_the_fcc_over_the_bus() {
     assert_eq!(fcc.timing.incomplete_cycles, 600);
 }
 
-#[test]
-fn a_session_over_its_budget_exits_with_code_3_from_both_binaries() {
-    let _turn = ports_in_turn();
+/// What the two binaries left of a session over UDP on 127.0.0.1.
+struct BinarySession {
+    dir: std::path::PathBuf,
+    host: std::process::Output,
+    fcc: std::process::ExitStatus,
+    summary: serde_json::Value,
+    fcc_report: FccReport,
+}
+
+/// `fcc-hil` and `ftc hil` on the Fig. 7 scenario, both given `args`, each its own extra
+/// arguments; the aircraft completes its summary with the FCC's report. Each has written its
+/// report whatever its exit code.
+fn binaries(name: &str, args: &[&str], fcc_args: &[&str], host_args: &[&str]) -> BinarySession {
     let (fcc_address, host_address) = free_addresses();
     let scenario = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../scenarios/fig7-stuck-aileron.toml"
     );
-    let dir = std::env::temp_dir().join(format!("hil-budget-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("hil-{name}-{}", std::process::id()));
     let report = dir.join("fcc.json");
     std::fs::create_dir_all(&dir).unwrap();
     let mut fcc = Command::new(env!("CARGO_BIN_EXE_fcc-hil"))
-        .args([
-            "--scenario",
-            scenario,
-            "--mode",
-            "lockstep",
-            "--duration-s",
-            "0.5",
-        ])
+        .args(["--scenario", scenario])
+        .args(args)
+        .args(fcc_args)
         .args(["--udp", &fcc_address, &host_address])
-        .args(["--budget-latency-max-us", "0.001"])
         .arg("--report")
         .arg(&report)
         .spawn()
         .unwrap();
     let host = Command::new(env!("CARGO_BIN_EXE_ftc"))
-        .args(["hil", scenario, "--mode", "lockstep", "--duration-s", "0.5"])
+        .args(["hil", scenario])
+        .args(args)
+        .args(host_args)
         .args(["--udp", &host_address, &fcc_address])
-        .args(["--budget-latency-p99-us", "0.001"])
         .arg("--fcc-report")
         .arg(&report)
         .arg("--out")
         .arg(&dir)
         .output()
         .unwrap();
-    let fcc_status = fcc.wait().unwrap();
-    let stdout = String::from_utf8_lossy(&host.stdout);
+    let fcc = fcc.wait().unwrap();
+    let read = |path: std::path::PathBuf| {
+        std::fs::read_to_string(&path).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e}\n{}",
+                path.display(),
+                String::from_utf8_lossy(&host.stderr)
+            )
+        })
+    };
+    let summary = serde_json::from_str(&read(dir.join("summary.json"))).unwrap();
+    let fcc_report = serde_json::from_str(&read(report)).unwrap();
+    BinarySession {
+        dir,
+        host,
+        fcc,
+        summary,
+        fcc_report,
+    }
+}
+
+#[test]
+fn a_session_over_its_budget_exits_with_code_3_from_both_binaries() {
+    let _turn = ports_in_turn();
+    let session = binaries(
+        "budget",
+        &["--mode", "lockstep", "--duration-s", "0.5"],
+        &["--budget-latency-max-us", "0.001"],
+        &["--budget-latency-p99-us", "0.001"],
+    );
+    let stdout = String::from_utf8_lossy(&session.host.stdout);
     assert_eq!(
-        host.status.code(),
+        session.host.status.code(),
         Some(i32::from(EXIT_BUDGET_EXCEEDED)),
         "{stdout}\n{}",
-        String::from_utf8_lossy(&host.stderr)
+        String::from_utf8_lossy(&session.host.stderr)
     );
     assert!(stdout.contains("budget exceeded: latency p99"), "{stdout}");
-    assert_eq!(fcc_status.code(), Some(i32::from(EXIT_BUDGET_EXCEEDED)));
+    assert_eq!(session.fcc.code(), Some(i32::from(EXIT_BUDGET_EXCEEDED)));
     // Both wrote their reports before exiting, with the verdict in them.
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["timing"]["cycles"], 50);
-    assert!(summary["state_hash"].is_string(), "{summary}");
-    assert!(!summary["timing"]["budget"]["exceeded"]
+    assert_eq!(session.summary["timing"]["cycles"], 50);
+    assert!(
+        session.summary["state_hash"].is_string(),
+        "{}",
+        session.summary
+    );
+    assert!(!session.summary["timing"]["budget"]["exceeded"]
         .as_array()
         .unwrap()
         .is_empty());
-    let fcc_report: FccReport =
-        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
-    assert_eq!(fcc_report.timing.cycles, 50);
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(session.fcc_report.timing.cycles, 50);
+    // Lockstep needs no warm-up.
+    assert_eq!(session.summary["timing"]["warmup_cycles"], 0);
+    assert_eq!(session.fcc_report.timing.warmup_cycles, 0);
+    let _ = std::fs::remove_dir_all(&session.dir);
+}
+
+#[test]
+fn a_realtime_session_warms_up_on_throwaway_nodes_outside_its_timing() {
+    let _turn = ports_in_turn();
+    let session = binaries(
+        "warmup",
+        &["--mode", "realtime", "--duration-s", "0.3"],
+        &[],
+        &[],
+    );
+    assert!(session.host.status.success(), "{:?}", session.host);
+    assert!(session.fcc.success(), "{:?}", session.fcc);
+    // Each side warmed up, and its report counts only the session's 30 cycles: the aircraft
+    // runs every one, the FCC runs or skips each release from the aircraft's first cycle on.
+    assert_eq!(session.summary["timing"]["warmup_cycles"], WARMUP_CYCLES);
+    assert_eq!(session.summary["timing"]["cycles"], 30);
+    assert_eq!(session.summary["timing"]["deadlines"]["cycles"], 30);
+    assert_eq!(session.fcc_report.timing.warmup_cycles, WARMUP_CYCLES);
+    let fcc_deadlines = &session.fcc_report.timing.deadlines;
+    assert_eq!(fcc_deadlines.cycles + fcc_deadlines.skipped_releases, 30);
+    // Nothing of the warm-up reached the bus: neither side saw a counter repeated or out of
+    // order, nor a frame it did not expect.
+    let host_frames = &session.summary["timing"]["frames"];
+    for field in ["repeated", "out_of_order", "unknown_id", "malformed"] {
+        assert_eq!(host_frames[field], 0, "{field}: {host_frames}");
+    }
+    let frames = &session.fcc_report.timing.frames;
+    assert_eq!(
+        (
+            frames.repeated,
+            frames.out_of_order,
+            frames.unknown_id,
+            frames.malformed
+        ),
+        (0, 0, 0, 0),
+        "{frames:?}"
+    );
+    let _ = std::fs::remove_dir_all(&session.dir);
 }
 
 /// Both binaries of a session, ended (by their ids) when the test ends, however it ends.

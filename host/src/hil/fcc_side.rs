@@ -212,6 +212,10 @@ pub fn run<P: BusPort>(
     let period_ns = Schedule::period_ns_at(rate_hz);
     let cycles = cycles_of(loaded);
     let mut side = FccSide::new(loaded)?;
+    let warmup_cycles = match config.mode {
+        Mode::Lockstep => 0,
+        Mode::Realtime => super::warm_up(loaded, super::WARMUP_CYCLES)?.cycles,
+    };
     let mut link = Link::start(port)?;
     let mut monitor = DeadlineMonitor::new(period_ns);
     let mut latency = Samples::default();
@@ -337,6 +341,7 @@ pub fn run<P: BusPort>(
         mode: config.mode,
         rate_hz,
         cycles: side.cycles,
+        warmup_cycles,
         wall_time_s: wall_ns as f64 / 1e9,
         latency_us: latency.percentiles(),
         missed_deadlines: match config.mode {

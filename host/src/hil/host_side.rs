@@ -37,7 +37,7 @@ use crate::sim::summary::fnv1a;
 use crate::sim::Live;
 
 /// All eight command messages (rows 0..8 of the message table).
-const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
+pub(crate) const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
 
 /// A fault injected from the fault control panel during the session.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -288,6 +288,10 @@ pub fn run<P: BusPort>(
     let period_ns = Schedule::period_ns_at(rate_hz);
     let cycles = cycles_of(loaded);
     let mut side = HostSide::new(loaded)?;
+    let warmup_cycles = match config.mode {
+        Mode::Lockstep => 0,
+        Mode::Realtime => super::warm_up(loaded, super::WARMUP_CYCLES)?.cycles,
+    };
     let mut live = Live::start(config.viz.as_ref(), false, scenario.fcc_period_s())?;
     live.refuse_pause();
     let mut panel_faults = Vec::new();
@@ -382,6 +386,7 @@ pub fn run<P: BusPort>(
         mode: config.mode,
         rate_hz,
         cycles,
+        warmup_cycles,
         wall_time_s: wall_ns as f64 / 1e9,
         latency_us: latency.percentiles(),
         missed_deadlines: incomplete

@@ -14,7 +14,12 @@
 //!   cycle have arrived. The FCC's time is k·T, the same frames reach the same nodes in the
 //!   same order as in `Simulation::step`, so a session is bit-identical to the in-process run;
 //! - **real time**: both loops are paced by the wall clock at absolute deadlines and run on
-//!   whatever has arrived.
+//!   whatever has arrived. Each process first runs [`WARMUP_CYCLES`] untimed cycles of both
+//!   nodes on throwaway copies ([`warm_up`]), so that the session's first cycles do not pay
+//!   for code run for the first time (in the emulated vcan guest, translating it: the first
+//!   FCC step took 10–21 ms there and the aircraft's first cycle 22–34 ms, docs/hil.md). The
+//!   session's own nodes start from the scenario's initial state as in lockstep, and the
+//!   warm-up is in no timing figure (the report gives its `warmup_cycles`).
 
 pub mod clock;
 pub mod fcc_side;
@@ -25,10 +30,55 @@ pub mod timing;
 use std::path::PathBuf;
 
 use fcc::fdd::FddConfig;
+use hil_bridge::MessageMask;
 use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
 use crate::sim::scenario::LoadedScenario;
+
+/// Untimed warm-up cycles a real-time session runs before its first release (0.5 s of
+/// simulated flight at 100 Hz): the cold first cycles of a traced guest run all fell in its
+/// first ten, and the aircraft took 3–5 cycles to catch up after them.
+pub const WARMUP_CYCLES: u64 = 50;
+
+/// What [`warm_up`] ran.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WarmUp {
+    /// Cycles run.
+    pub cycles: u64,
+    /// Cycles in which the aircraft received all eight command frames of the cycle: the frames
+    /// went through both nodes' encoders and assemblers.
+    pub complete: u64,
+}
+
+/// Runs `cycles` cycles of the session's code on throwaway copies of both nodes: the
+/// aircraft's transmit (plant sensors, frame encoding), the FCC's assembler and step, the
+/// aircraft's assembler, actuators and plant step, the bus-load meters and the assessment.
+/// Frames pass in memory, never through the port, because any frame on the bus would reach
+/// the partner's assemblers and counters; the port's receive path is already exercised by the
+/// announcements each side waits for. Nothing of the session's own nodes is touched, so the
+/// session computes what it would without it.
+pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputError> {
+    let mut aircraft = host_side::HostSide::new(loaded)?;
+    let mut fcc = fcc_side::FccSide::new(loaded)?;
+    let mut complete = 0;
+    for k in 0..cycles {
+        for frame in aircraft.transmit() {
+            let _ = fcc.accept(&frame);
+        }
+        let mut have = MessageMask::EMPTY;
+        for frame in fcc.step(k) {
+            if let Some(message) = aircraft.receive(&frame) {
+                have = have.with(message);
+            }
+        }
+        if have.covers(host_side::ALL_COMMANDS) {
+            complete += 1;
+        }
+        aircraft.advance();
+    }
+    Ok(WarmUp { cycles, complete })
+}
 
 /// Exit code of a session that exceeded its timing budget (its report is written first).
 pub const EXIT_BUDGET_EXCEEDED: u8 = 3;
@@ -150,4 +200,26 @@ pub fn load_budget(path: &std::path::Path) -> Result<timing::Budget, InputError>
     let file: timing::BudgetFile =
         toml::from_str(&text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
     Ok(file.timing)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_warm_up_runs_both_nodes_through_their_frames_every_cycle() {
+        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/fig7-stuck-aileron.toml"
+        )))
+        .expect("scenario");
+        let warm = warm_up(&loaded, 5).expect("warm-up");
+        assert_eq!(
+            warm,
+            WarmUp {
+                cycles: 5,
+                complete: 5
+            }
+        );
+    }
 }

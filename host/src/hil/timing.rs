@@ -328,8 +328,12 @@ pub struct TimingReport {
     pub mode: Mode,
     /// Cycle rate (Hz).
     pub rate_hz: u32,
-    /// Cycles run.
+    /// Cycles run (the session's own; warm-up cycles are not among them).
     pub cycles: u64,
+    /// Untimed warm-up cycles run before the session on throwaway copies of both nodes
+    /// (`super::warm_up`; real time only): in no figure of this report.
+    #[serde(default)]
+    pub warmup_cycles: u64,
     /// Wall-clock duration (s).
     pub wall_time_s: f64,
     /// Sensor-to-command latency (host side; on the FCC side: from the cycle's last
@@ -558,6 +562,7 @@ mod tests {
             mode: Mode::Realtime,
             rate_hz: 100,
             cycles: 1,
+            warmup_cycles: 0,
             wall_time_s: 0.01,
             latency_us: latency.percentiles(),
             deadlines: monitor.report(),
