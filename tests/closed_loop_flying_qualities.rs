@@ -198,12 +198,15 @@ fn low_speed_flaps_20_calm() {
 #[test]
 fn low_speed_flaps_20_moderate_turbulence() {
     let f = fly("low-speed-moderate", LOW_SPEED, "moderate", -40.0, 50.0);
+    // In moderate turbulence the last 15 s's pitch range is the gusts' doing, not a limit
+    // cycle (the calm flight holds 0.3°): over seeds 1–16 it is 1.1–3.5° (mean 2.3°) with the
+    // 1 kHz plant and 1.5–3.2° (mean 2.6°) with the 500 Hz one, so the bound is above both.
     let bounds = Bounds {
         altitude_m: 30.0,
         airspeed_mps: 8.0,
         bank_deg: 28.0,
         sideslip_deg: 3.0,
-        pitch_peak_to_peak_deg: 2.0,
+        pitch_peak_to_peak_deg: 4.0,
         ..LOW_SPEED_BOUNDS
     };
     check(&f, &bounds);

@@ -5,7 +5,7 @@
 //! seed = 1
 //! runs = 1000
 //! duration_s = 3.0
-//! # fcc_rate_hz = 100 ; plant_rate_hz = 1000 ; fdd = "fdd.toml" (relative to this file)
+//! # fcc_rate_hz = 100 ; plant_rate_hz = 500 (default: as a scenario's) ; fdd = "fdd.toml" (relative to this file)
 //! fault_free_fraction = 0.2      # share of runs without a fault (false alarms)
 //! reference = true               # fly each faulty run's fault-free twin (deviations)
 //!
@@ -328,7 +328,7 @@ fn default_fcc_rate() -> u32 {
 }
 
 fn default_plant_rate() -> f64 {
-    crate::plant::DEFAULT_PLANT_RATE_HZ
+    crate::sim::scenario::default_plant_rate_hz(default_fcc_rate())
 }
 
 fn default_reference() -> bool {
@@ -398,8 +398,11 @@ impl Campaign {
     /// Parses and checks a campaign's text; `origin` names it in errors, `base` is the folder
     /// its relative paths start from.
     pub fn parse(text: &str, origin: &str, base: &Path) -> Result<Campaign, InputError> {
-        let file: CampaignFile =
+        let mut file: CampaignFile =
             toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        if !crate::sim::scenario::names_key(text, "plant_rate_hz") {
+            file.plant_rate_hz = crate::sim::scenario::default_plant_rate_hz(file.fcc_rate_hz);
+        }
         file.check(origin)?;
         let fdd_text = match &file.fdd {
             Some(path) => {

@@ -5,7 +5,8 @@
 //! seed = 7
 //! duration_s = 60.0
 //! fcc_rate_hz = 100              # 50..400, default 100
-//! # plant_rate_hz = 1000         # default 1000; a whole multiple of the FCC rate
+//! # plant_rate_hz = 1000         # a whole multiple of the FCC rate; default the least one
+//!                                # at or above 500 Hz (500 at 100 Hz)
 //! # fdd = "fdd.toml"             # an FDD file, relative to this one; default: the standard bank
 //!
 //! [initial]
@@ -374,7 +375,30 @@ fn default_fcc_rate() -> u32 {
 }
 
 fn default_plant_rate() -> f64 {
-    crate::plant::DEFAULT_PLANT_RATE_HZ
+    default_plant_rate_hz(default_fcc_rate())
+}
+
+/// The least plant rate a file that names none gets: at 500 Hz the plant reads, every 10 ms,
+/// as at 1 kHz to within a thirtieth of each sensor's noise (docs/plant.md, "Speed"), for
+/// about half the cost.
+pub const LEAST_DEFAULT_PLANT_RATE_HZ: u32 = 500;
+
+/// The plant rate of a file at `fcc_rate_hz` that names none: the smallest whole multiple of
+/// the FCC rate at or above [`LEAST_DEFAULT_PLANT_RATE_HZ`] (500 Hz at 50, 100 and 250 Hz,
+/// 600 Hz at 200 and 300 Hz, 800 Hz at 400 Hz).
+pub fn default_plant_rate_hz(fcc_rate_hz: u32) -> f64 {
+    let rate = fcc_rate_hz.max(1);
+    f64::from(
+        LEAST_DEFAULT_PLANT_RATE_HZ
+            .div_ceil(rate)
+            .saturating_mul(rate),
+    )
+}
+
+/// Whether the TOML `text` (already parsed once) sets `key` at its top level.
+pub(crate) fn names_key(text: &str, key: &str) -> bool {
+    text.parse::<toml::Table>()
+        .is_ok_and(|table| table.contains_key(key))
 }
 
 /// A scenario with its FDD configuration resolved.
@@ -389,8 +413,11 @@ pub struct LoadedScenario {
 impl Scenario {
     /// Parses a scenario's text; `origin` names it in errors.
     pub fn parse(text: &str, origin: &str) -> Result<Scenario, InputError> {
-        let scenario: Scenario =
+        let mut scenario: Scenario =
             toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        if !names_key(text, "plant_rate_hz") {
+            scenario.plant_rate_hz = default_plant_rate_hz(scenario.fcc_rate_hz);
+        }
         scenario.check(origin)?;
         Ok(scenario)
     }
@@ -587,4 +614,40 @@ pub fn from_text(text: &str, origin: &str) -> Result<LoadedScenario, InputError>
     }
     let fdd = FddConfig::standard(scenario.fcc_period_s() as f32);
     Ok(LoadedScenario { scenario, fdd })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with_rates(rates: &str) -> Result<Scenario, InputError> {
+        let text = format!(
+            "name = \"rates\"\nseed = 1\nduration_s = 1.0\n{rates}\n\
+             [initial]\naltitude_m = 3000.0\nairspeed_mps = 150.0\n"
+        );
+        Scenario::parse(&text, "rates.toml")
+    }
+
+    #[test]
+    fn a_file_without_a_plant_rate_gets_the_least_multiple_of_its_fcc_rate_from_500_hz() {
+        for (fcc, plant) in [
+            (50, 500.0),
+            (100, 500.0),
+            (200, 600.0),
+            (300, 600.0),
+            (400, 800.0),
+        ] {
+            let scenario = with_rates(&format!("fcc_rate_hz = {fcc}")).expect("parses");
+            assert_eq!(scenario.plant_rate_hz, plant, "at {fcc} Hz");
+        }
+        assert_eq!(with_rates("").expect("parses").plant_rate_hz, 500.0);
+        // A rate the file names is kept, and a bad one is still refused.
+        let named = with_rates("fcc_rate_hz = 200\nplant_rate_hz = 1000").expect("parses");
+        assert_eq!(named.plant_rate_hz, 1000.0);
+        let refused = with_rates("plant_rate_hz = 450").expect_err("450 Hz is not 100 Hz's");
+        assert!(
+            refused.to_string().contains("plant_rate_hz = 450"),
+            "{refused}"
+        );
+    }
 }
