@@ -13,10 +13,15 @@ fn quiet() -> RunOptions {
     RunOptions::default()
 }
 
-/// The demo, with the true stuck position read from the plant at the fault's activation.
-#[test]
-fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
-    let loaded = from_text(DEMO, "demo").unwrap();
+/// One flight of the demo with `seed`: its summary's fault and the true stuck position, read
+/// from the plant at the fault's activation. Checks what every seed must show: isolation within
+/// 60 ms of detection, the stuck position identified within 0.1°, cleared and re-admitted after
+/// t_off, no false alarm, no loss of control, and bank, pitch and altitude within 5°, 2° and
+/// 30 m of the same flight without the fault. Returns the detection delay.
+fn demo_flight(seed: u64) -> f64 {
+    let text = DEMO.replace("seed = 7\n", &format!("seed = {seed}\n"));
+    let loaded = from_text(&text, "demo").unwrap();
+    assert_eq!(loaded.scenario.seed, seed);
     let fault = loaded.scenario.actuator_fault[0];
     assert_eq!(fault.input, Input::AileronInnerLeft);
 
@@ -35,19 +40,12 @@ fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
     let summary = &outcome.summary;
     let f = &summary.faults[0];
     let detect = f.t_detect.expect("detected");
-    // Bound: within 0.5 s of activation (the stuck position differs from the command by a
-    // few degrees; the 0.5 s window crosses J_th = 4e-6 rad^2 s within a few tenths).
-    assert!(
-        detect - f.t_on <= 0.5,
-        "detected {:.2} s after activation",
-        detect - f.t_on
-    );
-    assert!(f.t_isolate.unwrap() - detect <= 0.06);
+    assert!(f.t_isolate.unwrap() - detect <= 0.06, "seed {seed}");
     let identified = f.identified.as_ref().expect("identified");
     assert_eq!(identified.fault_type, "stuck");
     assert!(
         (identified.value - stuck_at).abs().to_degrees() < 0.1,
-        "identified {:.3} deg, stuck at {:.3} deg",
+        "seed {seed}: identified {:.3} deg, stuck at {:.3} deg",
         identified.value.to_degrees(),
         stuck_at.to_degrees()
     );
@@ -57,15 +55,58 @@ fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
     assert!(f.t_reintegrated.expect("re-admitted") >= cleared);
     assert!(
         summary.false_alarms.is_empty(),
-        "{:?}",
+        "seed {seed}: {:?}",
         summary.false_alarms
     );
     assert!(!summary.loss_of_control);
     // Bounds on what the fault may do to the flight, against the same flight without it.
     let d = summary.max_deviation;
-    assert!(d.bank_deg < 5.0, "bank {:.2}", d.bank_deg);
-    assert!(d.pitch_deg < 2.0, "pitch {:.2}", d.pitch_deg);
-    assert!(d.altitude_m < 30.0, "altitude {:.1}", d.altitude_m);
+    assert!(d.bank_deg < 5.0, "seed {seed}: bank {:.2}", d.bank_deg);
+    assert!(d.pitch_deg < 2.0, "seed {seed}: pitch {:.2}", d.pitch_deg);
+    assert!(
+        d.altitude_m < 30.0,
+        "seed {seed}: altitude {:.1}",
+        d.altitude_m
+    );
+    detect - f.t_on
+}
+
+/// The demo as the README shows it (seed 7): detected within 0.5 s of activation (the stuck
+/// position differs from the command by a few degrees; the 0.5 s window crosses
+/// J_th = 4e-6 rad² s within a few tenths).
+#[test]
+fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
+    let delay = demo_flight(7);
+    assert!(delay <= 0.5, "detected {delay:.2} s after activation");
+}
+
+/// The demo over seeds 1–16 (other turbulence and sensor noise). A surface stuck where the
+/// controller is holding it shows nothing until the command moves off it, and in a steady
+/// turn that waits on the gusts: the delays run from 0.18 to 1.47 s, so the bound for every
+/// seed is 2 s, with everything else as for seed 7.
+#[test]
+fn demo_over_sixteen_seeds_detects_within_two_seconds_and_identifies_within_a_tenth_degree() {
+    let delays: Vec<(u64, f64)> = std::thread::scope(|scope| {
+        let halves: Vec<_> = [1_u64, 2]
+            .map(|first| {
+                scope.spawn(move || {
+                    (first..=16)
+                        .step_by(2)
+                        .map(|seed| (seed, demo_flight(seed)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .into_iter()
+            .collect();
+        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(delays.len(), 16);
+    for (seed, delay) in &delays {
+        assert!(
+            *delay <= 2.0,
+            "seed {seed}: detected {delay:.2} s after activation"
+        );
+    }
 }
 
 fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64) -> LoadedScenario {
