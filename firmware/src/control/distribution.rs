@@ -498,7 +498,7 @@ impl Candidate {
     /// interval the inputs can reach.
     fn priority_floor(&self, boxes: &Boxes) -> (f32, f32) {
         let mut reach = [(0.0_f32, 0.0_f32); AXES];
-        let mut size = [0.0_f32; AXES];
+        let mut scale = 1.0_f32;
         let lanes = self
             .commands
             .iter()
@@ -510,20 +510,22 @@ impl Candidate {
                 continue;
             }
             let (lo, hi) = if *is_free { (*lo, *hi) } else { (*u, *u) };
-            for (((low, high), s), c) in reach.iter_mut().zip(size.iter_mut()).zip(col) {
-                let (a, b) = (c * lo, c * hi);
-                *low += a.min(b);
-                *high += a.max(b);
-                *s += libm::fabsf(a).max(libm::fabsf(b));
+            let size = libm::fabsf(lo).max(libm::fabsf(hi));
+            let rows = reach.iter_mut().zip(col).zip(PRIORITY_AXES);
+            for (((low, high), c), served) in rows {
+                if served {
+                    let (a, b) = if *c >= 0.0 { (lo, hi) } else { (hi, lo) };
+                    *low += c * a;
+                    *high += c * b;
+                    scale += libm::fabsf(*c) * size;
+                }
             }
         }
         let mut floor = 0.0_f32;
-        let mut scale = 1.0_f32;
-        let rows = boxes.target.iter().zip(reach).zip(size).zip(PRIORITY_AXES);
-        for (((t, (low, high)), s), served) in rows {
+        for ((t, (low, high)), served) in boxes.target.iter().zip(reach).zip(PRIORITY_AXES) {
             if served {
                 floor += (low - t).max(t - high).max(0.0);
-                scale += libm::fabsf(*t) + s;
+                scale += libm::fabsf(*t);
             }
         }
         // Each row is a sum of at most INPUT_COUNT + 1 rounded products, computed twice
