@@ -85,6 +85,9 @@ impl Samples {
     }
 }
 
+/// The releases at a session's start that [`DeadlineReport::missed_at_start`] counts.
+pub const START_RELEASES: u64 = 10;
+
 /// What the deadline monitor reports.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DeadlineReport {
@@ -100,6 +103,10 @@ pub struct DeadlineReport {
     pub missed_deadlines: u64,
     /// Releases skipped because the loop woke after them.
     pub skipped_releases: u64,
+    /// Of `missed_deadlines`, those of the first [`START_RELEASES`] releases, where code run
+    /// for the first time shows (what a real-time session's warm-up is for).
+    #[serde(default)]
+    pub missed_at_start: u64,
     /// Cycles whose work took longer than the period.
     pub overruns: u64,
 }
@@ -115,6 +122,7 @@ pub struct DeadlineMonitor {
     cycles: u64,
     missed: u64,
     skipped: u64,
+    missed_at_start: u64,
     overruns: u64,
 }
 
@@ -130,12 +138,14 @@ impl DeadlineMonitor {
             cycles: 0,
             missed: 0,
             skipped: 0,
+            missed_at_start: 0,
             overruns: 0,
         }
     }
 
     /// One cycle released at `release_ns` that started at `start_ns` and ended at `end_ns`.
     pub fn record(&mut self, release_ns: u64, start_ns: u64, end_ns: u64) {
+        let index = self.cycles + self.skipped;
         self.cycles += 1;
         self.lateness.push(start_ns.saturating_sub(release_ns));
         if let Some(last) = self.last_start_ns {
@@ -147,6 +157,9 @@ impl DeadlineMonitor {
         self.execution.push(work);
         if end_ns > release_ns.saturating_add(self.period_ns) {
             self.missed += 1;
+            if index < START_RELEASES {
+                self.missed_at_start += 1;
+            }
         }
         if work > self.period_ns {
             self.overruns += 1;
@@ -165,6 +178,8 @@ impl DeadlineMonitor {
 
     /// `count` releases passed without a cycle (the loop woke too late for them).
     pub fn skip(&mut self, count: u64) {
+        let first = self.cycles + self.skipped;
+        self.missed_at_start += START_RELEASES.saturating_sub(first).min(count);
         self.skipped += count;
         self.missed += count;
         // The interval across a skip is not a jitter sample.
@@ -180,6 +195,7 @@ impl DeadlineMonitor {
             execution_us: self.execution.percentiles(),
             missed_deadlines: self.missed,
             skipped_releases: self.skipped,
+            missed_at_start: self.missed_at_start,
             overruns: self.overruns,
         }
     }
@@ -503,11 +519,18 @@ mod tests {
         assert_eq!(r.overruns, 1);
         assert_eq!(r.missed_deadlines, 2);
         assert_eq!(r.skipped_releases, 1);
+        assert_eq!(r.missed_at_start, 2);
         assert_eq!(r.wake_lateness_us.max_us, 2_000.0);
         // Intervals 12 and 8 ms: 2 ms off each; none across the skip.
         assert_eq!(r.jitter_us.samples, 2);
         assert_eq!(r.jitter_us.max_us, 2_000.0);
         assert_eq!(r.execution_us.max_us, 11_000.0);
+        // Releases 5..13 skipped: five of them among the first ten; later misses are not.
+        monitor.skip(8);
+        monitor.record(130 * MS, 130 * MS, 141 * MS);
+        let r = monitor.report();
+        assert_eq!(r.missed_deadlines, 11);
+        assert_eq!(r.missed_at_start, 7);
     }
 
     #[test]
