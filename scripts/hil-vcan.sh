@@ -11,7 +11,7 @@
 # Every figure is printed; the guest's summaries come back on the serial console between
 # HIL-JSON markers and are saved in $HIL_VCAN_OUT (default target/hil-vcan).
 #
-# Usage: scripts/hil-vcan.sh [run.sh options, e.g. --timeout 600]
+# Usage: scripts/hil-vcan.sh [run.sh options, e.g. --timeout 900]
 # Needs: apt-get install -y qemu-system-x86 linux-image-amd64 busybox-static can-utils cpio jq
 # Exit status: 0 all checks passed; 1 a check failed; run.sh's codes otherwise (2 missing
 # requirement, 124 timeout).
@@ -27,12 +27,14 @@ rm -rf "$out" && mkdir -p "$out"
 scenario=scenarios/fig7-stuck-aileron.toml
 # The real-time budget in the 2-vCPU TCG guest at 100 Hz (docs/hil.md): at most 50 of the
 # 6,000 cycles missed and a p99 latency of 7 ms (the FCC's phase is a quarter period, 2.5 ms;
-# the command window 0.9 T = 9 ms). Measured in four runs of this script on a machine at
-# load 3-5: 23, 13, 4 and 18 missed (p99 latency 4.0-5.7 ms). Traced runs of the same setup put
-# 7-9 of them in the first ten cycles (the first FCC step and plant advance run cold in the
-# emulator, 12-22 ms) and the rest on stalls of the machine itself (cyclictest at SCHED_FIFO
-# 90 on this machine: up to 6.8 ms). With 1 vCPU: 32-135. Zero is not what the emulator
-# keeps; a real target's budget is measured natively (docs/hil.md).
+# the command window 0.9 T = 9 ms). Before the sessions' warm-up, four runs at load 3-5: 23,
+# 13, 4 and 18 missed, 7-9 of them in the first ten cycles (the first FCC step and plant
+# advance ran cold in the emulator, 12-22 ms). With it, four runs at load 3-8 on a machine
+# 1.3-1.7 times slower: 2, 15, 30 and 26 missed (1 in the first ten releases where counted),
+# p99 latency 4.5-5.3 ms; the misses now fall on stalls of the machine itself (cyclictest at
+# SCHED_FIFO 90 on it: up to 6.8 ms; wake lateness in the guest up to 24 ms). With 1 vCPU:
+# 32-135. Zero is not what the emulator keeps; a real target's budget is measured natively
+# (docs/hil.md).
 realtime_budget=(--budget-missed-deadlines "${HIL_VCAN_MAX_MISSED:-50}" --budget-latency-p99-us "${HIL_VCAN_MAX_P99_US:-7000}")
 
 echo "hil-vcan: building (release)" >&2
@@ -125,7 +127,9 @@ set +e
 # threads run at SCHED_FIFO priority HIL_VCAN_CHRT (default 10; empty: normal scheduling): on
 # a loaded machine an ordinary QEMU is descheduled for up to half a second, which the guest
 # sees as a stalled clock. The kernel's RT throttling still leaves 5 % of each CPU to the rest.
-vm_options=(--smp "${HIL_VCAN_SMP:-2}")
+# The guest's time limit (HIL_VCAN_TIMEOUT, default 600 s; run.sh's own is 300): on a machine
+# at load 6-8 the lockstep session alone took 58-72 s and once the whole guest more than 300 s.
+vm_options=(--smp "${HIL_VCAN_SMP:-2}" --timeout "${HIL_VCAN_TIMEOUT:-600}")
 chrt_priority=${HIL_VCAN_CHRT-10}
 [[ -n "$chrt_priority" ]] && vm_options+=(--rt-priority "$chrt_priority")
 "$repo/hil-bridge/vcan-vm/run.sh" "${vm_options[@]}" "$@" -- /bin/sh "$guest" 2>&1 | tee "$out/console.log"
