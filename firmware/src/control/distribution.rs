@@ -724,6 +724,7 @@ fn solve_weighted(
 pub(crate) mod tests {
     use super::*;
     use crate::control::effectiveness::FlightCondition;
+    use crate::fdd::test_noise::Noise;
 
     pub(crate) const TS: f32 = 0.01;
 
@@ -1028,21 +1029,9 @@ pub(crate) mod tests {
         }
     }
 
-    /// A small deterministic generator for the randomised cases (xorshift64*).
-    struct Cases(u64);
-
-    impl Cases {
-        fn unit(&mut self) -> f32 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40;
-            bits as f32 / (1u64 << 24) as f32
-        }
-
-        fn between(&mut self, lo: f32, hi: f32) -> f32 {
-            lo + (hi - lo) * self.unit()
-        }
+    /// The random cases' source: a value between `lo` and `hi`.
+    fn between(cases: &mut Noise, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * cases.unit()
     }
 
     #[test]
@@ -1051,7 +1040,7 @@ pub(crate) mod tests {
         // rate limit, excluded, stuck, weakened and re-admitted inputs and a narrowed rudder:
         // the skipped round would always have been discarded, so the allocations are the same
         // to the bit, while many cycles save the round.
-        let mut cases = Cases(0x9e37_79b9_7f4a_7c15);
+        let mut cases = Noise(0x9e37_79b9_7f4a_7c15);
         let mut saved = 0;
         for _ in 0..400 {
             let b = Effectiveness::at(&cruise());
@@ -1062,7 +1051,7 @@ pub(crate) mod tests {
                     0 => excluded(),
                     1 => InputRole::Fixed {
                         command: 0.0,
-                        position: Some(cases.between(-0.2, 0.2)),
+                        position: Some(between(&mut cases, -0.2, 0.2)),
                     },
                     _ => InputRole::Allocated {
                         weight_scale: cases.unit(),
@@ -1073,7 +1062,7 @@ pub(crate) mod tests {
             let mut fast = distribution();
             if cases.unit() < 0.3 {
                 let mut limits = *fast.travel_limits();
-                let travel = crate::inputs::rudder_travel_limit(cases.between(100.0, 250.0));
+                let travel = crate::inputs::rudder_travel_limit(between(&mut cases, 100.0, 250.0));
                 limits[Input::Rudder.index()] = (-travel, travel);
                 fast.set_travel_limits(&limits);
             }
@@ -1082,13 +1071,13 @@ pub(crate) mod tests {
                 let scale = [0.002, 0.02, 0.2][(cases.unit() * 3.0) as usize % 3];
                 let mut d = demand(
                     &b,
-                    cases.between(-scale, scale),
-                    cases.between(-scale, scale),
-                    cases.between(-scale, scale),
+                    between(&mut cases, -scale, scale),
+                    between(&mut cases, -scale, scale),
+                    between(&mut cases, -scale, scale),
                 );
-                d.throttle_left = cases.between(0.0, 1.0);
-                d.throttle_right = cases.between(0.0, 1.0);
-                d.speed_brake_rad = cases.between(0.0, 0.1);
+                d.throttle_left = between(&mut cases, 0.0, 1.0);
+                d.throttle_right = between(&mut cases, 0.0, 1.0);
+                d.speed_brake_rad = between(&mut cases, 0.0, 0.1);
                 let a = fast.solve_skipping(&d, &b, &roles, true);
                 let c = full.solve_skipping(&d, &b, &roles, false);
                 for (x, y) in a.commands.iter().zip(&c.commands) {

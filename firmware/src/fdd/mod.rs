@@ -30,22 +30,24 @@ pub use system::{ChannelSample, ChannelStatus, FddSystem};
 /// Most channels one FDD system monitors (one per aircraft input).
 pub const MAX_CHANNELS: usize = crate::inputs::INPUT_COUNT;
 
-/// Deterministic measurement noise for the FDD's tests.
+/// Deterministic measurement noise for the tests (the FDD's, the distribution's random cases).
 #[cfg(test)]
 pub(crate) mod test_noise {
     /// Roughly Gaussian noise (a sum of 12 xorshift uniforms), seeded.
     pub(crate) struct Noise(pub(crate) u64);
 
     impl Noise {
+        /// The next uniform sample in [0, 1) (xorshift64).
+        pub(crate) fn unit(&mut self) -> f32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+
         /// The next sample, with standard deviation `sigma`.
         pub(crate) fn next(&mut self, sigma: f32) -> f32 {
-            let mut sum = 0.0;
-            for _ in 0..12 {
-                self.0 ^= self.0 << 13;
-                self.0 ^= self.0 >> 7;
-                self.0 ^= self.0 << 17;
-                sum += (self.0 >> 40) as f32 / (1u64 << 24) as f32;
-            }
+            let sum: f32 = (0..12).map(|_| self.unit()).sum();
             (sum - 6.0) * sigma
         }
     }
