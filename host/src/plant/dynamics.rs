@@ -270,11 +270,14 @@ pub struct Frozen {
     /// start (m/s).
     pub wind_body_mps: [f64; 3],
     /// The steady wind (north, east, down), turned into body axes at each RK4 stage, and the
-    /// gust (turbulence and discrete gusts, body axes) at the step's start and its change to
-    /// the step's end: over a step the gust varies linearly, as the surface deflections do.
+    /// gust (turbulence and discrete gusts, body axes) over the step: at fraction f of it
+    /// g₀ + f·(Δg + (1 − f)·b), linear as the surface deflections are, plus the parabola b
+    /// that puts the discrete gusts' exact value at the midpoint (the turbulence's samples
+    /// have none between them: b is zero without a discrete gust).
     wind_ned_mps: [f64; 3],
     gust_start_mps: [f64; 3],
     gust_change_mps: [f64; 3],
+    gust_bend_mps: [f64; 3],
     /// Coefficients at this step's Mach.
     pub aero: AeroPoint,
     /// The Mach table's bracket and fraction at this step's Mach (for the surface effects).
@@ -312,6 +315,13 @@ impl Frozen {
     /// The gust (body axes, m/s) at the step's end; without it the step's start gust holds.
     pub fn set_gust_at_end(&mut self, gust_body_mps: [f64; 3]) {
         self.gust_change_mps = core::array::from_fn(|k| gust_body_mps[k] - self.gust_start_mps[k]);
+    }
+
+    /// The discrete gusts' departure at the step's midpoint from the mean of their values at
+    /// its start and end (body axes, m/s): the step's gust then takes their exact value there,
+    /// where RK4's middle stages read it.
+    pub fn set_gust_midpoint_departure(&mut self, departure_mps: [f64; 3]) {
+        self.gust_bend_mps = departure_mps.map(|d| 4.0 * d);
     }
 }
 
@@ -780,6 +790,7 @@ impl Model {
         frozen.wind_ned_mps = wind_ned_mps;
         frozen.gust_start_mps = gust_body_mps;
         frozen.gust_change_mps = [0.0; 3];
+        frozen.gust_bend_mps = [0.0; 3];
         frozen.half_rho_s_kgpm = 0.5 * air.density_kgpm3 * self.s_m2;
         frozen.inv_speed_of_sound_spm = inv_speed_of_sound;
         frozen.thrust_force_n = force;
@@ -908,7 +919,10 @@ impl Model {
 
         let steady = mat_t_vec(&c_nb, frozen.wind_ned_mps);
         let air: [f64; 3] = core::array::from_fn(|k| {
-            steady[k] + frozen.gust_start_mps[k] + fraction * frozen.gust_change_mps[k]
+            steady[k]
+                + frozen.gust_start_mps[k]
+                + fraction
+                    * (frozen.gust_change_mps[k] + (1.0 - fraction) * frozen.gust_bend_mps[k])
         });
         let ua = vel[0] - air[0];
         let va = vel[1] - air[1];

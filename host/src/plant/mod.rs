@@ -189,6 +189,8 @@ pub struct Plant {
     model: Model,
     atmosphere: Atmosphere,
     environment: EnvironmentConfig,
+    /// Per discrete gust, the true airspeed it was entered with (m/s); `None` before.
+    gust_entry_speed_mps: Vec<Option<f64>>,
     turbulence: Turbulence,
     actuators: ActuatorBank,
     sensors: Sensors,
@@ -271,6 +273,7 @@ impl Plant {
             model,
             atmosphere,
             environment: config.environment.clone(),
+            gust_entry_speed_mps: vec![None; config.environment.gusts.len()],
             turbulence,
             actuators,
             sensors: Sensors::new(
@@ -328,18 +331,48 @@ impl Plant {
         &self.model
     }
 
-    /// The turbulence now plus the discrete gusts at time `t_s` (body axes, m/s), the gusts'
-    /// distances flown at the last step's airspeed.
+    /// The turbulence now plus the discrete gusts at time `t_s` (body axes, m/s).
     fn gust_at(&self, t_s: f64) -> [f64; 3] {
-        let mut gust = self.turbulence.velocity_mps();
-        for g in &self.environment.gusts {
-            let distance = self.aux.airspeed_mps * (t_s - g.t_start_s);
-            let v = g.velocity_mps(distance);
+        let turbulence = self.turbulence.velocity_mps();
+        let discrete = self.discrete_gusts_at(t_s);
+        core::array::from_fn(|k| turbulence[k] + discrete[k])
+    }
+
+    /// The discrete gusts at time `t_s` (body axes, m/s), each at the distance flown into it
+    /// at the airspeed it was entered with.
+    fn discrete_gusts_at(&self, t_s: f64) -> [f64; 3] {
+        let mut gust = [0.0; 3];
+        for (g, speed) in self
+            .environment
+            .gusts
+            .iter()
+            .zip(&self.gust_entry_speed_mps)
+        {
+            let Some(speed) = speed else {
+                continue;
+            };
+            let v = g.velocity_mps(speed * (t_s - g.t_start_s));
             for k in 0..3 {
                 gust[k] += v[k];
             }
         }
         gust
+    }
+
+    /// Latch the airspeed of each gust the step ending at `t_end_s` enters: the gust is then a
+    /// shape in time, the same at every plant rate (a distance of the changing airspeed times
+    /// the time since entry would move with the step it was read in).
+    fn enter_gusts(&mut self, t_end_s: f64) {
+        for (g, speed) in self
+            .environment
+            .gusts
+            .iter()
+            .zip(self.gust_entry_speed_mps.iter_mut())
+        {
+            if speed.is_none() && t_end_s > g.t_start_s {
+                *speed = Some(self.aux.airspeed_mps);
+            }
+        }
     }
 
     /// Rebuild `self.frozen` for a step from the current state and the gust `gust` at its
@@ -377,11 +410,23 @@ impl Plant {
         let t_end = (self.step_index + 1) as f64 * h;
         // The turbulence filters' output before and after this step's draw: the air the step
         // starts and ends in.
-        let start = self.freeze(self.gust_at(self.time_s()));
+        let t_start = self.time_s();
+        self.enter_gusts(t_end);
+        let start = self.freeze(self.gust_at(t_start));
         self.turbulence
             .advance(h, self.aux.airspeed_mps, self.x[ix::ALT]);
-        let gust_end = self.gust_at(t_end);
-        self.frozen.set_gust_at_end(gust_end);
+        self.frozen.set_gust_at_end(self.gust_at(t_end));
+        if self.gust_entry_speed_mps.iter().any(Option::is_some) {
+            let (d0, d1) = (
+                self.discrete_gusts_at(t_start),
+                self.discrete_gusts_at(t_end),
+            );
+            let mid = self.discrete_gusts_at(t_start + 0.5 * h);
+            self.frozen
+                .set_gust_midpoint_departure(core::array::from_fn(|k| {
+                    mid[k] - 0.5 * (d0[k] + d1[k])
+                }));
+        }
         self.actuators
             .advance(h, t_end, self.aux.alpha_rad, self.aux.beta_rad);
         self.model.surface_loads_into(
@@ -596,6 +641,12 @@ impl Plant {
         self.actuators.push_bits(&mut out);
         self.turbulence.push_bits(&mut out);
         self.sensors.push_bits(&mut out);
+        out.extend(
+            self.gust_entry_speed_mps
+                .iter()
+                .flatten()
+                .map(|v| v.to_bits()),
+        );
         out
     }
 }
@@ -635,20 +686,23 @@ mod tests {
     }
 
     #[test]
-    fn a_500_hz_plant_reads_as_the_1_khz_one_within_a_tenth_of_the_sensor_noise() {
+    fn a_200_hz_plant_reads_as_the_1_khz_one_within_a_tenth_of_the_sensor_noise() {
         // Nothing in the step depends on its length but RK4's own error: the actuators are
-        // solved exactly, the surface deflections and the gusts vary linearly over a step, and
-        // the sensors sample the state at the command period's end. So a 30 m 1−cosine gust
-        // (0.25 s, the wing modes' band) and aileron, elevator and rudder doublets at 500 Hz
-        // read, every 10 ms, as at 1 kHz to well under the noise of each sensor.
+        // solved exactly, the surface deflections vary linearly over a step, the discrete
+        // gusts take their exact value at its midpoint, and the sensors sample the state at
+        // the command period's end. So the shortest gust of the comparison (a 15 m 1−cosine
+        // gust on all three axes, 0.15 s) and aileron, elevator and rudder doublets at 200 Hz
+        // read, every 10 ms, as at 1 kHz to under a tenth of the noise of each sensor (the
+        // vertical accelerometer, the worst, at 0.083σ). Before the gusts were entered at a
+        // latched airspeed and read at the midpoint the same flight was 1.24σ off.
         let run = |rate_hz: f64| {
             let (mut config, trim) = cruise(1, TurbulenceSeverity::None);
             config.plant_rate_hz = rate_hz;
             config.sensors = SensorConfig::ideal(100.0);
             config.environment.gusts = vec![DiscreteGust {
                 t_start_s: 1.0,
-                half_length_m: 30.0,
-                amplitude_mps: [0.0, 3.0, -5.0],
+                half_length_m: 15.0,
+                amplitude_mps: [2.0, 3.0, -5.0],
             }];
             let mut plant = Plant::new(config).expect("plant");
             let mut readings = Vec::new();
@@ -690,20 +744,56 @@ mod tests {
             }
             readings
         };
-        let (fast, slow) = (run(1000.0), run(500.0));
+        let fast = run(1000.0);
         let noise = SensorConfig::default();
-        for (k, (a, b)) in fast.iter().zip(slow.iter()).enumerate() {
-            for (channel, ((x, y), spec)) in a.iter().zip(b.iter()).zip(&noise.channels).enumerate()
-            {
-                // Heading is read in [0, 2π).
-                let d = (x - y).abs();
-                let d = d.min(2.0 * core::f64::consts::PI - d);
-                assert!(
-                    d < 0.1 * spec.noise_std,
-                    "channel {channel} at {:.2} s: {x} at 1 kHz, {y} at 500 Hz",
-                    (k + 1) as f64 * 0.01
-                );
+        for rate_hz in [500.0, 200.0] {
+            let slow = run(rate_hz);
+            for (k, (a, b)) in fast.iter().zip(slow.iter()).enumerate() {
+                for (channel, ((x, y), spec)) in
+                    a.iter().zip(b.iter()).zip(&noise.channels).enumerate()
+                {
+                    // Heading is read in [0, 2π).
+                    let d = (x - y).abs();
+                    let d = d.min(2.0 * core::f64::consts::PI - d);
+                    assert!(
+                        d < 0.1 * spec.noise_std,
+                        "channel {channel} at {:.2} s: {x} at 1 kHz, {y} at {rate_hz} Hz",
+                        (k + 1) as f64 * 0.01
+                    );
+                }
             }
+        }
+    }
+
+    #[test]
+    fn a_gust_is_entered_at_the_airspeed_of_its_entry_and_peaks_half_its_length_later() {
+        // The gust's shape is fixed in time when the aircraft enters it: its peak comes d/V
+        // after its start, V the airspeed at entry, at every plant rate.
+        for rate_hz in [200.0, 1000.0] {
+            let (mut config, trim) = cruise(1, TurbulenceSeverity::None);
+            config.plant_rate_hz = rate_hz;
+            let gust = DiscreteGust {
+                t_start_s: 0.5,
+                half_length_m: 40.0,
+                amplitude_mps: [1.0, -2.0, 6.0],
+            };
+            config.environment.gusts = vec![gust];
+            let mut plant = Plant::new(config).expect("plant");
+            plant.advance(0.5, &trim);
+            assert_eq!(plant.gust_entry_speed_mps, vec![None]);
+            plant.advance(0.01, &trim);
+            let speed = plant.gust_entry_speed_mps[0].expect("entered");
+            // In trim at 200 m/s the airspeed before entry is the trimmed one.
+            assert!((speed - 200.0).abs() < 1e-3, "{speed}");
+            let peak = plant.discrete_gusts_at(0.5 + 40.0 / speed);
+            for (p, a) in peak.iter().zip(gust.amplitude_mps) {
+                assert!((p - a).abs() < 1e-12, "{peak:?}");
+            }
+            // A quarter of the way in, (1 − cos(π/2))/2 = 1/2 of the peak; gone after 2d.
+            let quarter = plant.discrete_gusts_at(0.5 + 20.0 / speed);
+            assert!((quarter[2] - 3.0).abs() < 1e-12, "{quarter:?}");
+            assert_eq!(plant.discrete_gusts_at(0.5 + 80.0 / speed + 1e-6), [0.0; 3]);
+            assert_eq!(plant.discrete_gusts_at(0.499), [0.0; 3]);
         }
     }
 
