@@ -5,8 +5,8 @@
 //! hold's 25°, sideslip small, and no unmet pitch demand in steady flight (the pitch limit
 //! cycle the first flights showed: the fuselage bending mode in the pitch-rate feedback).
 //!
-//! Each run is a scenario text through `ftc_host::sim::run::Simulation`; 240 s of flight in
-//! all.
+//! Each run is a scenario text through `ftc_host::sim::run::Simulation`; 990 s of flight in
+//! all (the low-speed flight in moderate turbulence over 16 seeds).
 
 use ftc_host::sim::run::{CycleRecord, Simulation};
 use ftc_host::sim::scenario::from_text;
@@ -34,27 +34,58 @@ struct Figures {
     unmet_pitch_cycles: usize,
 }
 
+/// One flight: a 3 s level start, then a heading change, at `initial` in `turbulence`.
+#[derive(Clone, Copy)]
+struct Flight {
+    seed: u64,
+    name: &'static str,
+    initial: &'static str,
+    turbulence: &'static str,
+    heading_deg: f64,
+    duration_s: f64,
+}
+
+impl Flight {
+    const fn new(
+        name: &'static str,
+        initial: &'static str,
+        turbulence: &'static str,
+        heading_deg: f64,
+        duration_s: f64,
+    ) -> Flight {
+        Flight {
+            seed: 11,
+            name,
+            initial,
+            turbulence,
+            heading_deg,
+            duration_s,
+        }
+    }
+}
+
 /// Flies on a thread with a large stack: in the debug profile the simulation's state (the FCC's
 /// fault monitoring bank, the plant) does not fit the test harness's 2 MB.
-fn fly(name: &str, initial: &str, turbulence: &str, heading_deg: f64, duration_s: f64) -> Figures {
-    let (name, initial, turbulence) = (name.to_owned(), initial.to_owned(), turbulence.to_owned());
+fn fly(flight: Flight) -> Figures {
     std::thread::Builder::new()
         .stack_size(64 << 20)
-        .spawn(move || fly_here(&name, &initial, &turbulence, heading_deg, duration_s))
+        .spawn(move || fly_here(&flight))
         .unwrap()
         .join()
         .unwrap()
 }
 
-fn fly_here(
-    name: &str,
-    initial: &str,
-    turbulence: &str,
-    heading_deg: f64,
-    duration_s: f64,
-) -> Figures {
+fn fly_here(flight: &Flight) -> Figures {
+    let Flight {
+        seed,
+        name,
+        initial,
+        turbulence,
+        heading_deg,
+        duration_s,
+    } = *flight;
     let text = format!(
-        "name = \"{name}\"\nseed = 11\nduration_s = {duration_s}\nfcc_rate_hz = 100\n\
+        "name = \"{name}\"\nseed = {seed}\nduration_s = {duration_s}\nfcc_rate_hz = 100\n\
          [initial]\n{initial}\nheading_deg = 0.0\n\
          [environment]\nturbulence = \"{turbulence}\"\n\
          [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n\
@@ -164,13 +195,19 @@ const CRUISE_BOUNDS: Bounds = Bounds {
 
 #[test]
 fn cruise_calm_holds_altitude_and_speed_and_captures_heading() {
-    let f = fly("cruise-calm", CRUISE, "none", 40.0, 70.0);
+    let f = fly(Flight::new("cruise-calm", CRUISE, "none", 40.0, 70.0));
     check(&f, &CRUISE_BOUNDS);
 }
 
 #[test]
 fn cruise_moderate_turbulence() {
-    let f = fly("cruise-moderate", CRUISE, "moderate", 40.0, 70.0);
+    let f = fly(Flight::new(
+        "cruise-moderate",
+        CRUISE,
+        "moderate",
+        40.0,
+        70.0,
+    ));
     let bounds = Bounds {
         altitude_m: 30.0,
         pitch_peak_to_peak_deg: 1.5,
@@ -191,23 +228,70 @@ const LOW_SPEED_BOUNDS: Bounds = Bounds {
 
 #[test]
 fn low_speed_flaps_20_calm() {
-    let f = fly("low-speed-calm", LOW_SPEED, "none", -40.0, 50.0);
+    let f = fly(Flight::new(
+        "low-speed-calm",
+        LOW_SPEED,
+        "none",
+        -40.0,
+        50.0,
+    ));
     check(&f, &LOW_SPEED_BOUNDS);
 }
 
+/// In moderate turbulence one flight's figures are one realisation of the gusts, so this flies
+/// seeds 1–16 and holds each flight and the seeds' medians. Measured over those seeds with the
+/// 1 kHz, 500 Hz and 200 Hz plants (largest of the three; medians within 10 % of each other):
+/// altitude 23.8 m (median 16.2 m), airspeed 11.2 m/s (6.3), bank 27.2° (26.5), sideslip 3.3°
+/// (2.3), the last 15 s's pitch range 4.6° (2.6°; the calm flight holds 0.3°: no limit cycle),
+/// unmet pitch RMS 2.04·10⁵ N·m (78,300), cycles above 10⁵ N·m 176 (140).
 #[test]
-fn low_speed_flaps_20_moderate_turbulence() {
-    let f = fly("low-speed-moderate", LOW_SPEED, "moderate", -40.0, 50.0);
-    // In moderate turbulence the last 15 s's pitch range is the gusts' doing, not a limit
-    // cycle (the calm flight holds 0.3°): over seeds 1–16 it is 1.1–3.5° (mean 2.3°) with the
-    // 1 kHz plant and 1.5–3.2° (mean 2.6°) with the 500 Hz one, so the bound is above both.
-    let bounds = Bounds {
+fn low_speed_flaps_20_moderate_turbulence_over_sixteen_seeds() {
+    let flights: Vec<Figures> = (1..=16)
+        .map(|seed| {
+            fly(Flight {
+                seed,
+                ..Flight::new("low-speed-moderate", LOW_SPEED, "moderate", -40.0, 50.0)
+            })
+        })
+        .collect();
+    let each = Bounds {
         altitude_m: 30.0,
-        airspeed_mps: 8.0,
+        airspeed_mps: 12.0,
         bank_deg: 28.0,
-        sideslip_deg: 3.0,
-        pitch_peak_to_peak_deg: 4.0,
-        ..LOW_SPEED_BOUNDS
+        sideslip_deg: 3.5,
+        pitch_peak_to_peak_deg: 5.0,
+        unmet_pitch_rms_nm: 2.5e5,
+        unmet_pitch_cycles: 200,
     };
-    check(&f, &bounds);
+    for f in &flights {
+        check(f, &each);
+    }
+    let median = |figure: fn(&Figures) -> f64| {
+        let mut values: Vec<f64> = flights.iter().map(figure).collect();
+        values.sort_by(f64::total_cmp);
+        0.5 * (values[7] + values[8])
+    };
+    let medians = [
+        ("altitude_m", median(|f| f.altitude_error_m), 20.0),
+        ("airspeed_mps", median(|f| f.airspeed_error_mps), 8.0),
+        ("sideslip_deg", median(|f| f.sideslip_deg), 3.0),
+        (
+            "pitch_peak_to_peak_deg",
+            median(|f| f.pitch_peak_to_peak_deg),
+            3.0,
+        ),
+        ("unmet_pitch_rms_nm", median(|f| f.unmet_pitch_rms_nm), 1e5),
+        (
+            "unmet_pitch_cycles",
+            median(|f| f.unmet_pitch_cycles as f64),
+            160.0,
+        ),
+    ];
+    println!("low-speed-moderate medians over seeds 1-16: {medians:?}");
+    for (name, value, bound) in medians {
+        assert!(
+            value < bound,
+            "median {name} {value} over seeds 1-16, bound {bound}"
+        );
+    }
 }

@@ -1,5 +1,5 @@
 //! Cost of one plant step (1 kHz, RK4, four elastic modes, moderate turbulence) and of one
-//! FCC period (ten steps and a sensor reading; five at 500 Hz).
+//! FCC period (ten steps and a sensor reading; two at 200 Hz, the scenarios' default).
 //!
 //! `cargo bench -p ftc-host --bench plant`
 

@@ -5,7 +5,10 @@ with a `t` column (traces of `host/examples/plant_speed.rs --trace`, or two `log
 `ftc run`), pairs their rows by time and prints, for every column they share, the largest
 absolute difference, where it happens, and, for the columns a sensor measures, the ratio of that
 difference to the sensor's noise standard deviation and quantum (`SensorConfig::default`).
-Only the standard library is needed.
+With `--statistics` it prints instead, for every shared column, the standard deviations of A
+and B over the samples and of their differences from sample to sample, and B's relative to A's:
+the comparison for flights in turbulence, whose realisations differ. Only the standard library
+is needed.
 """
 
 import csv
@@ -85,6 +88,9 @@ def main() -> None:
     ]
     first, last = a["t"][pairs[0][0]], a["t"][pairs[-1][0]]
     print(f"{len(pairs)} common samples from t = {first:.3f} to {last:.3f} s")
+    if "--statistics" in args:
+        statistics(ha, a, b, pairs)
+        return
     print(
         f"{'column':<28} {'max |A - B|':>12} {'at t':>9} {'range of A':>12}"
         f" {'/ sensor σ':>11} {'/ quantum':>10}"
@@ -112,6 +118,33 @@ def main() -> None:
         if sensor:
             ratio = f"{worst * scale / sensor[0]:>11.2e} {worst * scale / sensor[1]:>10.2e}"
         print(f"{name:<28} {worst:>12.3e} {at:>9.2f} {hi - lo:>12.3e} {ratio}")
+
+
+def deviation(values):
+    """Standard deviation of the finite `values` (nan for fewer than two)."""
+    finite = [v for v in values if not math.isnan(v)]
+    if len(finite) < 2:
+        return math.nan
+    mean = sum(finite) / len(finite)
+    return math.sqrt(sum((v - mean) ** 2 for v in finite) / (len(finite) - 1))
+
+
+def statistics(header, a, b, pairs):
+    """Per shared column: σ of A and B and of their sample-to-sample differences."""
+    print(f"{'column':<28} {'σ A':>11} {'σ B':>11} {'B/A - 1':>8} {'σ ΔA':>11} {'σ ΔB':>11} {'B/A - 1':>8}")
+    for name in header:
+        if name == "t" or name not in b:
+            continue
+        xa = [a[name][i] for i, _ in pairs]
+        xb = [b[name][j] for _, j in pairs]
+        row = []
+        for series in (xa, xb):
+            row.append(deviation(series))
+        for series in (xa, xb):
+            row.append(deviation([y - x for x, y in zip(series, series[1:])]))
+        sa, sb, da, db = row
+        rel = lambda p, q: (q / p - 1.0) if p else math.nan
+        print(f"{name:<28} {sa:>11.3e} {sb:>11.3e} {rel(sa, sb):>+8.3f} {da:>11.3e} {db:>11.3e} {rel(da, db):>+8.3f}")
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@
 //! rates (`python3 host/benches/plant_compare.py A.csv B.csv`):
 //!
 //! - `--rate-hz N`: the plant rate (default 1000; a whole multiple of the 100 Hz commands);
-//! - `--turbulence none|light|moderate|severe` (default moderate);
+//! - `--turbulence none|light|moderate|severe` (default moderate), `--seed N` (default 1: another
+//!   seed is another realisation of the turbulence, the spread two rates' statistics are held to);
 //! - `--flight cruise|manoeuvre|gusts`: commands held at trim (default); aileron, elevator,
 //!   rudder and throttle doublets every 20 s; or 1−cosine gusts of 15 to 250 m half-length,
 //!   vertical and lateral, every 10 s (the short ones at the elastic modes' frequencies);
@@ -160,7 +161,11 @@ fn main() -> anyhow::Result<()> {
         })
         .transpose()?;
 
-    let mut config = PlantConfig::trimmed(&TrimConditions::new(10_000.0, 240.0), 1)?;
+    let seed: u64 = option(&args, "--seed")
+        .map(str::parse)
+        .transpose()?
+        .unwrap_or(1);
+    let mut config = PlantConfig::trimmed(&TrimConditions::new(10_000.0, 240.0), seed)?;
     config.environment.turbulence = turbulence;
     if args.iter().any(|a| a == "--ideal-sensors") {
         config.sensors = SensorConfig::ideal(100.0);

@@ -6,7 +6,7 @@
 //! duration_s = 60.0
 //! fcc_rate_hz = 100              # 50..400, default 100
 //! # plant_rate_hz = 1000         # a whole multiple of the FCC rate; default the least one
-//!                                # at or above 500 Hz (500 at 100 Hz)
+//!                                # at or above 200 Hz (200 at 100 Hz)
 //! # fdd = "fdd.toml"             # an FDD file, relative to this one; default: the standard bank
 //!
 //! [initial]
@@ -378,14 +378,14 @@ fn default_plant_rate() -> f64 {
     default_plant_rate_hz(default_fcc_rate())
 }
 
-/// The least plant rate a file that names none gets: at 500 Hz the plant reads, every 10 ms,
-/// as at 1 kHz to within a thirtieth of each sensor's noise (docs/plant.md, "Speed"), for
-/// about half the cost.
-pub const LEAST_DEFAULT_PLANT_RATE_HZ: u32 = 500;
+/// The least plant rate a file that names none gets: at 200 Hz the plant reads, every 10 ms,
+/// as at 1 kHz to within a tenth of each sensor's noise, through a 15 m gust and control
+/// doublets (docs/plant.md, "The plant rate"), for a fifth of the cost.
+pub const LEAST_DEFAULT_PLANT_RATE_HZ: u32 = 200;
 
 /// The plant rate of a file at `fcc_rate_hz` that names none: the smallest whole multiple of
-/// the FCC rate at or above [`LEAST_DEFAULT_PLANT_RATE_HZ`] (500 Hz at 50, 100 and 250 Hz,
-/// 600 Hz at 200 and 300 Hz, 800 Hz at 400 Hz).
+/// the FCC rate at or above [`LEAST_DEFAULT_PLANT_RATE_HZ`] (200 Hz at 50, 100 and 200 Hz,
+/// 300 Hz at 150 Hz, the FCC's own rate from there up).
 pub fn default_plant_rate_hz(fcc_rate_hz: u32) -> f64 {
     let rate = fcc_rate_hz.max(1);
     f64::from(
@@ -629,18 +629,20 @@ mod tests {
     }
 
     #[test]
-    fn a_file_without_a_plant_rate_gets_the_least_multiple_of_its_fcc_rate_from_500_hz() {
+    fn a_file_without_a_plant_rate_gets_the_least_multiple_of_its_fcc_rate_from_200_hz() {
         for (fcc, plant) in [
-            (50, 500.0),
-            (100, 500.0),
-            (200, 600.0),
-            (300, 600.0),
-            (400, 800.0),
+            (50, 200.0),
+            (100, 200.0),
+            (150, 300.0),
+            (200, 200.0),
+            (250, 250.0),
+            (300, 300.0),
+            (400, 400.0),
         ] {
             let scenario = with_rates(&format!("fcc_rate_hz = {fcc}")).expect("parses");
             assert_eq!(scenario.plant_rate_hz, plant, "at {fcc} Hz");
         }
-        assert_eq!(with_rates("").expect("parses").plant_rate_hz, 500.0);
+        assert_eq!(with_rates("").expect("parses").plant_rate_hz, 200.0);
         // A rate the file names is kept, and a bad one is still refused.
         let named = with_rates("fcc_rate_hz = 200\nplant_rate_hz = 1000").expect("parses");
         assert_eq!(named.plant_rate_hz, 1000.0);
