@@ -359,7 +359,10 @@ impl FlightControlComputer {
         // Fault monitoring, phase 1, on the raw positions: a missing one is the FDD's to judge.
         let statuses = self.fdd.observe(now, &m.actuator_positions);
         let mut health = [ChannelHealth::default(); INPUT_COUNT];
-        let mut channels = [None; INPUT_COUNT];
+        // The outputs are written where they live: built whole and moved, they cost three
+        // copies of several kilobytes a step.
+        let channels = &mut self.output.status.channels;
+        *channels = [None; INPUT_COUNT];
         for status in statuses {
             if let Some(slot) = health.get_mut(status.input.index()) {
                 *slot = health_of(status);
@@ -469,22 +472,31 @@ impl FlightControlComputer {
             };
         }
         self.fdd.commit(&commands);
-        self.output = FccOutputs {
-            commands,
-            status: FccStatus {
-                now,
-                cycle: self.output.status.cycle.saturating_add(1),
-                channels,
-                reconfiguration: *self.reconfiguration.channels(),
-                stage: self.reconfiguration.overall(),
-                demand,
-                unmet,
-                passes,
-                saturated,
-                quality: self.quality,
-                degraded,
-            },
-        };
+        self.output.commands = commands;
+        // Every field by name (the channels were written above): a new one cannot be missed.
+        let FccStatus {
+            now: status_now,
+            cycle,
+            channels: _,
+            reconfiguration,
+            stage,
+            demand: status_demand,
+            unmet: status_unmet,
+            passes: status_passes,
+            saturated: status_saturated,
+            quality,
+            degraded: status_degraded,
+        } = &mut self.output.status;
+        *status_now = now;
+        *cycle = cycle.saturating_add(1);
+        *reconfiguration = *self.reconfiguration.channels();
+        *stage = self.reconfiguration.overall();
+        *status_demand = demand;
+        *status_unmet = unmet;
+        *status_passes = passes;
+        *status_saturated = saturated;
+        *quality = self.quality;
+        *status_degraded = degraded;
         &self.output
     }
 
