@@ -109,6 +109,22 @@ pub struct DeadlineReport {
     pub missed_at_start: u64,
     /// Cycles whose work took longer than the period.
     pub overruns: u64,
+    /// The first [`START_RELEASES`] releases one by one, to tell what made a start miss.
+    #[serde(default)]
+    pub start: [StartRelease; START_RELEASES as usize],
+}
+
+/// One of the first releases of a session: how late its cycle started and how long it ran.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StartRelease {
+    /// Start after release (µs); 0 for a release skipped or not reached.
+    pub lateness_us: f64,
+    /// Work (µs).
+    pub execution_us: f64,
+    /// The cycle ended after its deadline, or the release was skipped.
+    pub missed: bool,
+    /// The loop woke after it and skipped it.
+    pub skipped: bool,
 }
 
 /// Watches a fixed-rate loop against its absolute deadlines.
@@ -124,6 +140,7 @@ pub struct DeadlineMonitor {
     skipped: u64,
     missed_at_start: u64,
     overruns: u64,
+    start: [StartRelease; START_RELEASES as usize],
 }
 
 impl DeadlineMonitor {
@@ -140,6 +157,7 @@ impl DeadlineMonitor {
             skipped: 0,
             missed_at_start: 0,
             overruns: 0,
+            start: [StartRelease::default(); START_RELEASES as usize],
         }
     }
 
@@ -155,7 +173,8 @@ impl DeadlineMonitor {
         self.last_start_ns = Some(start_ns);
         let work = end_ns.saturating_sub(start_ns);
         self.execution.push(work);
-        if end_ns > release_ns.saturating_add(self.period_ns) {
+        let missed = end_ns > release_ns.saturating_add(self.period_ns);
+        if missed {
             self.missed += 1;
             if index < START_RELEASES {
                 self.missed_at_start += 1;
@@ -163,6 +182,17 @@ impl DeadlineMonitor {
         }
         if work > self.period_ns {
             self.overruns += 1;
+        }
+        if let Some(slot) = usize::try_from(index)
+            .ok()
+            .and_then(|i| self.start.get_mut(i))
+        {
+            *slot = StartRelease {
+                lateness_us: start_ns.saturating_sub(release_ns) as f64 / 1e3,
+                execution_us: work as f64 / 1e3,
+                missed,
+                skipped: false,
+            };
         }
     }
 
@@ -180,6 +210,18 @@ impl DeadlineMonitor {
     pub fn skip(&mut self, count: u64) {
         let first = self.cycles + self.skipped;
         self.missed_at_start += START_RELEASES.saturating_sub(first).min(count);
+        for index in first..first.saturating_add(count).min(START_RELEASES) {
+            if let Some(slot) = usize::try_from(index)
+                .ok()
+                .and_then(|i| self.start.get_mut(i))
+            {
+                *slot = StartRelease {
+                    missed: true,
+                    skipped: true,
+                    ..StartRelease::default()
+                };
+            }
+        }
         self.skipped += count;
         self.missed += count;
         // The interval across a skip is not a jitter sample.
@@ -197,6 +239,7 @@ impl DeadlineMonitor {
             skipped_releases: self.skipped,
             missed_at_start: self.missed_at_start,
             overruns: self.overruns,
+            start: self.start,
         }
     }
 }
@@ -525,12 +568,27 @@ mod tests {
         assert_eq!(r.jitter_us.samples, 2);
         assert_eq!(r.jitter_us.max_us, 2_000.0);
         assert_eq!(r.execution_us.max_us, 11_000.0);
+        // Release by release: lateness and work of the first ones, the skip marked.
+        let start = r.start;
+        assert_eq!(
+            (start[0].lateness_us, start[0].execution_us),
+            (0.0, 1_000.0)
+        );
+        assert_eq!(
+            (start[1].lateness_us, start[1].execution_us),
+            (2_000.0, 1_000.0)
+        );
+        assert!(!start[0].missed && !start[1].missed);
+        assert!(start[2].missed && !start[2].skipped && start[2].execution_us == 11_000.0);
+        assert!(start[3].missed && start[3].skipped);
+        assert!(!start[4].missed && start[4].execution_us == 1_000.0);
         // Releases 5..13 skipped: five of them among the first ten; later misses are not.
         monitor.skip(8);
         monitor.record(130 * MS, 130 * MS, 141 * MS);
         let r = monitor.report();
         assert_eq!(r.missed_deadlines, 11);
         assert_eq!(r.missed_at_start, 7);
+        assert!(r.start[5..].iter().all(|s| s.missed && s.skipped));
     }
 
     #[test]
