@@ -328,18 +328,22 @@ pub fn run<P: BusPort>(
             }
         }
     }
-    let anchor_ns = now_ns();
-    progress.last_frame_ns = anchor_ns;
+    let popped_ns = now_ns();
+    progress.last_frame_ns = popped_ns;
+    // The schedule starts from the first frame's arrival as the receive thread stamped it:
+    // its pop time, after this thread's wake-up, was later by that wake-up, and the first two
+    // releases (before the anchor's rule 1 sees an arrival) ran that much late. In the guest
+    // the aircraft then waited 6.6-7.1 ms for those cycles' commands against 4 ms after.
+    let anchor_ns = first
+        .and_then(|counter| link.take_first_arrival(counter))
+        .filter(|&arrival| arrival <= popped_ns)
+        .unwrap_or(popped_ns);
     let k0 = match config.mode {
         Mode::Lockstep => 0,
         Mode::Realtime => u64::from(first.unwrap_or(0)),
     };
     let mut schedule = Schedule::new(anchor_ns.saturating_add(config.phase_ns), period_ns);
     let mut anchor = Anchor::new(period_ns, config.phase_ns);
-    if let Some(first) = first {
-        // The first cycle's arrival was taken by the wait above; the anchor is its pop time.
-        let _ = link.take_first_arrival(first);
-    }
     let mut ended_early = false;
     let mut j = 0u64;
     while k0 + j < cycles {
