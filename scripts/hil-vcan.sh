@@ -28,8 +28,9 @@ scenario=scenarios/fig7-stuck-aileron.toml
 # The real-time session in the 2-vCPU TCG guest at 100 Hz (docs/hil.md) is held to a budget
 # of at most half its 6,000 cycles missed (HIL_VCAN_MAX_MISSED; HIL_VCAN_MAX_P99_US adds a
 # latency limit): a guard against a session that falls apart (an FCC left a cycle behind
-# misses every cycle), not the issue's aim of none, which the emulated guest does not keep on
-# a shared host. Its figures are what CI prints and docs/hil.md records. Measured: before the
+# misses every cycle), not the aim of none, which the emulated guest keeps on a quiet host
+# (five runs of six with the 200 Hz plant at load 0.5-1.2: none missed on either side) but
+# not on a loaded or slow one. Its figures are what CI prints and docs/hil.md records. Before the
 # sessions' warm-up, four runs at load 3-5: 23, 13, 4 and 18 missed; with it, four runs at
 # load 3-8: 2, 15, 30 and 26 missed, p99 latency 4.5-5.3 ms; hours later on the same machine
 # kind, idle but slow (JSBSim's B747 took 0.6-1.0 s for 600 s, 0.36 s on the reference
