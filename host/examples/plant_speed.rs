@@ -19,8 +19,10 @@
 //!   rates and specific force (`--ideal-sensors`: without lag, noise or quantisation, so the
 //!   reading is the truth at the sensor station).
 
+#[path = "common/jsbsim.rs"]
+mod jsbsim;
+
 use std::io::Write;
-use std::process::Command;
 use std::time::Instant;
 
 use fcc::inputs::Input;
@@ -211,30 +213,15 @@ fn main() -> anyhow::Result<()> {
         plant.state().altitude_m,
     );
     if jsbsim {
-        let output = Command::new("python3")
-            .arg(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/benches/jsbsim_speed.py"
-            ))
-            .arg(format!("{seconds}"))
-            .output()?;
-        let text = String::from_utf8_lossy(&output.stdout);
-        print!("{text}");
-        if !output.status.success() {
-            eprint!("{}", String::from_utf8_lossy(&output.stderr));
-            anyhow::bail!("jsbsim_speed.py failed (is `pip install jsbsim` done?)");
-        }
-        let jsb_wall: Option<f64> = text
-            .lines()
-            .find_map(|l| l.strip_prefix("jsbsim_wall_s="))
-            .and_then(|v| v.trim().parse().ok());
-        if let Some(jsb_wall) = jsb_wall {
-            println!(
-                "ratio: the plant at {:.0} Hz runs {:.2}x the speed of JSBSim's B747 at 120 Hz for the same simulated time",
-                1.0 / plant.step_s(),
-                jsb_wall / wall
-            );
-        }
+        let jsb_wall = jsbsim::wall_s(seconds)?;
+        println!(
+            "ratio: the plant at {:.0} Hz runs {:.2}x the speed of JSBSim's B747 at 120 Hz for the same simulated time \
+             ({:.0}x real time at JSBSim's {:.0}x on a quiet machine of this kind)",
+            1.0 / plant.step_s(),
+            jsb_wall / wall,
+            jsb_wall / wall * jsbsim::REFERENCE_REAL_TIME,
+            jsbsim::REFERENCE_REAL_TIME
+        );
     }
     Ok(())
 }
