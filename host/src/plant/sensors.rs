@@ -296,7 +296,7 @@ impl Sensors {
                 value = value.rem_euclid(2.0 * core::f64::consts::PI);
             }
             if spec.quantum > 0.0 {
-                value = round_half_away(value / spec.quantum) * spec.quantum;
+                value = libm::round(value / spec.quantum) * spec.quantum;
             }
             self.held[i] = if lost {
                 f64::NAN
@@ -316,87 +316,10 @@ impl Sensors {
     }
 }
 
-/// `x` rounded to the nearest integer, halves away from zero: `libm::round` to the bit (the sign
-/// of a zero included), by a truncation through `i64` (two instructions) instead of its bit
-/// manipulation. Every float of magnitude 2⁵² or more, infinity and NaN is returned as it is:
-/// already integral.
-#[inline]
-fn round_half_away(x: f64) -> f64 {
-    if x.is_nan() || x.abs() >= 4_503_599_627_370_496.0 {
-        return x;
-    }
-    // Exact: |x| < 2⁵² fits an i64, and x − trunc(x) is representable.
-    let truncated = ((x as i64) as f64).copysign(x);
-    if (x - truncated).abs() >= 0.5 {
-        truncated + 1.0_f64.copysign(x)
-    } else {
-        truncated
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use fcc::inputs::Input;
-
-    #[test]
-    fn rounding_half_away_is_libms_to_the_bit() {
-        let mut cases = vec![
-            0.0,
-            -0.0,
-            0.5,
-            -0.5,
-            1.5,
-            -1.5,
-            2.5,
-            -2.5,
-            0.49999999999999994,
-            -0.49999999999999994,
-            4_503_599_627_370_495.5,
-            -4_503_599_627_370_495.5,
-            4_503_599_627_370_496.0,
-            9_007_199_254_740_993.0,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            -f64::MIN_POSITIVE,
-            5e-324,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        // Every binade from 2⁻⁶⁰ to 2⁶⁰, both signs, a thousand mantissas each, and the floats
-        // next to each half-integer below 2¹⁰.
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        for exponent in -60..=60 {
-            for _ in 0..1000 {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                let mantissa = 1.0 + (state >> 12) as f64 / (1u64 << 52) as f64;
-                let x = mantissa * 2.0_f64.powi(exponent);
-                cases.push(x);
-                cases.push(-x);
-            }
-        }
-        for k in 0..2048 {
-            let half = k as f64 * 0.5;
-            for x in [
-                half,
-                f64::from_bits(half.to_bits() + 1),
-                f64::from_bits(half.to_bits().saturating_sub(1)),
-            ] {
-                cases.push(x);
-                cases.push(-x);
-            }
-        }
-        for x in cases {
-            assert_eq!(
-                round_half_away(x).to_bits(),
-                libm::round(x).to_bits(),
-                "{x:e}"
-            );
-        }
-        assert!(round_half_away(f64::NAN).is_nan());
-    }
 
     fn truth(value: f64) -> [f64; CHANNEL_COUNT] {
         [value; CHANNEL_COUNT]
