@@ -83,13 +83,9 @@ fn round_to_raw(steps: f32) -> i16 {
     // Truncates toward zero (`NAN` to 0).
     let whole = bounded as i32;
     let fraction = bounded - whole as f32;
-    let rounded = if fraction >= 0.5 {
-        whole + 1
-    } else if fraction <= -0.5 {
-        whole - 1
-    } else {
-        whole
-    };
+    // Without branches: for a measured value the half-way test is a coin toss, and a
+    // mispredicted branch costs more than the rest of the encoding.
+    let rounded = whole + i32::from(fraction >= 0.5) - i32::from(fraction <= -0.5);
     rounded.clamp(-32_767, 32_767) as i16
 }
 
