@@ -82,9 +82,8 @@ fn demo_detects_isolates_identifies_and_holds_the_aircraft() {
 
 /// The demo over seeds 1–16 (other turbulence and sensor noise). A surface stuck where the
 /// controller is holding it shows nothing until the command moves off it, and in a steady
-/// turn that waits on the gusts: the delays run from 0.18 to 1.48 s (0.18–1.47 s with the 500 Hz
-/// plant), so the bound for every
-/// seed is 2 s, with everything else as for seed 7.
+/// turn that waits on the gusts: the delays run from 0.18 to 1.48 s (0.18–1.47 s with the
+/// 500 Hz plant), so the bound for every seed is 2 s, with everything else as for seed 7.
 #[test]
 fn demo_over_sixteen_seeds_detects_within_two_seconds_and_identifies_within_a_tenth_degree() {
     let delays: Vec<(u64, f64)> = std::thread::scope(|scope| {

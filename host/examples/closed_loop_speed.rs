@@ -53,7 +53,11 @@ fn main() -> anyhow::Result<()> {
         match arg.as_str() {
             "--plant-rate-hz" => plant_rate = Some(value("--plant-rate-hz")?.parse()?),
             "--jsbsim" => rounds = Some(value("--jsbsim")?.parse()?),
-            _ => seconds = arg.parse()?,
+            _ => {
+                seconds = arg.parse().map_err(|_| {
+                    anyhow::anyhow!("{arg}: expected SECONDS, --plant-rate-hz N or --jsbsim ROUNDS")
+                })?
+            }
         }
     }
     let rate_line = plant_rate

@@ -5,7 +5,7 @@
 //! seed = 1
 //! runs = 1000
 //! duration_s = 3.0
-//! # fcc_rate_hz = 100 ; plant_rate_hz = 500 (default: as a scenario's) ; fdd = "fdd.toml" (relative to this file)
+//! # fcc_rate_hz = 100 ; plant_rate_hz = 1000 (default: as a scenario's, 200 at 100 Hz) ; fdd = "fdd.toml" (relative to this file)
 //! fault_free_fraction = 0.2      # share of runs without a fault (false alarms)
 //! reference = true               # fly each faulty run's fault-free twin (deviations)
 //!

@@ -183,10 +183,7 @@ impl DeadlineMonitor {
         if work > self.period_ns {
             self.overruns += 1;
         }
-        if let Some(slot) = usize::try_from(index)
-            .ok()
-            .and_then(|i| self.start.get_mut(i))
-        {
+        if let Some(slot) = self.start_slot(index) {
             *slot = StartRelease {
                 lateness_us: start_ns.saturating_sub(release_ns) as f64 / 1e3,
                 execution_us: work as f64 / 1e3,
@@ -194,6 +191,13 @@ impl DeadlineMonitor {
                 skipped: false,
             };
         }
+    }
+
+    /// The record of release `index` if it is one of the first [`START_RELEASES`].
+    fn start_slot(&mut self, index: u64) -> Option<&mut StartRelease> {
+        usize::try_from(index)
+            .ok()
+            .and_then(|i| self.start.get_mut(i))
     }
 
     /// One cycle of a loop without releases (lockstep): only its work is recorded.
@@ -211,10 +215,7 @@ impl DeadlineMonitor {
         let first = self.cycles + self.skipped;
         self.missed_at_start += START_RELEASES.saturating_sub(first).min(count);
         for index in first..first.saturating_add(count).min(START_RELEASES) {
-            if let Some(slot) = usize::try_from(index)
-                .ok()
-                .and_then(|i| self.start.get_mut(i))
-            {
+            if let Some(slot) = self.start_slot(index) {
                 *slot = StartRelease {
                     missed: true,
                     skipped: true,

@@ -333,8 +333,12 @@ impl Plant {
 
     /// The turbulence now plus the discrete gusts at time `t_s` (body axes, m/s).
     fn gust_at(&self, t_s: f64) -> [f64; 3] {
+        self.with_turbulence(self.discrete_gusts_at(t_s))
+    }
+
+    /// The turbulence now plus the discrete gusts `discrete` (body axes, m/s).
+    fn with_turbulence(&self, discrete: [f64; 3]) -> [f64; 3] {
         let turbulence = self.turbulence.velocity_mps();
-        let discrete = self.discrete_gusts_at(t_s);
         core::array::from_fn(|k| turbulence[k] + discrete[k])
     }
 
@@ -412,15 +416,13 @@ impl Plant {
         // starts and ends in.
         let t_start = self.time_s();
         self.enter_gusts(t_end);
-        let start = self.freeze(self.gust_at(t_start));
+        let d0 = self.discrete_gusts_at(t_start);
+        let start = self.freeze(self.with_turbulence(d0));
         self.turbulence
             .advance(h, self.aux.airspeed_mps, self.x[ix::ALT]);
-        self.frozen.set_gust_at_end(self.gust_at(t_end));
+        let d1 = self.discrete_gusts_at(t_end);
+        self.frozen.set_gust_at_end(self.with_turbulence(d1));
         if self.gust_entry_speed_mps.iter().any(Option::is_some) {
-            let (d0, d1) = (
-                self.discrete_gusts_at(t_start),
-                self.discrete_gusts_at(t_end),
-            );
             let mid = self.discrete_gusts_at(t_start + 0.5 * h);
             self.frozen
                 .set_gust_midpoint_departure(core::array::from_fn(|k| {
