@@ -3,7 +3,7 @@
 //! built from the decoded image behaves exactly like the one built from the file.
 
 use fcc::fdd::{FddConfig, FddSystem};
-use fcc::inputs::INPUT_COUNT;
+use fcc::inputs::PerInput;
 use fcc::time::Instant;
 use ftc_host::fdd_file::FddFile;
 
@@ -25,11 +25,11 @@ fn toml_to_image_to_core_is_lossless_and_runs_identically() {
     let mut target = FddSystem::new(&flashed).unwrap();
     for (k, line) in RECORDING.lines().skip(1).enumerate() {
         let values: Vec<f32> = line.split(',').map(|v| v.parse().unwrap()).collect();
-        let mut positions = [0f32; INPUT_COUNT];
-        let mut commands = [0f32; INPUT_COUNT];
+        let mut positions = PerInput::splat(0f32);
+        let mut commands = PerInput::splat(0f32);
         for (n, channel) in from_file.channels.iter().enumerate() {
-            commands[channel.input.index()] = values[1 + 2 * n];
-            positions[channel.input.index()] = values[2 + 2 * n];
+            commands[channel.input] = values[1 + 2 * n];
+            positions[channel.input] = values[2 + 2 * n];
         }
         let now = Instant::of_step(k as u64, 10_000);
         let a = host.observe(now, &positions).to_vec();

@@ -62,8 +62,7 @@ fn fcc_step(c: &mut Criterion) {
     for (k, input) in inputs.iter().enumerate() {
         fcc.step(Instant::of_step(k as u64, 10_000), input);
     }
-    let channel =
-        fcc.outputs().status.reconfiguration[fcc::inputs::Input::AileronInnerLeft.index()];
+    let channel = fcc.outputs().status.reconfiguration[fcc::inputs::Input::AileronInnerLeft];
     println!(
         "reconfiguration: excluded at {:?}, compensated at {:?}",
         channel.excluded_at.map(|t| t.as_secs_f64()),

@@ -12,7 +12,7 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use fcc::fdd::residual::InputNonlinearity;
 use fcc::fdd::{FddConfig, FddSystem};
-use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::inputs::{Input, PerInput};
 use fcc::time::Instant;
 
 /// Steps per timed run: the stuck channel is confident after one 1 s window and one
@@ -26,8 +26,8 @@ fn surfaces_only() -> FddConfig {
 }
 
 /// Commands and measured positions of healthy first-order actuators, and of one stuck one.
-fn recording(stuck: Option<Input>) -> Vec<([f32; INPUT_COUNT], [f32; INPUT_COUNT])> {
-    let mut positions = [0f32; INPUT_COUNT];
+fn recording(stuck: Option<Input>) -> Vec<(PerInput<f32>, PerInput<f32>)> {
+    let mut positions = PerInput::splat(0f32);
     // The simulated actuators obey the same limits as the FDD's models: healthy means healthy.
     let mut limits: Vec<InputNonlinearity> = Input::ALL
         .iter()
@@ -36,7 +36,7 @@ fn recording(stuck: Option<Input>) -> Vec<([f32; INPUT_COUNT], [f32; INPUT_COUNT
     let mut out = Vec::with_capacity(RUN);
     for k in 0..RUN {
         let t = k as f32 * 0.01;
-        let mut commands = [0f32; INPUT_COUNT];
+        let mut commands = PerInput::splat(0f32);
         for (n, c) in commands.iter_mut().enumerate() {
             let spec = Input::ALL[n].actuator();
             *c = 0.5 * (spec.min + spec.max)
@@ -44,12 +44,12 @@ fn recording(stuck: Option<Input>) -> Vec<([f32; INPUT_COUNT], [f32; INPUT_COUNT
         }
         let mut measured = positions;
         if let Some(input) = stuck {
-            measured[input.index()] = 0.05;
+            measured[input] = 0.05;
         }
         out.push((commands, measured));
-        for (n, p) in positions.iter_mut().enumerate() {
+        for (n, (p, command)) in positions.iter_mut().zip(commands).enumerate() {
             let a = (-0.01 / Input::ALL[n].actuator().tau_s).exp();
-            *p = a * *p + (1.0 - a) * limits[n].apply(commands[n]);
+            *p = a * *p + (1.0 - a) * limits[n].apply(command);
         }
     }
     out

@@ -14,7 +14,7 @@ use std::hint::black_box;
 
 use fcc::fdd::residual::InputNonlinearity;
 use fcc::fdd::{FddConfig, FddSystem};
-use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::inputs::{Input, PerInput};
 use fcc::time::Instant;
 
 fn main() {
@@ -28,7 +28,7 @@ fn main() {
     let baseline = mode == "baseline";
     let faulty = mode == "faulty";
     let mut fdd = FddSystem::new(&config).expect("the standard configuration is valid");
-    let mut positions = [0f32; INPUT_COUNT];
+    let mut positions = PerInput::splat(0f32);
     // The simulated actuators obey the same limits as the FDD's models: healthy means healthy.
     let mut limits: Vec<InputNonlinearity> = Input::ALL
         .iter()
@@ -36,7 +36,7 @@ fn main() {
         .collect();
     for k in 0..steps {
         let t = k as f32 * 0.01;
-        let mut commands = [0f32; INPUT_COUNT];
+        let mut commands = PerInput::splat(0f32);
         for (n, c) in commands.iter_mut().enumerate() {
             let spec = Input::ALL[n].actuator();
             *c = 0.5 * (spec.min + spec.max)
@@ -45,7 +45,7 @@ fn main() {
         let mut measured = positions;
         // Stuck for 1.05 s of every 2 s: detected, identifying, cleared, again.
         if faulty && k % 200 < 105 {
-            measured[Input::AileronInnerLeft.index()] = 0.05;
+            measured[Input::AileronInnerLeft] = 0.05;
         }
         if baseline {
             black_box((&measured, &commands));
@@ -53,9 +53,9 @@ fn main() {
             black_box(fdd.observe(Instant::of_step(k, 10_000), black_box(&measured)));
             fdd.commit(black_box(&commands));
         }
-        for (n, p) in positions.iter_mut().enumerate() {
+        for (n, (p, command)) in positions.iter_mut().zip(commands).enumerate() {
             let a = (-0.01 / Input::ALL[n].actuator().tau_s).exp();
-            *p = a * *p + (1.0 - a) * limits[n].apply(commands[n]);
+            *p = a * *p + (1.0 - a) * limits[n].apply(command);
         }
     }
     let excluded = fdd.status().iter().filter(|s| s.state.excluded()).count();

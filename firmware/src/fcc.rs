@@ -30,7 +30,7 @@ use crate::control::reconfiguration::{
 };
 use crate::control::VirtualCommands;
 use crate::fdd::{self, ChannelState, FaultType, FddConfig, FddSystem};
-use crate::inputs::{Input, ACTUATORS, INPUT_COUNT};
+use crate::inputs::{mean_over, Input, PerInput, ACTUATORS};
 use crate::io::Measurements;
 use crate::time::Instant;
 
@@ -156,9 +156,9 @@ pub struct FccStatus {
     pub cycle: u64,
     /// Per channel: the FDD's signals (state, residual, θ, J_th, i, identified fault, times),
     /// indexed like [`Input::ALL`].
-    pub channels: [Option<fdd::ChannelStatus>; INPUT_COUNT],
+    pub channels: PerInput<Option<fdd::ChannelStatus>>,
     /// Per channel: the reconfiguration stage and its times.
-    pub reconfiguration: [ChannelReconfiguration; INPUT_COUNT],
+    pub reconfiguration: PerInput<ChannelReconfiguration>,
     /// The most severe stage over all channels.
     pub stage: Stage,
     /// The six commands demanded this cycle.
@@ -168,7 +168,7 @@ pub struct FccStatus {
     /// Distribution passes used.
     pub passes: u8,
     /// Inputs at a position or rate limit.
-    pub saturated: [bool; INPUT_COUNT],
+    pub saturated: PerInput<bool>,
     /// Input data quality.
     pub quality: InputQuality,
     /// True when commands are held: data stale past the limit, no valid data yet, or a
@@ -180,7 +180,7 @@ pub struct FccStatus {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FccOutputs {
     /// The 24 commands, indexed like [`Input::ALL`].
-    pub commands: [f32; INPUT_COUNT],
+    pub commands: PerInput<f32>,
     /// The status.
     pub status: FccStatus,
 }
@@ -190,7 +190,7 @@ struct GoodValues {
     rates: [f32; 3],
     attitude: [f32; 3],
     air: AirData,
-    positions: [f32; INPUT_COUNT],
+    positions: PerInput<f32>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -259,7 +259,7 @@ impl FlightControlComputer {
         }
         let fdd = FddSystem::new(&config.fdd).map_err(FccConfigError::Fdd)?;
         let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
-        let neutral = Input::ALL.map(crate::control::reconfiguration::neutral);
+        let neutral = PerInput::from_fn(crate::control::reconfiguration::neutral);
         let distribution = ControlDistribution::new(
             DistributionConfig {
                 sample_time_s: ts_s,
@@ -273,13 +273,13 @@ impl FlightControlComputer {
         let status = FccStatus {
             now: Instant::ZERO,
             cycle: 0,
-            channels: [None; INPUT_COUNT],
+            channels: PerInput::splat(None),
             reconfiguration: *reconfiguration.channels(),
             stage: Stage::Nominal,
             demand: VirtualCommands::default(),
             unmet: VirtualCommands::default(),
             passes: 0,
-            saturated: [false; INPUT_COUNT],
+            saturated: PerInput::splat(false),
             quality: InputQuality::default(),
             degraded: true,
         };
@@ -351,25 +351,21 @@ impl FlightControlComputer {
         // learn where its stops are now, and the distribution keeps the commands inside them
         // with a margin for the air data's error.
         let cas = self.good.air.cas;
-        let stops = Input::ALL.map(|input| input.travel_limits(cas));
+        let stops = PerInput::from_fn(|input| input.travel_limits(cas));
         self.fdd.set_travel_limits(&stops);
-        let travel = Input::ALL.map(|input| input.travel_limits(cas + TRAVEL_CAS_MARGIN_M_S));
+        let travel = PerInput::from_fn(|input| input.travel_limits(cas + TRAVEL_CAS_MARGIN_M_S));
         self.distribution.set_travel_limits(&travel);
 
         // Fault monitoring, phase 1, on the raw positions: a missing one is the FDD's to judge.
         let statuses = self.fdd.observe(now, &m.actuator_positions);
-        let mut health = [ChannelHealth::default(); INPUT_COUNT];
+        let mut health = PerInput::splat(ChannelHealth::default());
         // The outputs are written where they live: built whole and moved, they cost three
         // copies of several kilobytes a step.
         let channels = &mut self.output.status.channels;
-        *channels = [None; INPUT_COUNT];
+        *channels = PerInput::splat(None);
         for status in statuses {
-            if let Some(slot) = health.get_mut(status.input.index()) {
-                *slot = health_of(status);
-            }
-            if let Some(slot) = channels.get_mut(status.input.index()) {
-                *slot = Some(*status);
-            }
+            health[status.input] = health_of(status);
+            channels[status.input] = Some(*status);
         }
         self.reconfiguration.update(now, &health);
 
@@ -385,7 +381,7 @@ impl FlightControlComputer {
         let mut demand = self.output.status.demand;
         let mut unmet = self.output.status.unmet;
         let mut passes = 0;
-        let mut saturated = [false; INPUT_COUNT];
+        let mut saturated = PerInput::splat(false);
         let mut commands = self.output.commands;
         match condition {
             Ok(condition) if !degraded => {
@@ -405,8 +401,8 @@ impl FlightControlComputer {
                 }
                 let previous = *self.distribution.previous();
                 let throttle_now = [
-                    mean(&previous, &[Input::Throttle1, Input::Throttle2]),
-                    mean(&previous, &[Input::Throttle3, Input::Throttle4]),
+                    mean_over(&previous, &[Input::Throttle1, Input::Throttle2]),
+                    mean_over(&previous, &[Input::Throttle3, Input::Throttle4]),
                 ];
                 let loops =
                     self.loops
@@ -431,20 +427,17 @@ impl FlightControlComputer {
                     speed_brake_rad: loops.speed_brake_rad,
                 };
                 let stabilizer_nominal = matches!(
-                    self.reconfiguration
-                        .channels()
-                        .get(Input::Stabilizer.index())
-                        .map(|c| c.stage),
-                    Some(Stage::Nominal | Stage::Readmitting)
+                    self.reconfiguration.channels()[Input::Stabilizer].stage,
+                    Stage::Nominal | Stage::Readmitting
                 );
                 let trim = if stabilizer_nominal {
                     if !self.trim.engaged() {
                         // The trim takes over the stabilizer where it is.
-                        let position = self.good.positions.get(Input::Stabilizer.index());
-                        self.trim.reset(position.copied().unwrap_or(0.0));
+                        self.trim.reset(self.good.positions[Input::Stabilizer]);
                     }
                     let d = Derivatives::at_mach(condition.mach);
-                    let elevator = mean(&previous, &[Input::ElevatorLeft, Input::ElevatorRight]);
+                    let elevator =
+                        mean_over(&previous, &[Input::ElevatorLeft, Input::ElevatorRight]);
                     self.trim.step(self.ts_s, elevator, d.cm_de / d.cm_ih)
                 } else {
                     self.trim
@@ -565,11 +558,6 @@ impl FlightControlComputer {
     }
 }
 
-fn mean(values: &[f32; INPUT_COUNT], inputs: &[Input]) -> f32 {
-    let sum: f32 = inputs.iter().filter_map(|i| values.get(i.index())).sum();
-    sum / inputs.len().max(1) as f32
-}
-
 fn modes_finite(modes: &ModeSelection) -> bool {
     use crate::control::autopilot::{LateralMode, LongitudinalMode, ThrustMode};
     let lateral = match modes.lateral {
@@ -597,7 +585,7 @@ pub mod replay {
     use crate::control::autopilot::{
         LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
     };
-    use crate::inputs::INPUT_COUNT;
+    use crate::inputs::{PerInput, INPUT_COUNT};
     use crate::io::Measurements;
 
     /// Words in one record: 3 rates, 3 specific forces, 3 attitudes, 7 air data values, 24
@@ -717,7 +705,7 @@ pub mod replay {
                         vertical_speed_m_s: vs,
                         alpha_rad: alpha,
                         beta_rad: beta,
-                        actuator_positions: positions,
+                        actuator_positions: PerInput::new(positions),
                     },
                     pilot: PilotInputs {
                         stick_roll: roll,
@@ -787,14 +775,14 @@ mod tests {
     use super::*;
 
     fn cruise_inputs() -> FccInputs {
-        let mut positions = [0.0; INPUT_COUNT];
+        let mut positions = PerInput::splat(0.0);
         for input in [
             Input::Throttle1,
             Input::Throttle2,
             Input::Throttle3,
             Input::Throttle4,
         ] {
-            positions[input.index()] = 0.6;
+            positions[input] = 0.6;
         }
         FccInputs {
             measurements: Measurements {

@@ -5,6 +5,9 @@
 //! Every other part of the project (the FDD bank, the control distribution, the bus frames, the
 //! plant, the logs) refers to an input by [`Input`] or by its index into [`Input::ALL`].
 //!
+//! [`PerInput`] is an array of 24 values, one per input, indexed by [`Input`] itself
+//! (`commands[Input::Rudder]`): no index arithmetic, no fallback, and no panic possible.
+//!
 //! [`ACTUATORS`] holds each input's position limits, rate limit and time constant τ, the
 //! parameters of the first-order actuator of eq. (7) with the limits of eq. (8).
 //!
@@ -14,6 +17,176 @@
 
 /// Number of aircraft inputs (the dimension of u in the source document).
 pub const INPUT_COUNT: usize = 24;
+
+/// One value per aircraft input, indexed by [`Input`]: `commands[Input::Rudder]`.
+///
+/// The array inside is in [`Input::ALL`] order ([`PerInput::as_array`], [`PerInput::iter`]);
+/// indexing by an [`Input`] needs no fallback and cannot fail. There is deliberately no
+/// positional index and no `Deref` to the array: an index that could be out of range is what
+/// this type exists to remove.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PerInput<T>(pub [T; INPUT_COUNT]);
+
+// The one place an input indexes an array: `Input::index()` is the enum's discriminant, 0 to
+// 23 by construction (`#[repr(u8)]`, variants numbered from 0 in order; checked against
+// `INPUT_COUNT` at compile time below and for every input by the tests), so it is in range.
+#[allow(clippy::indexing_slicing)]
+impl<T> PerInput<T> {
+    /// The value of `input`.
+    pub fn at(&self, input: Input) -> &T {
+        &self.0[input.index()]
+    }
+
+    /// The value of `input`, to change.
+    pub fn at_mut(&mut self, input: Input) -> &mut T {
+        &mut self.0[input.index()]
+    }
+}
+
+// Every discriminant is below INPUT_COUNT: the variants are numbered in order from 0, the last
+// is INPUT_COUNT − 1, and `Input::ALL` lists each once at its index. Checked at compile time: an
+// index out of range fails the build, not the flight.
+#[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)]
+const _: () = {
+    assert!(Input::Throttle4 as usize == INPUT_COUNT - 1);
+    let mut k = 0;
+    while k < INPUT_COUNT {
+        assert!(Input::ALL[k] as usize == k);
+        k += 1;
+    }
+};
+
+impl<T> PerInput<T> {
+    /// The values in [`Input::ALL`] order.
+    pub const fn new(values: [T; INPUT_COUNT]) -> PerInput<T> {
+        PerInput(values)
+    }
+
+    /// The value `f(input)` for every input.
+    pub fn from_fn(mut f: impl FnMut(Input) -> T) -> PerInput<T> {
+        PerInput(Input::ALL.map(&mut f))
+    }
+
+    /// The array, in [`Input::ALL`] order.
+    pub fn into_array(self) -> [T; INPUT_COUNT] {
+        self.0
+    }
+
+    /// The array, in [`Input::ALL`] order.
+    pub const fn as_array(&self) -> &[T; INPUT_COUNT] {
+        &self.0
+    }
+
+    /// The array, in [`Input::ALL`] order, to change.
+    pub fn as_mut_array(&mut self) -> &mut [T; INPUT_COUNT] {
+        &mut self.0
+    }
+
+    /// The values in [`Input::ALL`] order.
+    pub fn iter(&self) -> core::slice::Iter<'_, T> {
+        self.0.iter()
+    }
+
+    /// The values in [`Input::ALL`] order, to change.
+    pub fn iter_mut(&mut self) -> core::slice::IterMut<'_, T> {
+        self.0.iter_mut()
+    }
+
+    /// `f` of every value.
+    pub fn map<U>(self, f: impl FnMut(T) -> U) -> PerInput<U> {
+        PerInput(self.0.map(f))
+    }
+
+    /// Every input with its value, in [`Input::ALL`] order.
+    pub fn iter_inputs(&self) -> impl Iterator<Item = (Input, &T)> {
+        Input::ALL.into_iter().zip(self.0.iter())
+    }
+}
+
+impl<T: Copy> PerInput<T> {
+    /// The same value for every input.
+    pub const fn splat(value: T) -> PerInput<T> {
+        PerInput([value; INPUT_COUNT])
+    }
+}
+
+impl<T: Default> Default for PerInput<T> {
+    fn default() -> PerInput<T> {
+        PerInput(core::array::from_fn(|_| T::default()))
+    }
+}
+
+// As the array: a log or a test prints the values, not the wrapper.
+impl<T: core::fmt::Debug> core::fmt::Debug for PerInput<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl<T> core::ops::Index<Input> for PerInput<T> {
+    type Output = T;
+
+    fn index(&self, input: Input) -> &T {
+        self.at(input)
+    }
+}
+
+impl<T> core::ops::IndexMut<Input> for PerInput<T> {
+    fn index_mut(&mut self, input: Input) -> &mut T {
+        self.at_mut(input)
+    }
+}
+
+impl<T> From<[T; INPUT_COUNT]> for PerInput<T> {
+    fn from(values: [T; INPUT_COUNT]) -> PerInput<T> {
+        PerInput(values)
+    }
+}
+
+impl<T> From<PerInput<T>> for [T; INPUT_COUNT] {
+    fn from(values: PerInput<T>) -> [T; INPUT_COUNT] {
+        values.0
+    }
+}
+
+impl<T: PartialEq> PartialEq<[T; INPUT_COUNT]> for PerInput<T> {
+    fn eq(&self, other: &[T; INPUT_COUNT]) -> bool {
+        self.0 == *other
+    }
+}
+
+impl<T> IntoIterator for PerInput<T> {
+    type Item = T;
+    type IntoIter = core::array::IntoIter<T, INPUT_COUNT>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.into_iter()
+    }
+}
+
+impl<'a, T> IntoIterator for &'a PerInput<T> {
+    type Item = &'a T;
+    type IntoIter = core::slice::Iter<'a, T>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl<'a, T> IntoIterator for &'a mut PerInput<T> {
+    type Item = &'a mut T;
+    type IntoIter = core::slice::IterMut<'a, T>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter_mut()
+    }
+}
+
+/// The mean of `values` over `inputs` (0 for none).
+pub fn mean_over(values: &PerInput<f32>, inputs: &[Input]) -> f32 {
+    let sum: f32 = inputs.iter().map(|&input| values[input]).sum();
+    sum / inputs.len().max(1) as f32
+}
 
 /// Number of control surfaces (every input but the four throttles).
 pub const SURFACE_COUNT: usize = 20;
@@ -217,10 +390,8 @@ impl Input {
     }
 
     /// The actuator parameters of this input (an entry of [`ACTUATORS`]).
-    // Every discriminant is below INPUT_COUNT, the table's length.
-    #[allow(clippy::indexing_slicing)]
-    pub const fn actuator(self) -> &'static ActuatorSpec {
-        &ACTUATORS[self as usize]
+    pub fn actuator(self) -> &'static ActuatorSpec {
+        &ACTUATORS[self]
     }
 }
 
@@ -327,7 +498,7 @@ const THROTTLE: ActuatorSpec = ActuatorSpec {
 };
 
 /// Actuator parameters of every input, indexed like [`Input::ALL`].
-pub const ACTUATORS: [ActuatorSpec; INPUT_COUNT] = [
+pub const ACTUATORS: PerInput<ActuatorSpec> = PerInput::new([
     AILERON_OUTER,
     AILERON_OUTER,
     AILERON_INNER,
@@ -352,7 +523,7 @@ pub const ACTUATORS: [ActuatorSpec; INPUT_COUNT] = [
     THROTTLE,
     THROTTLE,
     THROTTLE,
-];
+]);
 
 /// Calibrated airspeed up to which the rudder has its full travel (m/s; 150 kt).
 pub const RUDDER_FULL_TRAVEL_CAS_M_S: f32 = 77.17;
@@ -443,6 +614,27 @@ mod tests {
         assert_eq!(Input::ALL[23].name(), "throttle_4");
         assert_eq!(Input::from_name("aileron_middle"), None);
         assert_eq!(Input::from_index(INPUT_COUNT), None);
+    }
+
+    #[test]
+    fn every_input_indexes_its_own_slot_of_a_per_input_array() {
+        // Each value is its input's position in ALL: indexing by an input finds its own slot,
+        // and every input's index is inside the array (no index could panic).
+        let slots = PerInput::new(core::array::from_fn(|k| k));
+        let mut seen = [false; INPUT_COUNT];
+        for (position, input) in Input::ALL.iter().enumerate() {
+            assert!(input.index() < INPUT_COUNT);
+            assert_eq!(slots[*input], position);
+            seen[input.index()] = true;
+        }
+        assert!(seen.iter().all(|s| *s));
+        let mut values = PerInput::splat(0.0_f32);
+        values[Input::Throttle3] = 0.5;
+        values[Input::Throttle4] = 0.7;
+        assert_eq!(values.0[Input::Throttle3.index()], 0.5);
+        assert_eq!(PerInput::from_fn(Input::index), slots);
+        assert!((mean_over(&values, &[Input::Throttle3, Input::Throttle4]) - 0.6).abs() < 1e-7);
+        assert_eq!(mean_over(&values, &[]), 0.0);
     }
 
     #[test]

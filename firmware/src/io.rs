@@ -4,7 +4,7 @@
 //! `hil-bridge` encode exactly these fields). Units are SI with angles in radians; every value
 //! is `f32`, as a flight computer's single-precision FPU computes it.
 
-use crate::inputs::INPUT_COUNT;
+use crate::inputs::PerInput;
 
 /// The aircraft measurements of one FCC cycle, as the sensors deliver them.
 ///
@@ -34,7 +34,7 @@ pub struct Measurements {
     pub beta_rad: f32,
     /// Measured actuator positions u_ac (rad; throttles as N1 fraction), indexed like
     /// [`crate::inputs::Input::ALL`].
-    pub actuator_positions: [f32; INPUT_COUNT],
+    pub actuator_positions: PerInput<f32>,
 }
 
 impl Measurements {
@@ -50,6 +50,6 @@ impl Measurements {
         vertical_speed_m_s: f32::NAN,
         alpha_rad: f32::NAN,
         beta_rad: f32::NAN,
-        actuator_positions: [f32::NAN; INPUT_COUNT],
+        actuator_positions: PerInput::splat(f32::NAN),
     };
 }

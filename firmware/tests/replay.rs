@@ -18,7 +18,7 @@ use fcc::control::effectiveness::{aero_moments_nm, Effectiveness, FlightConditio
 use fcc::control::reconfiguration::Stage;
 use fcc::fcc::replay::{OutputDigest, Record, RECORD_BYTES};
 use fcc::fcc::{FccConfig, FccInputs, FlightControlComputer};
-use fcc::inputs::{Input, ACTUATORS, INPUT_COUNT};
+use fcc::inputs::{Input, PerInput, ACTUATORS};
 use fcc::io::Measurements;
 use fcc::time::Instant;
 use std::path::PathBuf;
@@ -60,16 +60,15 @@ fn closed_loop_recording() -> Vec<u8> {
     let mut att = [0.0_f32, alpha, 1.0];
     let mut beta = 0.0_f32;
     let mut h = altitude;
-    let mut x = [0.0_f32; INPUT_COUNT];
+    let mut x = PerInput::splat(0.0_f32);
     for input in [
         Input::Throttle1,
         Input::Throttle2,
         Input::Throttle3,
         Input::Throttle4,
     ] {
-        x[input.index()] = 0.6;
+        x[input] = 0.6;
     }
-    let mut commands = x;
     let mut out = Vec::with_capacity(CYCLES as usize * RECORD_BYTES);
     let sub = 10;
     let ts = 1.0 / RATE_HZ as f32;
@@ -97,7 +96,7 @@ fn closed_loop_recording() -> Vec<u8> {
         let mut bytes = [0_u8; RECORD_BYTES];
         assert!(Record { inputs }.encode(&mut bytes));
         out.extend_from_slice(&bytes);
-        commands.copy_from_slice(&fcc.step(Instant::of_step(k, 10_000), &inputs).commands);
+        let commands = fcc.step(Instant::of_step(k, 10_000), &inputs).commands;
         for _ in 0..sub {
             for (i, (xi, (u, spec))) in x
                 .iter_mut()
@@ -178,7 +177,7 @@ fn recording_is_the_closed_loop_flight_and_replays_to_the_stored_digest() {
 
     // The fault was isolated and the aileron reconfigured, with its times recorded.
     let status = fcc.outputs().status;
-    let channel = status.reconfiguration[STUCK.index()];
+    let channel = status.reconfiguration[STUCK];
     assert!(
         matches!(channel.stage, Stage::Excluded | Stage::Compensated),
         "{channel:?}"
@@ -191,6 +190,6 @@ fn recording_is_the_closed_loop_flight_and_replays_to_the_stored_digest() {
         excluded > f64::from(STUCK_AT_S) && excluded < 3.0,
         "{excluded}"
     );
-    assert_eq!(fcc.outputs().commands[STUCK.index()], 0.0);
+    assert_eq!(fcc.outputs().commands[STUCK], 0.0);
     assert!(!status.degraded);
 }

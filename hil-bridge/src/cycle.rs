@@ -25,7 +25,7 @@ use fcc::control::autopilot::{
     LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
 };
 use fcc::control::reconfiguration::Stage;
-use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 use fcc::io::Measurements;
 
 use crate::sequence::{SequenceCounters, SequenceError, SequenceTracker};
@@ -145,7 +145,7 @@ pub fn encode_sensors(m: &Measurements, counter: u8) -> [Frame; SENSOR_FRAMES] {
 /// Everything the aircraft side sends a cycle but heartbeats: positions, then sensors.
 pub fn encode_measurements(m: &Measurements, counter: u8) -> [Frame; MEASUREMENT_FRAMES] {
     let mut frames = [Frame::full(0, [0; 8]); MEASUREMENT_FRAMES];
-    let parts = encode_positions(&m.actuator_positions, counter)
+    let parts = encode_positions(m.actuator_positions.as_array(), counter)
         .into_iter()
         .chain(encode_sensors(m, counter));
     for (slot, frame) in frames.iter_mut().zip(parts) {
@@ -217,12 +217,15 @@ impl FccStatus {
     pub fn of(status: &fcc::fcc::FccStatus, cycle: u32) -> FccStatus {
         use fcc::fdd::ChannelState as Monitoring;
         FccStatus {
-            channel_states: status.channels.map(|channel| match channel {
-                None => ChannelState::Unmonitored,
-                Some(c) if c.state.excluded() => ChannelState::Failed,
-                Some(c) if c.state == Monitoring::Detected => ChannelState::Suspected,
-                Some(_) => ChannelState::Healthy,
-            }),
+            channel_states: status
+                .channels
+                .map(|channel| match channel {
+                    None => ChannelState::Unmonitored,
+                    Some(c) if c.state.excluded() => ChannelState::Failed,
+                    Some(c) if c.state == Monitoring::Detected => ChannelState::Suspected,
+                    Some(_) => ChannelState::Healthy,
+                })
+                .into_array(),
             reconfiguration_stage: stage_code(status.stage),
             cycle,
         }
@@ -265,17 +268,12 @@ pub fn encode_monitor(
     counter: u8,
 ) -> [Frame; MONITOR_FRAMES] {
     let input = monitored_input(cycle);
-    let k = input.index();
-    let channel = status.channels.get(k).copied().flatten();
-    let stage = status
-        .reconfiguration
-        .get(k)
-        .map_or(Stage::Nominal, |r| r.stage);
+    let channel = status.channels[input];
     let evaluation = Evaluation {
         input,
         state: channel.map(|c| c.state),
-        stage,
-        saturated: status.saturated.get(k).copied().unwrap_or(false),
+        stage: status.reconfiguration[input].stage,
+        saturated: status.saturated[input],
         decision: channel.is_some_and(|c| c.decision),
         theta_log10: scaling::encode_log10(channel.map_or(f32::NAN, |c| c.theta)),
         threshold_log10: scaling::encode_log10(channel.map_or(f32::NAN, |c| c.threshold)),
@@ -750,7 +748,7 @@ impl MeasurementAssembler {
             if index < FEEDBACK_FRAMES {
                 if let Some(message) = Message::feedback(index) {
                     scatter(
-                        &mut m.actuator_positions,
+                        m.actuator_positions.as_mut_array(),
                         index,
                         decode_short3(message, body),
                     );
@@ -818,8 +816,8 @@ pub struct ChannelMonitor {
 /// frames, the FCC's node state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MonitorTable {
-    /// Per input, indexed like [`fcc::inputs::Input::ALL`].
-    pub channels: [ChannelMonitor; INPUT_COUNT],
+    /// Per input.
+    pub channels: PerInput<ChannelMonitor>,
     /// The fault states of the last `FCC_FAULT_STATES` (all healthy before the first).
     pub channel_states: [ChannelState; INPUT_COUNT],
     /// The most severe reconfiguration stage of the last `FCC_STATUS`.
@@ -833,7 +831,7 @@ pub struct MonitorTable {
 impl Default for MonitorTable {
     fn default() -> Self {
         MonitorTable {
-            channels: [ChannelMonitor::default(); INPUT_COUNT],
+            channels: PerInput::splat(ChannelMonitor::default()),
             channel_states: [ChannelState::Healthy; INPUT_COUNT],
             stage: Stage::Nominal,
             fcc_cycle: None,
@@ -856,16 +854,8 @@ impl MonitorTable {
                 }
                 self.fcc_cycle = Some(*cycle);
             }
-            Body::Evaluation(e) => {
-                if let Some(slot) = self.channels.get_mut(e.input.index()) {
-                    slot.evaluation = Some(*e);
-                }
-            }
-            Body::Identification(i) => {
-                if let Some(slot) = self.channels.get_mut(i.input.index()) {
-                    slot.identification = Some(*i);
-                }
-            }
+            Body::Evaluation(e) => self.channels[e.input].evaluation = Some(*e),
+            Body::Identification(i) => self.channels[i.input].identification = Some(*i),
             Body::Heartbeat(state) => self.fcc_state = Some(*state),
             Body::Short3(_) | Body::Float(_) => {}
         }
@@ -955,12 +945,12 @@ pub fn inputs_of(message: Message) -> Option<core::ops::Range<usize>> {
 mod tests {
     use super::*;
     use crate::wire::scaling::{self, SURFACE, THROTTLE};
-    use fcc::inputs::{Input, ACTUATORS};
+    use fcc::inputs::{Input, PerInput, ACTUATORS};
 
     fn sample_measurements() -> Measurements {
-        let mut positions = [0.0f32; INPUT_COUNT];
-        for (index, p) in positions.iter_mut().enumerate() {
-            *p = ACTUATORS[index].min + 0.3 * (ACTUATORS[index].max - ACTUATORS[index].min);
+        let mut positions = PerInput::splat(0.0f32);
+        for (p, spec) in positions.iter_mut().zip(ACTUATORS.iter()) {
+            *p = spec.min + 0.3 * (spec.max - spec.min);
         }
         Measurements {
             body_rates_rad_s: [0.05, -0.02, 0.001],
@@ -982,8 +972,9 @@ mod tests {
         let mut commands = [0.0f32; INPUT_COUNT];
         for (index, command) in commands.iter_mut().enumerate() {
             // Alternate the two limits, off the grid by just under half a step.
-            let spec = ACTUATORS[index];
-            let step = scaling::actuator(Input::ALL[index]).factor;
+            let input = Input::ALL[index];
+            let spec = ACTUATORS[input];
+            let step = scaling::actuator(input).factor;
             *command = if index % 2 == 0 {
                 spec.min - 0.49 * step
             } else {
@@ -1121,10 +1112,10 @@ mod tests {
         let rates = Message::sensor(0).unwrap();
         assert_eq!(cycle.missing, MessageMask::EMPTY.with(pos1).with(rates));
         assert!(cycle.stale.is_empty());
-        assert!(cycle.measurements.actuator_positions[3..6]
+        assert!(cycle.measurements.actuator_positions.as_array()[3..6]
             .iter()
             .all(|v| v.is_nan()));
-        assert!(!cycle.measurements.actuator_positions[6].is_nan());
+        assert!(!cycle.measurements.actuator_positions.as_array()[6].is_nan());
         assert!(cycle
             .measurements
             .body_rates_rad_s
@@ -1214,7 +1205,7 @@ mod tests {
             fcc::fcc::FlightControlComputer::new(&fcc::fcc::FccConfig::standard(100)).unwrap();
         let mut status = fcc.outputs().status;
         let input = Input::ALL[k];
-        status.channels[k] = Some(ChannelStatus {
+        status.channels[input] = Some(ChannelStatus {
             input,
             state: fcc::fdd::ChannelState::Identified,
             applied: 0.0,
@@ -1237,9 +1228,9 @@ mod tests {
             t_identified: None,
             t_cleared: None,
         });
-        status.reconfiguration[k].stage = Stage::Compensated;
+        status.reconfiguration[input].stage = Stage::Compensated;
         status.stage = Stage::Compensated;
-        status.saturated[k] = true;
+        status.saturated[input] = true;
         status
     }
 
@@ -1274,7 +1265,7 @@ mod tests {
         assert_eq!(table.fcc_cycle, Some(23));
         assert_eq!(table.fcc_state, Some(NodeState::Degraded));
         assert_eq!(table.channel_states[k], ChannelState::Failed);
-        let row = table.channels[k];
+        let row = table.channels[Input::ALL[k]];
         let e = row.evaluation.unwrap();
         assert_eq!(e.state, Some(fcc::fdd::ChannelState::Identified));
         assert_eq!(
@@ -1287,10 +1278,16 @@ mod tests {
         assert_eq!(i.fault_type, Some(fcc::fdd::FaultType::Oscillatory));
         assert!((i.value() - 0.035).abs() <= 0.5e-4 && (i.frequency_hz() - 1.25).abs() < 1e-6);
         // Every other input is reported too: none has a channel in the FCC's first status.
-        let other = table.channels[0].evaluation.unwrap();
+        let other = table.channels[Input::ALL[0]].evaluation.unwrap();
         assert_eq!(other.input, Input::ALL[0]);
         assert!(other.state.is_none() && other.theta().is_nan());
-        assert_eq!(table.channels[0].identification.unwrap().fault_type, None);
+        assert_eq!(
+            table.channels[Input::ALL[0]]
+                .identification
+                .unwrap()
+                .fault_type,
+            None
+        );
     }
 
     #[test]

@@ -31,7 +31,7 @@
 //! positive rudder trailing edge left, spoilers positive up; body axes x forward, y right,
 //! z down, so positive roll is right wing down and positive yaw nose right.
 
-use crate::inputs::{Input, InputKind, Side, INPUT_COUNT};
+use crate::inputs::{Input, InputKind, PerInput, Side};
 
 /// Rows of the effectiveness matrix: roll, pitch, yaw moment and total thrust.
 pub const AXES: usize = 4;
@@ -316,7 +316,7 @@ pub fn aero_moments_nm(
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Effectiveness {
     /// B, one row per axis ([`ROLL`], [`PITCH`], [`YAW`], [`THRUST`]), one column per input.
-    pub matrix: [[f32; INPUT_COUNT]; AXES],
+    pub matrix: [PerInput<f32>; AXES],
     /// Physical value of one row unit: N·m for the moment rows, throttle fraction (sum over
     /// engines) for the thrust row.
     pub row_unit: [f32; AXES],
@@ -330,7 +330,7 @@ impl Effectiveness {
         let qsb = q * WING_AREA_M2 * SPAN_M;
         let qsc = q * WING_AREA_M2 * CHORD_M;
         let thrust_n = MAX_THRUST_SEA_LEVEL_N * condition.density_ratio.clamp(0.05, 1.3);
-        let mut matrix = [[0.0_f32; INPUT_COUNT]; AXES];
+        let mut matrix = [PerInput::splat(0.0_f32); AXES];
         let mut engine_arms = ENGINE_ARM_M.iter();
         for input in Input::ALL {
             let sign = match input.side() {
@@ -362,9 +362,7 @@ impl Effectiveness {
                 }
             };
             for (row, value) in matrix.iter_mut().zip(column) {
-                if let Some(entry) = row.get_mut(input.index()) {
-                    *entry = value;
-                }
+                row[input] = value;
             }
         }
         Effectiveness {
@@ -374,15 +372,14 @@ impl Effectiveness {
     }
 
     /// B·u, in row units.
-    pub fn apply(&self, u: &[f32; INPUT_COUNT]) -> [f32; AXES] {
+    pub fn apply(&self, u: &PerInput<f32>) -> [f32; AXES] {
         self.matrix
             .map(|row| row.iter().zip(u.iter()).map(|(b, x)| b * x).sum())
     }
 
     /// Column `input` of B.
     pub fn column(&self, input: Input) -> [f32; AXES] {
-        self.matrix
-            .map(|row| row.get(input.index()).copied().unwrap_or(0.0))
+        self.matrix.map(|row| row[input])
     }
 
     /// Physical values (N·m, throttle fraction sum) in row units.
@@ -441,18 +438,18 @@ mod tests {
     #[test]
     fn columns_add_up_to_the_published_derivatives() {
         let b = Effectiveness::at(&cruise());
-        let mut aileron = [0.0; INPUT_COUNT];
+        let mut aileron = PerInput::splat(0.0);
         // δa = 1 rad antisymmetric: left surfaces down, right up.
         for input in [Input::AileronOuterLeft, Input::AileronInnerLeft] {
-            aileron[input.index()] = 1.0;
+            aileron[input] = 1.0;
         }
         for input in [Input::AileronOuterRight, Input::AileronInnerRight] {
-            aileron[input.index()] = -1.0;
+            aileron[input] = -1.0;
         }
         assert!((b.apply(&aileron)[ROLL] - 0.0638).abs() < 1e-6);
-        let mut elevators = [0.0; INPUT_COUNT];
-        elevators[Input::ElevatorLeft.index()] = 1.0;
-        elevators[Input::ElevatorRight.index()] = 1.0;
+        let mut elevators = PerInput::splat(0.0);
+        elevators[Input::ElevatorLeft] = 1.0;
+        elevators[Input::ElevatorRight] = 1.0;
         assert!((b.apply(&elevators)[PITCH] + 1.30).abs() < 1e-6);
         assert!((b.column(Input::Rudder)[YAW] + 0.089).abs() < 1e-6);
         // Raised right spoilers roll right; raised left ones roll left.
@@ -465,12 +462,12 @@ mod tests {
     }
 
     trait ConcatArray {
-        fn concat_array(&self) -> [f32; INPUT_COUNT];
+        fn concat_array(&self) -> PerInput<f32>;
     }
 
     impl ConcatArray for [&[f32]; 2] {
-        fn concat_array(&self) -> [f32; INPUT_COUNT] {
-            let mut out = [0.0; INPUT_COUNT];
+        fn concat_array(&self) -> PerInput<f32> {
+            let mut out = PerInput::splat(0.0);
             for (slot, value) in out.iter_mut().zip(self.iter().flat_map(|s| s.iter())) {
                 *slot = *value;
             }

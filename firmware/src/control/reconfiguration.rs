@@ -23,7 +23,7 @@
 //! own role, and the distribution reports what the remaining devices cannot produce.
 
 use crate::control::distribution::InputRole;
-use crate::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
+use crate::inputs::{Input, InputKind, PerInput, ACTUATORS};
 use crate::time::Instant;
 
 /// The fault monitoring's verdict on one channel, as the reconfiguration needs it.
@@ -155,7 +155,7 @@ impl Default for ReconfigurationConfig {
 pub struct Reconfiguration {
     normal_delay_us: u64,
     ramp_us: u64,
-    channels: [ChannelReconfiguration; INPUT_COUNT],
+    channels: PerInput<ChannelReconfiguration>,
 }
 
 fn micros(seconds: f32) -> u64 {
@@ -184,12 +184,12 @@ impl Reconfiguration {
         Ok(Reconfiguration {
             normal_delay_us: micros(config.normal_delay_s),
             ramp_us: micros(config.ramp_s).max(1),
-            channels: [ChannelReconfiguration::default(); INPUT_COUNT],
+            channels: PerInput::splat(ChannelReconfiguration::default()),
         })
     }
 
     /// Every input's state, indexed like [`Input::ALL`].
-    pub fn channels(&self) -> &[ChannelReconfiguration; INPUT_COUNT] {
+    pub fn channels(&self) -> &PerInput<ChannelReconfiguration> {
         &self.channels
     }
 
@@ -203,7 +203,7 @@ impl Reconfiguration {
     }
 
     /// Advances every input's stage at `now` from the monitoring's verdicts.
-    pub fn update(&mut self, now: Instant, health: &[ChannelHealth; INPUT_COUNT]) {
+    pub fn update(&mut self, now: Instant, health: &PerInput<ChannelHealth>) {
         let (delay, ramp) = (self.normal_delay_us, self.ramp_us);
         for (channel, h) in self.channels.iter_mut().zip(health) {
             let faulty = matches!(h.state, HealthState::Isolated | HealthState::Identified);
@@ -263,10 +263,10 @@ impl Reconfiguration {
     pub fn roles(
         &self,
         now: Instant,
-        measured: &[f32; INPUT_COUNT],
+        measured: &PerInput<f32>,
         stabilizer_trim: f32,
-    ) -> [InputRole; INPUT_COUNT] {
-        let mut roles = [InputRole::NOMINAL; INPUT_COUNT];
+    ) -> PerInput<InputRole> {
+        let mut roles = PerInput::splat(InputRole::NOMINAL);
         let lanes = roles
             .iter_mut()
             .zip(self.channels.iter())
@@ -344,9 +344,9 @@ mod tests {
         input: Input,
         state: HealthState,
         fault: Option<FaultEstimate>,
-    ) -> [ChannelHealth; INPUT_COUNT] {
-        let mut h = [ChannelHealth::default(); INPUT_COUNT];
-        h[input.index()] = ChannelHealth { state, fault };
+    ) -> PerInput<ChannelHealth> {
+        let mut h = PerInput::splat(ChannelHealth::default());
+        h[input] = ChannelHealth { state, fault };
         h
     }
 
@@ -354,7 +354,7 @@ mod tests {
         Reconfiguration::new(ReconfigurationConfig::default()).unwrap_or(Reconfiguration {
             normal_delay_us: 0,
             ramp_us: 0,
-            channels: [ChannelReconfiguration::default(); INPUT_COUNT],
+            channels: PerInput::splat(ChannelReconfiguration::default()),
         })
     }
 
@@ -366,12 +366,12 @@ mod tests {
             value: 0.1,
         });
         let mut r = reconfiguration();
-        let nothing = [0.0; INPUT_COUNT];
+        let nothing = PerInput::splat(0.0);
         r.update(at(1.0), &health(input, HealthState::Detected, None));
-        assert_eq!(r.channels()[input.index()].stage, Stage::Nominal);
+        assert_eq!(r.channels()[input].stage, Stage::Nominal);
         r.update(at(1.1), &health(input, HealthState::Isolated, None));
         assert_eq!(
-            r.roles(at(1.1), &nothing, 0.0)[input.index()],
+            r.roles(at(1.1), &nothing, 0.0)[input],
             InputRole::Fixed {
                 command: 0.0,
                 position: None
@@ -379,7 +379,7 @@ mod tests {
         );
         r.update(at(1.5), &health(input, HealthState::Identified, stuck));
         assert_eq!(
-            r.roles(at(1.5), &nothing, 0.0)[input.index()],
+            r.roles(at(1.5), &nothing, 0.0)[input],
             InputRole::Fixed {
                 command: 0.0,
                 position: Some(0.1)
@@ -387,18 +387,18 @@ mod tests {
         );
         r.update(at(3.0), &health(input, HealthState::Cleared, None));
         r.update(at(3.9), &health(input, HealthState::Healthy, None));
-        assert_eq!(r.channels()[input.index()].stage, Stage::AwaitingNormal);
+        assert_eq!(r.channels()[input].stage, Stage::AwaitingNormal);
         r.update(at(4.0), &health(input, HealthState::Healthy, None));
-        assert_eq!(r.channels()[input.index()].stage, Stage::Readmitting);
+        assert_eq!(r.channels()[input].stage, Stage::Readmitting);
         assert_eq!(
-            r.roles(at(5.0), &nothing, 0.0)[input.index()],
+            r.roles(at(5.0), &nothing, 0.0)[input],
             InputRole::Allocated {
                 weight_scale: 0.5,
                 efficiency: 1.0
             }
         );
         r.update(at(6.0), &health(input, HealthState::Healthy, None));
-        let c = r.channels()[input.index()];
+        let c = r.channels()[input];
         assert_eq!(c.stage, Stage::Nominal);
         assert_eq!(
             (
@@ -431,7 +431,7 @@ mod tests {
         let mut r = reconfiguration();
         let mut t = 0.0_f32;
         let mut previous = *dist.previous();
-        let mut largest = [0.0_f32; INPUT_COUNT];
+        let mut largest = PerInput::splat(0.0_f32);
         let mut full = 0.0_f32;
         for k in 0..900 {
             t = k as f32 * TS;
@@ -441,10 +441,10 @@ mod tests {
                 _ => HealthState::Cleared,
             };
             r.update(at(t), &health(input, state, None));
-            let roles = r.roles(at(t), &[0.0; INPUT_COUNT], 0.0);
+            let roles = r.roles(at(t), &PerInput::splat(0.0), 0.0);
             let out = dist.allocate(&d, &b, &roles);
             if t > 0.95 && t < 1.0 {
-                full = out.commands[input.index()];
+                full = out.commands[input];
             }
             if t >= 3.5 {
                 for (l, (u, p)) in largest
@@ -462,8 +462,8 @@ mod tests {
             }
             previous = out.commands;
         }
-        assert_eq!(r.channels()[input.index()].stage, Stage::Nominal, "{t}");
-        assert!((previous[input.index()] - full).abs() < 1e-4);
+        assert_eq!(r.channels()[input].stage, Stage::Nominal, "{t}");
+        assert!((previous[input] - full).abs() < 1e-4);
         // 200 cycles of ramp: no cycle moves the re-admitted surface by more than twice the
         // mean slope, nor any other surface by more than that.
         let bound = 2.0 * full.abs() / 200.0;
@@ -481,32 +481,32 @@ mod tests {
             return;
         };
         let mut r = reconfiguration();
-        let mut h = [ChannelHealth::default(); INPUT_COUNT];
-        h[Input::AileronInnerRight.index()] = ChannelHealth {
+        let mut h = PerInput::splat(ChannelHealth::default());
+        h[Input::AileronInnerRight] = ChannelHealth {
             state: HealthState::Identified,
             fault: Some(FaultEstimate {
                 kind: FaultKind::Stuck,
                 value: -0.12,
             }),
         };
-        h[Input::ElevatorLeft.index()] = ChannelHealth {
+        h[Input::ElevatorLeft] = ChannelHealth {
             state: HealthState::Identified,
             fault: Some(FaultEstimate {
                 kind: FaultKind::LossOfEfficiency,
                 value: 0.5,
             }),
         };
-        let mut out = dist.allocate(&d, &b, &r.roles(at(0.0), &[0.0; INPUT_COUNT], 0.0));
+        let mut out = dist.allocate(&d, &b, &r.roles(at(0.0), &PerInput::splat(0.0), 0.0));
         for k in 0..400 {
             let t = at(k as f32 * TS);
             r.update(t, &h);
-            out = dist.allocate(&d, &b, &r.roles(t, &[0.0; INPUT_COUNT], 0.0));
+            out = dist.allocate(&d, &b, &r.roles(t, &PerInput::splat(0.0), 0.0));
         }
         assert_eq!(r.overall(), Stage::Compensated);
         // Actual moments: the stuck aileron at −0.12, the weak elevator at half its command.
         let mut actual = out.commands;
-        actual[Input::AileronInnerRight.index()] = -0.12;
-        actual[Input::ElevatorLeft.index()] *= 0.5;
+        actual[Input::AileronInnerRight] = -0.12;
+        actual[Input::ElevatorLeft] *= 0.5;
         let got = b.apply(&actual);
         let want = b.to_rows([d.roll_nm, d.pitch_nm, d.yaw_nm, 0.0]);
         for axis in [ROLL, PITCH, YAW] {

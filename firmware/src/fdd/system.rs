@@ -18,7 +18,7 @@ use crate::fdd::identification::{IdentifiedFault, Identifier};
 use crate::fdd::residual::ResidualGenerator;
 use crate::fdd::supervision::{samples_in, ChannelState, Supervisor};
 use crate::fdd::MAX_CHANNELS;
-use crate::inputs::{ActuatorSpec, Input, INPUT_COUNT};
+use crate::inputs::{ActuatorSpec, Input, PerInput};
 use crate::time::Instant;
 
 /// One channel's command and measured position at one sample, for offline replay.
@@ -173,23 +173,19 @@ impl FddSystem {
     /// [`Input::ALL`]): the actuator's travel now, where it is scheduled. The residual models
     /// keep their configured limits: the FCC's commands stay inside the narrowed travel, so
     /// the model's clamp never acts between the two.
-    pub fn set_travel_limits(&mut self, limits: &[(f32, f32); INPUT_COUNT]) {
+    pub fn set_travel_limits(&mut self, limits: &PerInput<(f32, f32)>) {
         for channel in self.channels.iter_mut() {
-            if let Some(&(min, max)) = limits.get(channel.input.index()) {
-                channel.identifier.set_travel(min, max);
-            }
+            let (min, max) = limits[channel.input];
+            channel.identifier.set_travel(min, max);
         }
     }
 
     /// Phase 1 of a cycle at `now`: the measured positions u_ac,k of all inputs (indexed like
     /// [`Input::ALL`]; unmonitored entries are ignored).
-    pub fn observe(&mut self, now: Instant, positions: &[f32; INPUT_COUNT]) -> &[ChannelStatus] {
+    pub fn observe(&mut self, now: Instant, positions: &PerInput<f32>) -> &[ChannelStatus] {
         let mut decision = DecisionVector::NONE;
         for (k, (channel, status)) in self.channels.iter_mut().zip(&mut self.status).enumerate() {
-            let measured = positions
-                .get(channel.input.index())
-                .copied()
-                .unwrap_or(f32::NAN);
+            let measured = positions[channel.input];
             if measured.is_finite() {
                 channel.missing_samples = 0;
             } else {
@@ -233,28 +229,20 @@ impl FddSystem {
     }
 
     /// Phase 2 of a cycle: the commands u_k sent this cycle (indexed like [`Input::ALL`]).
-    pub fn commit(&mut self, commands: &[f32; INPUT_COUNT]) {
+    pub fn commit(&mut self, commands: &PerInput<f32>) {
         for (channel, status) in self.channels.iter_mut().zip(&mut self.status) {
-            let command = commands
-                .get(channel.input.index())
-                .copied()
-                .unwrap_or(f32::NAN);
-            status.applied = channel.generator.commit(command);
+            status.applied = channel.generator.commit(commands[channel.input]);
         }
     }
 
     /// Both phases for offline replay: `samples` holds each configured channel's command and
     /// measured position, in configuration order.
     pub fn step(&mut self, now: Instant, samples: &[ChannelSample]) -> &[ChannelStatus] {
-        let mut positions = [f32::NAN; INPUT_COUNT];
-        let mut commands = [f32::NAN; INPUT_COUNT];
+        let mut positions = PerInput::splat(f32::NAN);
+        let mut commands = PerInput::splat(f32::NAN);
         for (channel, sample) in self.channels.iter().zip(samples) {
-            if let Some(p) = positions.get_mut(channel.input.index()) {
-                *p = sample.measured;
-            }
-            if let Some(c) = commands.get_mut(channel.input.index()) {
-                *c = sample.command;
-            }
+            positions[channel.input] = sample.measured;
+            commands[channel.input] = sample.command;
         }
         self.observe(now, &positions);
         self.commit(&commands);
@@ -286,7 +274,7 @@ fn supervise(
     channel: &mut Channel,
     status: &mut ChannelStatus,
     now: Instant,
-    positions: &[f32; INPUT_COUNT],
+    positions: &PerInput<f32>,
 ) {
     let transitions = channel.supervisor.update(now, status.indicated);
     if transitions.detected {
@@ -296,10 +284,7 @@ fn supervise(
     }
     let state = channel.supervisor.state();
     if matches!(state, ChannelState::Detected | ChannelState::Isolated) {
-        let measured = positions
-            .get(channel.input.index())
-            .copied()
-            .unwrap_or(f32::NAN);
+        let measured = positions[channel.input];
         if let Some(result) = channel.identifier.push(now, measured, status.predicted) {
             status.identified = Some(result);
         }
@@ -387,14 +372,14 @@ mod tests {
         let steps = (seconds / f64::from(TS)) as u64;
         for k in 0..steps {
             let t = k as f64 * f64::from(TS);
-            let mut commands = [0f32; INPUT_COUNT];
-            let mut positions = [0f32; INPUT_COUNT];
+            let mut commands = PerInput::splat(0f32);
+            let mut positions = PerInput::splat(0f32);
             for (n, actuator) in actuators.iter_mut().enumerate() {
                 let spec = actuator.input.actuator();
                 let centre = 0.5 * (spec.min + spec.max);
                 let span = 0.3 * (spec.max - spec.min);
                 // Each input follows its own slow manoeuvre, like a rolling, pitching aircraft.
-                commands[n] = centre + span * libm::sinf(0.7 * t as f32 + n as f32);
+                commands[actuator.input] = centre + span * libm::sinf(0.7 * t as f32 + n as f32);
                 let active = actuator.input == faulty && t >= t_on;
                 let f = if active { &fault } else { &Fault::None };
                 let sigma = if actuator.input.is_surface() {
@@ -402,14 +387,14 @@ mod tests {
                 } else {
                     1e-3
                 };
-                positions[n] = actuator.measure(t, f) + noise.next(sigma);
+                positions[actuator.input] = actuator.measure(t, f) + noise.next(sigma);
             }
             let now = Instant::of_step(k, PERIOD_US);
             let status = fdd.observe(now, &positions).to_vec();
             // The FCC sends no command to an excluded device (the source document's u = 0).
             for s in &status {
                 if s.state.excluded() {
-                    commands[s.input.index()] = 0.0;
+                    commands[s.input] = 0.0;
                 }
             }
             fdd.commit(&commands);
@@ -546,11 +531,11 @@ mod tests {
             } else {
                 Fault::None
             };
-            let mut positions = [0f32; INPUT_COUNT];
-            positions[Input::Rudder.index()] = actuator.measure(t, &fault);
+            let mut positions = PerInput::splat(0f32);
+            positions[Input::Rudder] = actuator.measure(t, &fault);
             actuator.advance(command);
-            let mut commands = [0f32; INPUT_COUNT];
-            commands[Input::Rudder.index()] = command;
+            let mut commands = PerInput::splat(0f32);
+            commands[Input::Rudder] = command;
             let now = Instant::of_step(k, PERIOD_US);
             fdd.observe(now, &positions);
             fdd.commit(&commands);
@@ -571,11 +556,11 @@ mod tests {
     #[test]
     fn silent_actuator_node_is_a_failed_actuator_and_garbage_never_panics() {
         let mut fdd = FddSystem::new(&FddConfig::standard(TS)).unwrap();
-        let mut positions = [0f32; INPUT_COUNT];
-        let commands = [0f32; INPUT_COUNT];
+        let mut positions = PerInput::splat(0f32);
+        let commands = PerInput::splat(0f32);
         for k in 0..50u64 {
-            positions[Input::Stabilizer.index()] = f32::NAN;
-            positions[Input::Rudder.index()] = if k % 2 == 0 { f32::INFINITY } else { 0.0 };
+            positions[Input::Stabilizer] = f32::NAN;
+            positions[Input::Rudder] = if k % 2 == 0 { f32::INFINITY } else { 0.0 };
             fdd.observe(Instant::of_step(k, PERIOD_US), &positions);
             fdd.commit(&commands);
         }
@@ -598,8 +583,8 @@ mod tests {
             1e-45,
         ];
         for (k, g) in garbage.iter().cycle().take(600).enumerate() {
-            fdd.observe(Instant::of_step(k as u64, PERIOD_US), &[*g; INPUT_COUNT]);
-            fdd.commit(&[*g; INPUT_COUNT]);
+            fdd.observe(Instant::of_step(k as u64, PERIOD_US), &PerInput::splat(*g));
+            fdd.commit(&PerInput::splat(*g));
         }
     }
 
@@ -624,11 +609,11 @@ mod tests {
             .unwrap(),
         };
         let mut fdd = FddSystem::new(&config).unwrap();
-        let commands = [0f32; INPUT_COUNT];
-        let mut positions = [0f32; INPUT_COUNT];
+        let commands = PerInput::splat(0f32);
+        let mut positions = PerInput::splat(0f32);
         // Channels 1 and 2 off by 2 degrees: matches the second column.
-        positions[1] = 0.035;
-        positions[2] = 0.035;
+        positions[Input::AileronOuterRight] = 0.035;
+        positions[Input::AileronInnerLeft] = 0.035;
         for k in 0..20u64 {
             fdd.observe(Instant::of_step(k, PERIOD_US), &positions);
             fdd.commit(&commands);
@@ -640,7 +625,7 @@ mod tests {
         assert!(states[2].excluded());
         // Channel 1 alone matches no column: detected, not isolated.
         let mut fdd = FddSystem::new(&config).unwrap();
-        positions[2] = 0.0;
+        positions[Input::AileronInnerLeft] = 0.0;
         for k in 0..20u64 {
             fdd.observe(Instant::of_step(k, PERIOD_US), &positions);
             fdd.commit(&commands);

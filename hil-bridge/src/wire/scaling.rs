@@ -166,7 +166,7 @@ mod tests {
     fn every_actuator_limit_has_ten_degrees_of_margin() {
         let margin_surface = 10.0f32.to_radians();
         for input in Input::ALL {
-            let spec = ACTUATORS[input.index()];
+            let spec = ACTUATORS[input];
             let scaling = actuator(input);
             let margin = if input.is_surface() {
                 margin_surface

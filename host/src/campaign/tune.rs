@@ -71,7 +71,7 @@ pub fn record(campaign: &Campaign, index: usize) -> anyhow::Result<Recording> {
     let mut cycles = Vec::with_capacity(sim.total_cycles() as usize);
     while !sim.finished() {
         let r = sim.step();
-        cycles.push((r.fcc.commands, r.measured_positions));
+        cycles.push((r.fcc.commands.into_array(), r.measured_positions));
     }
     let fault = case.fault.map(|f| {
         let top = campaign

@@ -100,7 +100,7 @@ impl ActuatorBank {
             efficiency: [1.0; INPUT_COUNT],
             surface_gain,
             limits: core::array::from_fn(|i| limits(Input::ALL[i])),
-            rate_max: core::array::from_fn(|i| f64::from(ACTUATORS[i].rate_max)),
+            rate_max: ACTUATORS.map(|spec| f64::from(spec.rate_max)).into_array(),
             faults,
             runtime,
             spool_tau_idle_s: e.spool_tau_idle_s,

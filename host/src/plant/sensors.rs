@@ -150,7 +150,7 @@ impl From<&SensorOutputs> for fcc::io::Measurements {
             vertical_speed_m_s: f(s.vertical_speed_mps),
             alpha_rad: f(s.alpha_rad),
             beta_rad: f(s.beta_rad),
-            actuator_positions: s.actuator_positions.map(f),
+            actuator_positions: s.actuator_positions.map(f).into(),
         }
     }
 }

@@ -239,7 +239,7 @@ pub fn state_hash(sim: &Simulation) -> u64 {
     let commands = sim
         .record()
         .map(|r| r.fcc.commands)
-        .unwrap_or([0.0; fcc::inputs::INPUT_COUNT]);
+        .unwrap_or(fcc::inputs::PerInput::splat(0.0));
     fnv1a(
         sim.plant()
             .state_bits()

@@ -208,7 +208,7 @@ impl FccNode {
             NodeState::Operational
         };
         let mut frames = [Frame::PLACEHOLDER; FCC_FRAMES];
-        let parts = encode_commands(&outputs.commands, counter)
+        let parts = encode_commands(outputs.commands.as_array(), counter)
             .into_iter()
             .chain(encode_status(
                 &FccStatus::of(&outputs.status, k as u32),

@@ -14,7 +14,7 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use fcc::inputs::{Input, INPUT_COUNT};
+use fcc::inputs::Input;
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
@@ -113,10 +113,10 @@ pub fn log_row(record: &CycleRecord, row: &mut Vec<Cell>) {
     row.clear();
     row.push(Num(record.t_s));
     let status = &record.fcc.status;
-    for k in 0..INPUT_COUNT {
-        row.push(Num(f64::from(record.fcc.commands[k])));
-        let measured = Num(f64::from(record.measured_positions[k]));
-        match status.channels[k] {
+    for input in Input::ALL {
+        row.push(Num(f64::from(record.fcc.commands[input])));
+        let measured = Num(f64::from(record.measured_positions[input.index()]));
+        match status.channels[input] {
             Some(c) => row.extend([
                 Num(f64::from(c.applied)),
                 measured,
@@ -130,7 +130,7 @@ pub fn log_row(record: &CycleRecord, row: &mut Vec<Cell>) {
                 Missing, measured, Missing, Missing, Missing, Missing, Missing,
             ]),
         }
-        let stage = status.reconfiguration[k].stage;
+        let stage = status.reconfiguration[input].stage;
         row.push(Code(stage_code(stage), stage.name()));
     }
     let p = &record.plant;
@@ -343,10 +343,10 @@ impl ChannelTrace {
         let k = input.index();
         self.t.push(record.t_s);
         self.u_deg
-            .push(f64::from(record.fcc.commands[k]).to_degrees());
+            .push(f64::from(record.fcc.commands[input]).to_degrees());
         self.u_ac_deg
             .push(f64::from(record.measured_positions[k]).to_degrees());
-        let channel = record.fcc.status.channels[k];
+        let channel = record.fcc.status.channels[input];
         self.theta
             .push(channel.map(|c| f64::from(c.theta)).unwrap_or(f64::NAN));
         self.threshold
@@ -637,7 +637,7 @@ mod tests {
             csv_log.write(&record).unwrap();
             parquet_log.write(&record).unwrap();
             rudder_theta.push(f64::from(
-                record.fcc.status.channels[fcc::inputs::Input::Rudder.index()]
+                record.fcc.status.channels[fcc::inputs::Input::Rudder]
                     .unwrap()
                     .theta,
             ));

@@ -240,7 +240,7 @@ impl Simulation {
         self.frames_exchanged += exchanged;
         let received = self.fcc.last_measurements();
         self.record.measured_positions = received
-            .map(|m| m.measurements.actuator_positions)
+            .map(|m| m.measurements.actuator_positions.into_array())
             .unwrap_or([f32::NAN; INPUT_COUNT]);
         self.record.cockpit = received.map_or(self.last_cockpit, |m| CockpitInputs {
             pilot: m.pilot,

@@ -230,8 +230,7 @@ impl Assessment {
     pub fn observe_fcc(&mut self, t_s: f64, fcc: &fcc::fcc::FccOutputs) {
         let status = &fcc.status;
         for (fault, scheduled) in self.faults.iter_mut().zip(&self.scenario.actuator_fault) {
-            let k = scheduled.input.index();
-            let Some(channel) = status.channels.get(k).copied().flatten() else {
+            let Some(channel) = status.channels[scheduled.input] else {
                 continue;
             };
             let after = |t: Option<Instant>| seconds(t).filter(|&t| t >= scheduled.t_on_s - 1e-9);
@@ -256,10 +255,9 @@ impl Assessment {
             }
             if let Some(cleared) = fault.t_cleared {
                 if fault.t_reintegrated.is_none() {
-                    let stage = status.reconfiguration.get(k);
-                    fault.t_reintegrated = stage
-                        .and_then(|s| seconds(s.readmitted_at))
-                        .filter(|&t| t >= cleared - 1e-9);
+                    let stage = status.reconfiguration[scheduled.input];
+                    fault.t_reintegrated =
+                        seconds(stage.readmitted_at).filter(|&t| t >= cleared - 1e-9);
                 }
             }
         }

@@ -140,7 +140,7 @@ pub struct NetFdm {
 
 /// A surface position (deg, project signs) as a fraction of its travel to that side.
 fn normalised(input: Input, deg: f32) -> f32 {
-    let spec = &ACTUATORS[input.index()];
+    let spec = &ACTUATORS[input];
     let limit = if deg >= 0.0 { spec.max } else { -spec.min }.to_degrees();
     if limit > 0.0 {
         (deg / limit).clamp(-1.0, 1.0)

@@ -222,7 +222,7 @@ impl Snapshot {
         let table = fcc.monitor;
         let inputs = core::array::from_fn(|i| {
             let input = Input::ALL[i];
-            let row = table.channels[i];
+            let row = table.channels[input];
             let evaluation = row.evaluation;
             let identified = row.identification.and_then(|id| {
                 let kind = id.fault_type?;
