@@ -25,11 +25,11 @@ use crate::control::distribution::{
 use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition};
 use crate::control::ndi::{NdiConfig, NdiConfigError, RateController};
 use crate::control::reconfiguration::{
-    ChannelHealth, ChannelReconfiguration, FaultEstimate, FaultKind, HealthState, Reconfiguration,
-    ReconfigurationConfig, ReconfigurationConfigError, Stage,
+    ChannelHealth, ChannelReconfiguration, FaultEstimate, Reconfiguration, ReconfigurationConfig,
+    ReconfigurationConfigError, Stage,
 };
 use crate::control::VirtualCommands;
-use crate::fdd::{self, ChannelState, FaultType, FddConfig, FddSystem};
+use crate::fdd::{self, FddConfig, FddSystem};
 use crate::inputs::{mean_over, Input, PerInput, ACTUATORS};
 use crate::io::Measurements;
 use crate::time::Instant;
@@ -228,23 +228,13 @@ fn all_finite(values: &[f32]) -> bool {
 }
 
 fn health_of(status: &fdd::ChannelStatus) -> ChannelHealth {
-    let state = match status.state {
-        ChannelState::Healthy => HealthState::Healthy,
-        ChannelState::Detected => HealthState::Detected,
-        ChannelState::Isolated => HealthState::Isolated,
-        ChannelState::Identified => HealthState::Identified,
-        ChannelState::Cleared => HealthState::Cleared,
-    };
-    let fault = status.identified.map(|f| FaultEstimate {
-        kind: match f.fault_type {
-            FaultType::Stuck => FaultKind::Stuck,
-            FaultType::Runaway => FaultKind::Runaway,
-            FaultType::LossOfEfficiency => FaultKind::LossOfEfficiency,
-            FaultType::Oscillatory => FaultKind::Oscillatory,
-        },
-        value: f.value,
-    });
-    ChannelHealth { state, fault }
+    ChannelHealth {
+        state: status.state,
+        fault: status.identified.map(|f| FaultEstimate {
+            fault_type: f.fault_type,
+            value: f.value,
+        }),
+    }
 }
 
 impl FlightControlComputer {

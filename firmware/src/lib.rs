@@ -29,6 +29,7 @@ extern crate std;
 pub mod control;
 pub mod fcc;
 pub mod fdd;
+pub mod health;
 pub mod inputs;
 pub mod io;
 pub mod time;

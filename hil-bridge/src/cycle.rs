@@ -215,7 +215,7 @@ impl FccStatus {
     /// the distribution is failed, one detected but not confirmed suspected, an input without
     /// a channel unmonitored.
     pub fn of(status: &fcc::fcc::FccStatus, cycle: u32) -> FccStatus {
-        use fcc::fdd::ChannelState as Monitoring;
+        use fcc::health::HealthState as Monitoring;
         FccStatus {
             channel_states: status
                 .channels
@@ -1199,7 +1199,8 @@ mod tests {
     }
 
     fn sample_status(k: usize) -> fcc::fcc::FccStatus {
-        use fcc::fdd::{ChannelStatus, FaultType, IdentifiedFault};
+        use fcc::fdd::{ChannelStatus, IdentifiedFault};
+        use fcc::health::FaultType;
         use fcc::time::Instant;
         let fcc =
             fcc::fcc::FlightControlComputer::new(&fcc::fcc::FccConfig::standard(100)).unwrap();
@@ -1207,7 +1208,7 @@ mod tests {
         let input = Input::ALL[k];
         status.channels[input] = Some(ChannelStatus {
             input,
-            state: fcc::fdd::ChannelState::Identified,
+            state: fcc::health::HealthState::Identified,
             applied: 0.0,
             predicted: 0.0,
             residual: 0.01,
@@ -1267,7 +1268,7 @@ mod tests {
         assert_eq!(table.channel_states[k], ChannelState::Failed);
         let row = table.channels[Input::ALL[k]];
         let e = row.evaluation.unwrap();
-        assert_eq!(e.state, Some(fcc::fdd::ChannelState::Identified));
+        assert_eq!(e.state, Some(fcc::health::HealthState::Identified));
         assert_eq!(
             (e.stage, e.saturated, e.decision),
             (Stage::Compensated, true, true)
@@ -1275,7 +1276,7 @@ mod tests {
         assert!((e.theta() / 2.5e-3 - 1.0).abs() < 1.2e-3);
         assert!((e.threshold() / 4e-6 - 1.0).abs() < 1.2e-3);
         let i = row.identification.unwrap();
-        assert_eq!(i.fault_type, Some(fcc::fdd::FaultType::Oscillatory));
+        assert_eq!(i.fault_type, Some(fcc::health::FaultType::Oscillatory));
         assert!((i.value() - 0.035).abs() <= 0.5e-4 && (i.frequency_hz() - 1.25).abs() < 1e-6);
         // Every other input is reported too: none has a channel in the FCC's first status.
         let other = table.channels[Input::ALL[0]].evaluation.unwrap();

@@ -11,7 +11,8 @@
 
 use std::io::{Read, Write};
 
-use fcc::fdd::{ChannelSample, ChannelState, ChannelStatus, FddConfig, FddSystem};
+use fcc::fdd::{ChannelSample, ChannelStatus, FddConfig, FddSystem};
+use fcc::health::HealthState;
 use fcc::time::Instant;
 
 use crate::error::InputError;
@@ -160,17 +161,17 @@ pub fn report(outcome: &ReplayOutcome, t_start: f64) -> String {
         "channel", "state", "t_detect", "t_isolate", "t_ident", "t_clear"
     );
     for (s, excluded) in outcome.channels.iter().zip(&outcome.ever_excluded) {
-        if s.state == ChannelState::Healthy && !excluded && s.t_detected.is_none() {
+        if s.state == HealthState::Healthy && !excluded && s.t_detected.is_none() {
             continue;
         }
         let identified = match s.identified {
             None => "-".to_string(),
             Some(f) => {
                 let size = match f.fault_type {
-                    fcc::fdd::FaultType::Stuck => format!("at {:.3} deg", f.value.to_degrees()),
-                    fcc::fdd::FaultType::Runaway => format!("{:.3} deg/s", f.value.to_degrees()),
-                    fcc::fdd::FaultType::LossOfEfficiency => format!("factor {:.3}", f.value),
-                    fcc::fdd::FaultType::Oscillatory => format!(
+                    fcc::health::FaultType::Stuck => format!("at {:.3} deg", f.value.to_degrees()),
+                    fcc::health::FaultType::Runaway => format!("{:.3} deg/s", f.value.to_degrees()),
+                    fcc::health::FaultType::LossOfEfficiency => format!("factor {:.3}", f.value),
+                    fcc::health::FaultType::Oscillatory => format!(
                         "{:.3} deg at {:.2} Hz",
                         f.value.to_degrees(),
                         f.frequency_hz
@@ -196,7 +197,7 @@ pub fn report(outcome: &ReplayOutcome, t_start: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcc::fdd::FaultType;
+    use fcc::health::FaultType;
     use fcc::inputs::Input;
 
     fn config() -> FddConfig {
@@ -238,7 +239,7 @@ mod tests {
         let fault = aileron.identified.unwrap();
         assert_eq!(fault.fault_type, FaultType::Stuck);
         assert!((fault.value.to_degrees() - 3.0).abs() < 0.1);
-        assert_eq!(outcome.channels[1].state, ChannelState::Healthy);
+        assert_eq!(outcome.channels[1].state, HealthState::Healthy);
         let text = String::from_utf8(out).unwrap();
         let mut lines = text.lines();
         assert_eq!(

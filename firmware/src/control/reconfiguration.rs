@@ -23,44 +23,16 @@
 //! own role, and the distribution reports what the remaining devices cannot produce.
 
 use crate::control::distribution::InputRole;
+use crate::health::{FaultType, HealthState};
 use crate::inputs::{Input, InputKind, PerInput, ACTUATORS};
 use crate::time::Instant;
 
-/// The fault monitoring's verdict on one channel, as the reconfiguration needs it.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum HealthState {
-    /// No fault indicated.
-    #[default]
-    Healthy,
-    /// Indicated, not confirmed: no action yet.
-    Detected,
-    /// Confirmed: exclude.
-    Isolated,
-    /// Confirmed and identified: compensate.
-    Identified,
-    /// The fault has gone: re-admit after t_norm.
-    Cleared,
-}
-
-/// The identified kind of a fault.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FaultKind {
-    /// Stuck at a position (value: rad, or throttle fraction).
-    Stuck,
-    /// Running away (value: rate; the moment is taken at the measured position).
-    Runaway,
-    /// Loss of efficiency (value: the fraction of commanded travel reached).
-    LossOfEfficiency,
-    /// Oscillatory failure (value: amplitude).
-    Oscillatory,
-}
-
-/// An identified fault's kind and size.
+/// An identified fault's type and size.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FaultEstimate {
-    /// The kind.
-    pub kind: FaultKind,
-    /// The size, in the unit [`FaultKind`] gives.
+    /// The type.
+    pub fault_type: FaultType,
+    /// The size, in the unit [`FaultType`] gives.
     pub value: f32,
 }
 
@@ -206,7 +178,7 @@ impl Reconfiguration {
     pub fn update(&mut self, now: Instant, health: &PerInput<ChannelHealth>) {
         let (delay, ramp) = (self.normal_delay_us, self.ramp_us);
         for (channel, h) in self.channels.iter_mut().zip(health) {
-            let faulty = matches!(h.state, HealthState::Isolated | HealthState::Identified);
+            let faulty = h.state.excluded();
             let gone = matches!(h.state, HealthState::Cleared | HealthState::Healthy);
             match channel.stage {
                 Stage::Nominal | Stage::Readmitting | Stage::AwaitingNormal if faulty => {
@@ -300,21 +272,21 @@ impl Reconfiguration {
                 },
                 Stage::Compensated => match channel.fault {
                     Some(FaultEstimate {
-                        kind: FaultKind::Stuck,
+                        fault_type: FaultType::Stuck,
                         value,
                     }) => InputRole::Fixed {
                         command,
                         position: Some(value.clamp(spec.min, spec.max)),
                     },
                     Some(FaultEstimate {
-                        kind: FaultKind::Runaway,
+                        fault_type: FaultType::Runaway,
                         ..
                     }) if position.is_finite() => InputRole::Fixed {
                         command,
                         position: Some(position.clamp(spec.min, spec.max)),
                     },
                     Some(FaultEstimate {
-                        kind: FaultKind::LossOfEfficiency,
+                        fault_type: FaultType::LossOfEfficiency,
                         value,
                     }) if input.kind() != InputKind::Stabilizer => InputRole::Allocated {
                         weight_scale: ramp(channel.compensated_at),
@@ -362,7 +334,7 @@ mod tests {
     fn a_stuck_aileron_walks_through_both_stages_and_back_with_every_time_recorded() {
         let input = Input::AileronInnerLeft;
         let stuck = Some(FaultEstimate {
-            kind: FaultKind::Stuck,
+            fault_type: FaultType::Stuck,
             value: 0.1,
         });
         let mut r = reconfiguration();
@@ -485,14 +457,14 @@ mod tests {
         h[Input::AileronInnerRight] = ChannelHealth {
             state: HealthState::Identified,
             fault: Some(FaultEstimate {
-                kind: FaultKind::Stuck,
+                fault_type: FaultType::Stuck,
                 value: -0.12,
             }),
         };
         h[Input::ElevatorLeft] = ChannelHealth {
             state: HealthState::Identified,
             fault: Some(FaultEstimate {
-                kind: FaultKind::LossOfEfficiency,
+                fault_type: FaultType::LossOfEfficiency,
                 value: 0.5,
             }),
         };

@@ -21,6 +21,7 @@
 //! type and size. The cost is O(window) every [`REEVALUATE_SAMPLES`] samples, and only while a
 //! channel is being identified.
 
+use crate::health::FaultType;
 use crate::time::Instant;
 
 /// Largest identification window, in samples.
@@ -28,31 +29,6 @@ pub const ID_CAPACITY: usize = 256;
 
 /// Samples between two evaluations of a full window.
 pub const REEVALUATE_SAMPLES: u32 = 8;
-
-/// The type of an identified actuator fault.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum FaultType {
-    /// The surface holds a position whatever it is commanded.
-    Stuck,
-    /// The surface moves away at a constant rate.
-    Runaway,
-    /// The actuator reaches only a fraction of its commanded travel.
-    LossOfEfficiency,
-    /// The surface oscillates (oscillatory failure case, OFC).
-    Oscillatory,
-}
-
-impl FaultType {
-    /// The type's name in logs and displays.
-    pub const fn name(self) -> &'static str {
-        match self {
-            FaultType::Stuck => "stuck",
-            FaultType::Runaway => "runaway",
-            FaultType::LossOfEfficiency => "loss_of_efficiency",
-            FaultType::Oscillatory => "oscillatory",
-        }
-    }
-}
 
 /// An identified fault.
 #[derive(Clone, Copy, Debug, PartialEq)]

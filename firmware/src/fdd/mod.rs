@@ -12,6 +12,8 @@
 //!    gives the event times of the source document's Fig. 7;
 //! 5. [`identification`]: the fault's type and size from window statistics (section 2.3).
 //!
+//! The verdicts are [`crate::health`]'s words, which the controller's reconfiguration reads.
+//!
 //! [`config`] declares the whole bank from one value, and [`system`] builds and runs it.
 
 pub mod config;
@@ -23,8 +25,7 @@ pub mod supervision;
 pub mod system;
 
 pub use config::{ChannelConfig, ConfigError, EvaluatorConfig, FddConfig, ImageError};
-pub use identification::{FaultType, IdentifiedFault};
-pub use supervision::ChannelState;
+pub use identification::IdentifiedFault;
 pub use system::{ChannelSample, ChannelStatus, FddSystem};
 
 /// Most channels one FDD system monitors (one per aircraft input).

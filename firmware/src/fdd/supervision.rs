@@ -14,41 +14,8 @@
 //! Durations are counted in samples (rounded up from seconds at the configured Ts), so the logic
 //! is exact and cannot drift with time.
 
+use crate::health::HealthState;
 use crate::time::Instant;
-
-/// A channel's supervised state, as the fault monitoring display shows it.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum ChannelState {
-    /// No fault indicated.
-    #[default]
-    Healthy,
-    /// The fault is indicated but not yet confirmed.
-    Detected,
-    /// The fault is confirmed and latched: the device must be excluded.
-    Isolated,
-    /// Isolated, and the fault's type and size are known: it may be compensated.
-    Identified,
-    /// A fault that was isolated has gone for the dwell time: the device may be re-admitted.
-    Cleared,
-}
-
-impl ChannelState {
-    /// True while the device must get no command (isolated or identified).
-    pub const fn excluded(self) -> bool {
-        matches!(self, ChannelState::Isolated | ChannelState::Identified)
-    }
-
-    /// The state's name in logs and displays.
-    pub const fn name(self) -> &'static str {
-        match self {
-            ChannelState::Healthy => "healthy",
-            ChannelState::Detected => "detected",
-            ChannelState::Isolated => "isolated",
-            ChannelState::Identified => "identified",
-            ChannelState::Cleared => "cleared",
-        }
-    }
-}
 
 /// What changed at one supervision step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -68,8 +35,8 @@ pub struct Transitions {
 pub struct Supervisor {
     confirm_samples: u32,
     clear_samples: u32,
-    state: ChannelState,
-    before_detection: ChannelState,
+    state: HealthState,
+    before_detection: HealthState,
     run: u32,
     t_detected: Option<Instant>,
     t_isolated: Option<Instant>,
@@ -95,8 +62,8 @@ impl Supervisor {
         Self {
             confirm_samples,
             clear_samples: clear_samples.max(1),
-            state: ChannelState::Healthy,
-            before_detection: ChannelState::Healthy,
+            state: HealthState::Healthy,
+            before_detection: HealthState::Healthy,
             run: 0,
             t_detected: None,
             t_isolated: None,
@@ -105,7 +72,7 @@ impl Supervisor {
     }
 
     /// The current state.
-    pub fn state(&self) -> ChannelState {
+    pub fn state(&self) -> HealthState {
         self.state
     }
 
@@ -126,8 +93,8 @@ impl Supervisor {
 
     /// Marks an isolated channel as identified; no effect in any other state.
     pub fn identified(&mut self) {
-        if self.state == ChannelState::Isolated {
-            self.state = ChannelState::Identified;
+        if self.state == HealthState::Isolated {
+            self.state = HealthState::Identified;
         }
     }
 
@@ -135,10 +102,10 @@ impl Supervisor {
     pub fn update(&mut self, now: Instant, indicated: bool) -> Transitions {
         let mut changes = Transitions::default();
         match self.state {
-            ChannelState::Healthy | ChannelState::Cleared => {
+            HealthState::Healthy | HealthState::Cleared => {
                 if indicated {
                     self.before_detection = self.state;
-                    self.state = ChannelState::Detected;
+                    self.state = HealthState::Detected;
                     self.t_detected = Some(now);
                     self.t_isolated = None;
                     self.t_cleared = None;
@@ -147,7 +114,7 @@ impl Supervisor {
                     self.confirm(now, &mut changes);
                 }
             }
-            ChannelState::Detected => {
+            HealthState::Detected => {
                 if indicated {
                     self.run = self.run.saturating_add(1);
                     self.confirm(now, &mut changes);
@@ -157,13 +124,13 @@ impl Supervisor {
                     changes.transient = true;
                 }
             }
-            ChannelState::Isolated | ChannelState::Identified => {
+            HealthState::Isolated | HealthState::Identified => {
                 if indicated {
                     self.run = 0;
                 } else {
                     self.run = self.run.saturating_add(1);
                     if self.run >= self.clear_samples {
-                        self.state = ChannelState::Cleared;
+                        self.state = HealthState::Cleared;
                         self.t_cleared = Some(now);
                         self.run = 0;
                         changes.cleared = true;
@@ -178,7 +145,7 @@ impl Supervisor {
         // `run` counts the indicated samples including the first, so a confirmation time of
         // n samples isolates at the (n+1)-th: the indication has then lasted n sample periods.
         if self.run > self.confirm_samples {
-            self.state = ChannelState::Isolated;
+            self.state = HealthState::Isolated;
             self.t_isolated = Some(now);
             self.run = 0;
             changes.isolated = true;
@@ -219,28 +186,28 @@ mod tests {
         }
         // k = 10: detection.
         assert!(step(&mut s, true).detected);
-        assert_eq!(s.state(), ChannelState::Detected);
+        assert_eq!(s.state(), HealthState::Detected);
         assert_eq!(s.t_detected(), Some(at(10)));
         assert!(!step(&mut s, true).isolated);
         assert!(!step(&mut s, true).isolated);
         // k = 13: the indication has lasted 3 periods.
         assert!(step(&mut s, true).isolated);
-        assert_eq!(s.state(), ChannelState::Isolated);
+        assert_eq!(s.state(), HealthState::Isolated);
         assert_eq!(s.t_isolated(), Some(at(13)));
         s.identified();
-        assert_eq!(s.state(), ChannelState::Identified);
+        assert_eq!(s.state(), HealthState::Identified);
         // Latched: short drops do not clear.
         for _ in 0..4 {
             step(&mut s, false);
         }
         step(&mut s, true);
-        assert_eq!(s.state(), ChannelState::Identified);
+        assert_eq!(s.state(), HealthState::Identified);
         // Five clean samples: k = 19..23, cleared at k = 23.
         for _ in 0..4 {
             assert!(!step(&mut s, false).cleared);
         }
         assert!(step(&mut s, false).cleared);
-        assert_eq!(s.state(), ChannelState::Cleared);
+        assert_eq!(s.state(), HealthState::Cleared);
         assert_eq!(s.t_cleared(), Some(at(23)));
         assert!(!s.state().excluded());
     }
@@ -252,7 +219,7 @@ mod tests {
         assert!(s.update(at(1), true) == Transitions::default());
         let t = s.update(at(2), false);
         assert!(t.transient);
-        assert_eq!(s.state(), ChannelState::Healthy);
+        assert_eq!(s.state(), HealthState::Healthy);
         assert_eq!(s.t_isolated(), None);
     }
 

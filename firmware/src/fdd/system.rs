@@ -16,8 +16,9 @@ use crate::fdd::decision::{decide, isolate_strong, DecisionVector, Isolation, Si
 use crate::fdd::evaluation::{Evaluator, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::{IdentifiedFault, Identifier};
 use crate::fdd::residual::ResidualGenerator;
-use crate::fdd::supervision::{samples_in, ChannelState, Supervisor};
+use crate::fdd::supervision::{samples_in, Supervisor};
 use crate::fdd::MAX_CHANNELS;
+use crate::health::HealthState;
 use crate::inputs::{ActuatorSpec, Input, PerInput};
 use crate::time::Instant;
 
@@ -37,7 +38,7 @@ pub struct ChannelStatus {
     /// The monitored input.
     pub input: Input,
     /// The supervised state.
-    pub state: ChannelState,
+    pub state: HealthState,
     /// The applied input ũ of the last committed command.
     pub applied: f32,
     /// The model's prediction ŷ_k.
@@ -129,7 +130,7 @@ impl FddSystem {
             let _ = channels.push(channel);
             let _ = status.push(ChannelStatus {
                 input: c.input,
-                state: ChannelState::Healthy,
+                state: HealthState::Healthy,
                 applied: 0.0,
                 predicted: 0.0,
                 residual: 0.0,
@@ -283,13 +284,13 @@ fn supervise(
         status.t_identified = None;
     }
     let state = channel.supervisor.state();
-    if matches!(state, ChannelState::Detected | ChannelState::Isolated) {
+    if matches!(state, HealthState::Detected | HealthState::Isolated) {
         let measured = positions[channel.input];
         if let Some(result) = channel.identifier.push(now, measured, status.predicted) {
             status.identified = Some(result);
         }
     }
-    if state == ChannelState::Isolated && status.identified.is_some_and(|fault| fault.confident) {
+    if state == HealthState::Isolated && status.identified.is_some_and(|fault| fault.confident) {
         channel.supervisor.identified();
         status.t_identified = Some(now);
     }
@@ -302,7 +303,7 @@ fn supervise(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fdd::FaultType;
+    use crate::health::FaultType;
 
     extern crate std;
     use std::vec::Vec;
@@ -416,7 +417,7 @@ mod tests {
                 if s.input != faulty {
                     assert_eq!(
                         s.state,
-                        ChannelState::Healthy,
+                        HealthState::Healthy,
                         "false alarm on {}",
                         s.input.name()
                     );
@@ -435,7 +436,7 @@ mod tests {
     fn healthy_bank_with_noise_gives_no_alarm() {
         let run = run(Input::Rudder, Fault::None, 0.0, 60.0, 11);
         let last = check_only(&run, Input::Rudder);
-        assert_eq!(last.state, ChannelState::Healthy);
+        assert_eq!(last.state, HealthState::Healthy);
         // And the evaluation stays far below its threshold.
         let worst = run
             .statuses
@@ -460,7 +461,7 @@ mod tests {
             3,
         );
         let s = check_only(&run, Input::AileronInnerLeft);
-        assert_eq!(s.state, ChannelState::Identified);
+        assert_eq!(s.state, HealthState::Identified);
         let detected = secs(s.t_detected);
         assert!((10.0..10.3).contains(&detected), "detected at {detected}");
         assert!(secs(s.t_isolated) - detected <= 0.06);
@@ -540,7 +541,7 @@ mod tests {
             fdd.observe(now, &positions);
             fdd.commit(&commands);
             let s = fdd.channel_status(Input::Rudder).unwrap();
-            if s.state == ChannelState::Cleared && cleared.is_none() {
+            if s.state == HealthState::Cleared && cleared.is_none() {
                 cleared = Some(now);
             }
         }
@@ -550,7 +551,7 @@ mod tests {
         // then 1 s of dwell. Never cleared before.
         let t_norm = secs(cleared);
         assert!((5.45..5.55).contains(&t_norm), "cleared at {t_norm}");
-        assert_eq!(s.state, ChannelState::Cleared);
+        assert_eq!(s.state, HealthState::Cleared);
     }
 
     #[test]
@@ -620,8 +621,8 @@ mod tests {
         }
         assert_eq!(fdd.isolation(), Isolation::Signature { column: 1 });
         let states: Vec<_> = fdd.status().iter().map(|s| s.state).collect();
-        assert_eq!(states[0], ChannelState::Healthy);
-        assert_eq!(states[1], ChannelState::Healthy);
+        assert_eq!(states[0], HealthState::Healthy);
+        assert_eq!(states[1], HealthState::Healthy);
         assert!(states[2].excluded());
         // Channel 1 alone matches no column: detected, not isolated.
         let mut fdd = FddSystem::new(&config).unwrap();
@@ -631,9 +632,6 @@ mod tests {
             fdd.commit(&commands);
         }
         assert!(matches!(fdd.isolation(), Isolation::Unmatched(v) if v.bits() == 0b010));
-        assert!(fdd
-            .status()
-            .iter()
-            .all(|s| s.state == ChannelState::Healthy));
+        assert!(fdd.status().iter().all(|s| s.state == HealthState::Healthy));
     }
 }

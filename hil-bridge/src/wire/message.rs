@@ -45,7 +45,7 @@
 use core::fmt;
 
 use fcc::control::reconfiguration::Stage;
-use fcc::fdd::{ChannelState as MonitoringState, FaultType};
+use fcc::health::{FaultType, HealthState as MonitoringState};
 use fcc::inputs::{Input, INPUT_COUNT};
 
 use super::canas::{DataType, Packet};

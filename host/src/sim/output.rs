@@ -85,8 +85,8 @@ pub fn log_columns() -> Vec<String> {
     names
 }
 
-fn channel_state_code(state: fcc::fdd::ChannelState) -> u8 {
-    use fcc::fdd::ChannelState::*;
+fn channel_state_code(state: fcc::health::HealthState) -> u8 {
+    use fcc::health::HealthState::*;
     match state {
         Healthy => 0,
         Detected => 1,

@@ -16,7 +16,7 @@
 //! - **State hash**: 64-bit FNV-1a over the raw bits of every plant state and the last
 //!   commands, in hex; the same scenario and seed give the same hash.
 
-use fcc::fdd::ChannelState;
+use fcc::health::HealthState;
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
 use serde::{Deserialize, Serialize};
@@ -240,7 +240,7 @@ impl Assessment {
             if fault.t_isolate.is_none() {
                 fault.t_isolate = after(channel.t_isolated);
             }
-            if fault.t_identify.is_none() && channel.state == ChannelState::Identified {
+            if fault.t_identify.is_none() && channel.state == HealthState::Identified {
                 fault.t_identify = after(channel.t_identified);
                 fault.identified = channel.identified.map(|f| IdentifiedSummary {
                     fault_type: f.fault_type.name().to_string(),

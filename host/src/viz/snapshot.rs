@@ -13,7 +13,7 @@ use fcc::control::autopilot::{
     LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
 };
 use fcc::control::reconfiguration::Stage;
-use fcc::fdd::{ChannelState as Monitoring, FaultType};
+use fcc::health::{FaultType, HealthState as Monitoring};
 use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
 use hil_bridge::wire::{ChannelState, NodeState};
 use hil_bridge::{ChannelMonitor, MonitorTable};

@@ -1,0 +1,99 @@
+//! The words the fault monitoring ([`crate::fdd`]) and the controller ([`crate::control`]) share
+//! about one input's channel: its [`HealthState`] and the [`FaultType`] identified on it.
+//!
+//! The fault monitoring decides them (supervision, section 2 and Fig. 7 of the source document;
+//! identification, section 2.3); the reconfiguration acts on them (section 3.1.2). One type
+//! each, so the verdict reaches the controller as it was decided, with no translation between
+//! two copies that could drift. Their names ([`HealthState::name`], [`FaultType::name`]) are
+//! the ones logs, summaries and displays write.
+
+/// A channel's supervised state, as the fault monitoring display shows it and the
+/// reconfiguration acts on it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum HealthState {
+    /// No fault indicated.
+    #[default]
+    Healthy,
+    /// The fault is indicated but not yet confirmed: no action yet.
+    Detected,
+    /// The fault is confirmed and latched: the device must be excluded.
+    Isolated,
+    /// Isolated, and the fault's type and size are known: it may be compensated.
+    Identified,
+    /// A fault that was isolated has gone for the dwell time: the device may be re-admitted
+    /// (after t_norm).
+    Cleared,
+}
+
+impl HealthState {
+    /// True while the device must get no command (isolated or identified).
+    pub const fn excluded(self) -> bool {
+        matches!(self, HealthState::Isolated | HealthState::Identified)
+    }
+
+    /// The state's name in logs and displays.
+    pub const fn name(self) -> &'static str {
+        match self {
+            HealthState::Healthy => "healthy",
+            HealthState::Detected => "detected",
+            HealthState::Isolated => "isolated",
+            HealthState::Identified => "identified",
+            HealthState::Cleared => "cleared",
+        }
+    }
+}
+
+/// The type of an identified actuator fault; the unit of its size is given per type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FaultType {
+    /// The surface holds a position whatever it is commanded (size: the position, rad, or
+    /// throttle fraction).
+    Stuck,
+    /// The surface moves away at a constant rate (size: the rate; the moment is taken at the
+    /// measured position).
+    Runaway,
+    /// The actuator reaches only a fraction of its commanded travel (size: the fraction).
+    LossOfEfficiency,
+    /// The surface oscillates, the oscillatory failure case, OFC (size: the amplitude).
+    Oscillatory,
+}
+
+impl FaultType {
+    /// The type's name in logs and displays.
+    pub const fn name(self) -> &'static str {
+        match self {
+            FaultType::Stuck => "stuck",
+            FaultType::Runaway => "runaway",
+            FaultType::LossOfEfficiency => "loss_of_efficiency",
+            FaultType::Oscillatory => "oscillatory",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_the_logged_ones_and_only_isolated_or_identified_exclude() {
+        let states = [
+            (HealthState::Healthy, "healthy", false),
+            (HealthState::Detected, "detected", false),
+            (HealthState::Isolated, "isolated", true),
+            (HealthState::Identified, "identified", true),
+            (HealthState::Cleared, "cleared", false),
+        ];
+        for (state, name, excluded) in states {
+            assert_eq!((state.name(), state.excluded()), (name, excluded));
+        }
+        let types = [
+            (FaultType::Stuck, "stuck"),
+            (FaultType::Runaway, "runaway"),
+            (FaultType::LossOfEfficiency, "loss_of_efficiency"),
+            (FaultType::Oscillatory, "oscillatory"),
+        ];
+        for (fault_type, name) in types {
+            assert_eq!(fault_type.name(), name);
+        }
+    }
+}
