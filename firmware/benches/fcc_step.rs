@@ -13,9 +13,9 @@
 )]
 
 use criterion::{criterion_group, Criterion};
-use fcc::fcc::replay::{Record, RECORD_BYTES};
-use fcc::fcc::{FccConfig, FccInputs, FlightControlComputer};
+use fcc::replay::{Record, RECORD_BYTES};
 use fcc::time::Instant;
+use fcc::{FccConfig, FccInputs, FlightControlComputer};
 use std::hint::black_box;
 
 static RECORDING: &[u8] = include_bytes!("../mps2/recording.bin");

@@ -1,10 +1,17 @@
 //! What the FCC core reads each cycle and what it writes.
 //!
 //! These are the values the bus carries between the FCC and the aircraft (the frames of
-//! `hil-bridge` encode exactly these fields). Units are SI with angles in radians; every value
-//! is `f32`, as a flight computer's single-precision FPU computes it.
+//! `hil-bridge` encode exactly these fields): the [`Measurements`] and pilot inputs in
+//! ([`FccInputs`]), the commands and the [`FccStatus`] of the fault monitoring display out
+//! ([`FccOutputs`]). Units are SI with angles in radians; every value is `f32`, as a flight
+//! computer's single-precision FPU computes it.
 
+use crate::control::autopilot::{ModeSelection, PilotInputs};
+use crate::control::reconfiguration::{ChannelReconfiguration, Stage};
+use crate::control::VirtualCommands;
+use crate::fdd;
 use crate::inputs::PerInput;
+use crate::time::Instant;
 
 /// The aircraft measurements of one FCC cycle, as the sensors deliver them.
 ///
@@ -52,4 +59,77 @@ impl Measurements {
         beta_rad: f32::NAN,
         actuator_positions: PerInput::splat(f32::NAN),
     };
+}
+
+/// Everything the FCC reads in one cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FccInputs {
+    /// The sensors and actuator position feedback.
+    pub measurements: Measurements,
+    /// Sidestick, pedals, throttle levers, speed brake lever.
+    pub pilot: PilotInputs,
+    /// Modes selected on the flight control panel.
+    pub modes: ModeSelection,
+}
+
+/// How fresh one measurement group is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Freshness {
+    /// Consecutive cycles the group was missing or out of range (0 = fresh).
+    pub stale_cycles: u32,
+    /// True once a good value was ever received.
+    pub ever_valid: bool,
+}
+
+/// Data quality of the cycle's inputs, for the status display.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct InputQuality {
+    /// Body rates.
+    pub rates: Freshness,
+    /// Attitude.
+    pub attitude: Freshness,
+    /// Airspeeds, Mach, altitude, vertical speed, α, β.
+    pub air_data: Freshness,
+    /// Actuator positions missing this cycle (the FDD judges each channel's loss itself).
+    pub positions_missing: u8,
+    /// Pilot inputs or modes were not finite and were read as neutral / kept.
+    pub pilot_rejected: bool,
+}
+
+/// What the FCC is doing, for the cockpit's fault monitoring display.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FccStatus {
+    /// The cycle's time.
+    pub now: Instant,
+    /// Cycles run.
+    pub cycle: u64,
+    /// Per input: the FDD's signals (state, residual, θ, J_th, i, identified fault, times), or
+    /// `None` for an input it does not monitor.
+    pub channels: PerInput<Option<fdd::ChannelStatus>>,
+    /// Per input: the reconfiguration stage and its times.
+    pub reconfiguration: PerInput<ChannelReconfiguration>,
+    /// The most severe stage over all channels.
+    pub stage: Stage,
+    /// The six commands demanded this cycle.
+    pub demand: VirtualCommands,
+    /// The part of them the inputs cannot produce.
+    pub unmet: VirtualCommands,
+    /// Distribution passes used.
+    pub passes: u8,
+    /// Inputs at a position or rate limit.
+    pub saturated: PerInput<bool>,
+    /// Input data quality.
+    pub quality: InputQuality,
+    /// True when commands are held: data stale past the limit, no valid data yet, or a
+    /// failed solve.
+    pub degraded: bool,
+}
+
+/// One cycle's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FccOutputs {
+    /// The 24 commands.
+    pub commands: PerInput<f32>,
+    /// The status.
+    pub status: FccStatus,
 }

@@ -26,10 +26,14 @@
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod computer;
 pub mod control;
-pub mod fcc;
 pub mod fdd;
 pub mod health;
 pub mod inputs;
 pub mod io;
+pub mod replay;
 pub mod time;
+
+pub use computer::{FccConfig, FccConfigError, FlightControlComputer, MAX_RATE_HZ, MIN_RATE_HZ};
+pub use io::{FccInputs, FccOutputs, FccStatus, Measurements};

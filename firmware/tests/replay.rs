@@ -16,11 +16,11 @@
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
 use fcc::control::effectiveness::{aero_moments_nm, Effectiveness, FlightCondition, INERTIA_747};
 use fcc::control::reconfiguration::Stage;
-use fcc::fcc::replay::{OutputDigest, Record, RECORD_BYTES};
-use fcc::fcc::{FccConfig, FccInputs, FlightControlComputer};
 use fcc::inputs::{Input, PerInput, ACTUATORS};
 use fcc::io::Measurements;
+use fcc::replay::{OutputDigest, Record, RECORD_BYTES};
 use fcc::time::Instant;
+use fcc::{FccConfig, FccInputs, FlightControlComputer};
 use std::path::PathBuf;
 
 const RATE_HZ: u32 = 100;

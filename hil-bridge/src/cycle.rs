@@ -6,7 +6,7 @@
 //!
 //! - The FCC sends [`encode_commands`], [`encode_status`], [`encode_monitor`] and its
 //!   heartbeat, and collects actuator positions, sensors and the cockpit with a
-//!   [`MeasurementAssembler`] into [`fcc::fcc::FccInputs`]; a measurement whose frame did not
+//!   [`MeasurementAssembler`] into [`fcc::FccInputs`]; a measurement whose frame did not
 //!   arrive this cycle is `NAN`, as the core expects; a cockpit frame holds until it goes
 //!   stale, then its pilot inputs read `NAN` and its modes [`NO_SELECTION`] (the core keeps
 //!   the modes it has).
@@ -214,7 +214,7 @@ impl FccStatus {
     /// The status frames' view of the FCC's status at cycle `cycle`: a channel excluded from
     /// the distribution is failed, one detected but not confirmed suspected, an input without
     /// a channel unmonitored.
-    pub fn of(status: &fcc::fcc::FccStatus, cycle: u32) -> FccStatus {
+    pub fn of(status: &fcc::FccStatus, cycle: u32) -> FccStatus {
         use fcc::health::HealthState as Monitoring;
         FccStatus {
             channel_states: status
@@ -262,11 +262,7 @@ pub fn monitored_input(cycle: u64) -> Input {
 
 /// The two monitor frames of cycle `cycle` (ids 332, 333): the evaluation and the identified
 /// fault of [`monitored_input`]`(cycle)`, from the FCC's status.
-pub fn encode_monitor(
-    status: &fcc::fcc::FccStatus,
-    cycle: u64,
-    counter: u8,
-) -> [Frame; MONITOR_FRAMES] {
+pub fn encode_monitor(status: &fcc::FccStatus, cycle: u64, counter: u8) -> [Frame; MONITOR_FRAMES] {
     let input = monitored_input(cycle);
     let channel = status.channels[input];
     let evaluation = Evaluation {
@@ -653,8 +649,8 @@ pub struct MeasurementCycle {
 
 impl MeasurementCycle {
     /// The FCC core's inputs of this cycle.
-    pub const fn inputs(&self) -> fcc::fcc::FccInputs {
-        fcc::fcc::FccInputs {
+    pub const fn inputs(&self) -> fcc::FccInputs {
+        fcc::FccInputs {
             measurements: self.measurements,
             pilot: self.pilot,
             modes: self.modes,
@@ -1198,12 +1194,11 @@ mod tests {
         assert!((heading_rad - 1.5 * core::f32::consts::PI).abs() <= 1e-4);
     }
 
-    fn sample_status(k: usize) -> fcc::fcc::FccStatus {
+    fn sample_status(k: usize) -> fcc::FccStatus {
         use fcc::fdd::{ChannelStatus, IdentifiedFault};
         use fcc::health::FaultType;
         use fcc::time::Instant;
-        let fcc =
-            fcc::fcc::FlightControlComputer::new(&fcc::fcc::FccConfig::standard(100)).unwrap();
+        let fcc = fcc::FlightControlComputer::new(&fcc::FccConfig::standard(100)).unwrap();
         let mut status = fcc.outputs().status;
         let input = Input::ALL[k];
         status.channels[input] = Some(ChannelStatus {

@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::Arc;
 
 use embedded_can::nb::Can;
-use fcc::fcc::replay::OutputDigest;
+use fcc::replay::OutputDigest;
 use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
 use ftc_host::hil::port::{BusPort, UdpPort};

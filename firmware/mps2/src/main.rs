@@ -16,8 +16,8 @@ use cortex_m::peripheral::syst::SystClkSource;
 use cortex_m_rt::{entry, exception};
 use cortex_m_semihosting::{debug, hprintln};
 use critical_section::Mutex;
-use fcc::fcc::replay::{OutputDigest, Record, RECORD_BYTES};
-use fcc::fcc::{FccConfig, FlightControlComputer};
+use fcc::replay::{OutputDigest, Record, RECORD_BYTES};
+use fcc::{FccConfig, FlightControlComputer};
 use fcc::time::Instant;
 
 static RECORDING: &[u8] = include_bytes!("../recording.bin");

@@ -1,5 +1,5 @@
 //! The FCC core as a Linux target runtime (`fcc-hil`): the in-process run's own `FccNode` (the
-//! unchanged `fcc::fcc::FlightControlComputer` behind a `hil_bridge::MeasurementAssembler`),
+//! unchanged `fcc::FlightControlComputer` behind a `hil_bridge::MeasurementAssembler`),
 //! fed by a receive thread through a fixed-capacity queue, and sending its commands, status,
 //! monitor frames and heartbeat each cycle.
 //!
@@ -24,8 +24,8 @@
 //! and the faults its report assesses. No frame can make this side panic: every frame goes
 //! through the assembler, which counts what it rejects.
 
-use fcc::fcc::replay::OutputDigest;
-use fcc::fcc::{FccConfig, FccOutputs};
+use fcc::replay::OutputDigest;
+use fcc::{FccConfig, FccOutputs};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{encode_heartbeat, Frame, Message, MessageMask, Repr};
@@ -227,7 +227,7 @@ pub struct FccReport {
     pub scenario: String,
     /// The bus.
     pub bus: String,
-    /// FNV-1a digest of every cycle's outputs (`fcc::fcc::replay::OutputDigest`), in hex.
+    /// FNV-1a digest of every cycle's outputs (`fcc::replay::OutputDigest`), in hex.
     pub outputs_digest: String,
     /// The raw bits of the last cycle's 24 commands (they complete `ftc run`'s state hash,
     /// which the aircraft side cannot compute from the quantised commands on the bus).

@@ -594,7 +594,7 @@ mod tests {
 
     #[test]
     fn a_full_cycle_of_frames_measures_what_bus_load_says() {
-        let status = fcc::fcc::FlightControlComputer::new(&fcc::fcc::FccConfig::standard(100))
+        let status = fcc::FlightControlComputer::new(&fcc::FccConfig::standard(100))
             .unwrap()
             .outputs()
             .status;

@@ -14,9 +14,9 @@
 //!    displays hold the FCC's monitoring as the bus brought it ([`AircraftNode::monitor`]).
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
-use fcc::fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 use fcc::inputs::INPUT_COUNT;
 use fcc::time::Instant;
+use fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 use hil_bridge::cycle::{FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
 use hil_bridge::wire::{
     Node, NodeState, COCKPIT_FRAMES, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES,

@@ -9,8 +9,8 @@
 //! logs, plots, the visualisation); [`Assessment`] accumulates what `summary.json` reports.
 
 use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
-use fcc::fcc::{FccConfig, FccOutputs};
 use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
+use fcc::{FccConfig, FccOutputs};
 use hil_bridge::transport::LocalBus;
 use hil_bridge::Frame;
 

@@ -428,12 +428,12 @@ impl Scenario {
         if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
             return bad(format!("duration_s = {} must be positive", self.duration_s));
         }
-        if !(fcc::fcc::MIN_RATE_HZ..=fcc::fcc::MAX_RATE_HZ).contains(&self.fcc_rate_hz) {
+        if !(fcc::MIN_RATE_HZ..=fcc::MAX_RATE_HZ).contains(&self.fcc_rate_hz) {
             return bad(format!(
                 "fcc_rate_hz = {} must be between {} and {}",
                 self.fcc_rate_hz,
-                fcc::fcc::MIN_RATE_HZ,
-                fcc::fcc::MAX_RATE_HZ
+                fcc::MIN_RATE_HZ,
+                fcc::MAX_RATE_HZ
             ));
         }
         let ratio = self.plant_rate_hz / f64::from(self.fcc_rate_hz);

@@ -227,7 +227,7 @@ impl Assessment {
 
     /// The FCC's side of one cycle at `t_s`: detection, isolation, identification, clearing,
     /// re-admission and false alarms (all an FCC without the plant can report).
-    pub fn observe_fcc(&mut self, t_s: f64, fcc: &fcc::fcc::FccOutputs) {
+    pub fn observe_fcc(&mut self, t_s: f64, fcc: &fcc::FccOutputs) {
         let status = &fcc.status;
         for (fault, scheduled) in self.faults.iter_mut().zip(&self.scenario.actuator_fault) {
             let Some(channel) = status.channels[scheduled.input] else {

@@ -39,7 +39,7 @@
 
 //!
 //! This module holds the types, the validation and the cycle's three steps (the boxes from the
-//! roles, the rounds of passes, the unmet demand); [`passes`] holds the passes themselves.
+//! roles, the rounds of passes, the unmet demand); `passes.rs` holds the passes themselves.
 
 mod passes;
 #[cfg(test)]

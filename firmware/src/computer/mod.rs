@@ -1,0 +1,461 @@
+//! The fixed-step flight control computer: one [`FlightControlComputer::step`] per cycle runs
+//! the whole chain of the source document's Fig. 1 and section 3.1.2:
+//!
+//! 1. input validation (`validation.rs`): every measurement group (rates, attitude, air data,
+//!    actuator positions) is checked for NaN and range; a bad group holds its last good value,
+//!    and after [`FccConfig::max_stale_cycles`] the computer degrades (holds its commands) and
+//!    says so in [`crate::io::FccStatus`];
+//! 2. fault monitoring ([`crate::fdd::FddSystem::observe`]) on the measured positions, with
+//!    the rudder's stops where the ratio changer has them at the measured airspeed;
+//! 3. reconfiguration ([`crate::control::reconfiguration`]) from the channels' verdicts;
+//! 4. the outer loops and the NDI rate controller: the six commands;
+//! 5. the control distribution over the 24 inputs, inside their travel (the rudder's
+//!    narrowed with airspeed: [`crate::inputs::rudder_travel_limit`]);
+//! 6. the commands committed to the fault monitoring's actuator models.
+//!
+//! The rate is configurable from 50 to 400 Hz ([`config`]); the work per step is bounded and
+//! allocation free, and no input can make it panic. [`FlightControlComputer::step`] runs the
+//! steps above as one named method each, in that order.
+
+pub mod config;
+mod validation;
+
+use crate::control::autopilot::{AircraftState, FlightLoops, PilotInputs, StabilizerTrim};
+use crate::control::distribution::{Allocation, ControlDistribution, DistributionConfig};
+use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition};
+use crate::control::ndi::RateController;
+use crate::control::reconfiguration::{self, ChannelHealth, FaultEstimate, Reconfiguration, Stage};
+use crate::control::VirtualCommands;
+use crate::fdd::{self, FddSystem};
+use crate::inputs::{mean_over, Input, PerInput};
+use crate::io::{FccInputs, FccOutputs, FccStatus, InputQuality};
+use crate::time::Instant;
+pub use config::{FccConfig, FccConfigError, MAX_RATE_HZ, MIN_RATE_HZ};
+use validation::InputValidation;
+
+/// The FCC keeps the rudder inside the ratio changer's travel at a calibrated airspeed this
+/// much above the measured one (m/s), so that an air-data error up to it never drives a
+/// healthy rudder into its stop, where the actuator would not follow the command and the
+/// residual would grow. It costs 4 % of the travel at cruise (8.8° of 9.2°).
+pub const TRAVEL_CAS_MARGIN_M_S: f32 = 3.0;
+
+/// The flight control computer.
+#[derive(Clone, Debug)]
+pub struct FlightControlComputer {
+    ts_s: f32,
+    max_stale_cycles: u32,
+    fdd: FddSystem,
+    ndi: RateController,
+    distribution: ControlDistribution,
+    reconfiguration: Reconfiguration,
+    loops: FlightLoops,
+    trim: StabilizerTrim,
+    inputs: InputValidation,
+    output: FccOutputs,
+    /// True once a cycle has run the loops: the first takes over from the positions measured.
+    engaged: bool,
+}
+
+/// What the control steps of one cycle decided, before it is committed.
+struct Control {
+    commands: PerInput<f32>,
+    demand: VirtualCommands,
+    unmet: VirtualCommands,
+    passes: u8,
+    saturated: PerInput<bool>,
+    degraded: bool,
+}
+
+fn health_of(status: &fdd::ChannelStatus) -> ChannelHealth {
+    ChannelHealth {
+        state: status.state,
+        fault: status.identified.map(|f| FaultEstimate {
+            fault_type: f.fault_type,
+            value: f.value,
+        }),
+    }
+}
+
+impl FlightControlComputer {
+    /// A computer with a validated configuration, its commands at neutral.
+    pub fn new(config: &FccConfig) -> Result<FlightControlComputer, FccConfigError> {
+        if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&config.rate_hz) {
+            return Err(FccConfigError::Rate(config.rate_hz));
+        }
+        let ts_s = 1.0 / config.rate_hz as f32;
+        if (config.fdd.ts_s - ts_s).abs() > 1e-6 * ts_s.max(1e-3) {
+            return Err(FccConfigError::FddSampleTime);
+        }
+        let fdd = FddSystem::new(&config.fdd).map_err(FccConfigError::Fdd)?;
+        let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
+        let neutral = PerInput::from_fn(reconfiguration::neutral);
+        let distribution = ControlDistribution::new(
+            DistributionConfig {
+                sample_time_s: ts_s,
+                ..config.distribution
+            },
+            &neutral,
+        )
+        .map_err(FccConfigError::Distribution)?;
+        let reconfiguration = Reconfiguration::new(config.reconfiguration)
+            .map_err(FccConfigError::Reconfiguration)?;
+        let status = FccStatus {
+            now: Instant::ZERO,
+            cycle: 0,
+            channels: PerInput::splat(None),
+            reconfiguration: *reconfiguration.channels(),
+            stage: Stage::Nominal,
+            demand: VirtualCommands::default(),
+            unmet: VirtualCommands::default(),
+            passes: 0,
+            saturated: PerInput::splat(false),
+            quality: InputQuality::default(),
+            degraded: true,
+        };
+        Ok(FlightControlComputer {
+            ts_s,
+            max_stale_cycles: config.max_stale_cycles,
+            fdd,
+            ndi,
+            distribution,
+            reconfiguration,
+            loops: FlightLoops::default(),
+            trim: StabilizerTrim::default(),
+            inputs: InputValidation::new(neutral),
+            output: FccOutputs {
+                commands: neutral,
+                status,
+            },
+            engaged: false,
+        })
+    }
+
+    /// The sample time (s).
+    pub fn sample_time_s(&self) -> f32 {
+        self.ts_s
+    }
+
+    /// The last cycle's outputs.
+    pub fn outputs(&self) -> &FccOutputs {
+        &self.output
+    }
+
+    /// Runs one cycle at `now`.
+    pub fn step(&mut self, now: Instant, inputs: &FccInputs) -> &FccOutputs {
+        self.inputs.update(inputs);
+        self.narrow_travel();
+        self.monitor(now, &inputs.measurements.actuator_positions);
+        let control = self.control(now, &inputs.pilot);
+        self.commit(now, control)
+    }
+
+    /// The rudder ratio changer narrows the rudder's travel with airspeed: the identifiers
+    /// learn where its stops are now, and the distribution keeps the commands inside them
+    /// with a margin for the air data's error.
+    fn narrow_travel(&mut self) {
+        let cas = self.inputs.good.air.cas;
+        let stops = PerInput::from_fn(|input| input.travel_limits(cas));
+        self.fdd.set_travel_limits(&stops);
+        let travel = PerInput::from_fn(|input| input.travel_limits(cas + TRAVEL_CAS_MARGIN_M_S));
+        self.distribution.set_travel_limits(&travel);
+    }
+
+    /// Fault monitoring, phase 1, on the raw positions (a missing one is the FDD's to judge),
+    /// and the reconfiguration from its verdicts.
+    fn monitor(&mut self, now: Instant, positions: &PerInput<f32>) {
+        let statuses = self.fdd.observe(now, positions);
+        let mut health = PerInput::splat(ChannelHealth::default());
+        // The outputs are written where they live: built whole and moved, they cost three
+        // copies of several kilobytes a step.
+        let channels = &mut self.output.status.channels;
+        *channels = PerInput::splat(None);
+        for status in statuses {
+            health[status.input] = health_of(status);
+            channels[status.input] = Some(*status);
+        }
+        self.reconfiguration.update(now, &health);
+    }
+
+    /// The cycle's commands: flown from the validated inputs, or last cycle's held when data
+    /// is stale or the flight condition cannot be computed.
+    fn control(&mut self, now: Instant, pilot: &PilotInputs) -> Control {
+        let air = self.inputs.good.air;
+        let condition = FlightCondition::from_air_data(air.mach, air.altitude, air.tas);
+        match condition {
+            Ok(condition) if !self.inputs.stale(self.max_stale_cycles) => {
+                self.fly(now, &condition, pilot)
+            }
+            _ => Control {
+                commands: self.output.commands,
+                demand: self.output.status.demand,
+                unmet: self.output.status.unmet,
+                passes: 0,
+                saturated: PerInput::splat(false),
+                degraded: true,
+            },
+        }
+    }
+
+    /// The loops, the NDI, the stabilizer trim and the distribution at `condition`.
+    fn fly(&mut self, now: Instant, condition: &FlightCondition, pilot: &PilotInputs) -> Control {
+        if !self.engaged {
+            // Bumpless engagement on a flying aircraft: the rate limits and the autothrottle
+            // start from the measured positions (N1 for the engines).
+            self.distribution.start_from(&self.inputs.good.positions);
+            self.engaged = true;
+        }
+        let previous = *self.distribution.previous();
+        let demand = self.demand(condition, pilot, &previous);
+        let trim = self.stabilizer_trim(condition, &previous);
+        let b = Effectiveness::at(condition);
+        let roles = self
+            .reconfiguration
+            .roles(now, &self.inputs.good.positions, trim);
+        let Allocation {
+            commands,
+            unmet,
+            saturated,
+            passes,
+            solved,
+        } = self.distribution.allocate(&demand, &b, &roles);
+        Control {
+            commands,
+            demand,
+            unmet,
+            passes,
+            saturated,
+            degraded: !solved,
+        }
+    }
+
+    /// The six commands: the outer loops' rate commands, throttles and speed brake, and the
+    /// moments the NDI demands for them (less last cycle's unmet moments).
+    fn demand(
+        &mut self,
+        condition: &FlightCondition,
+        pilot: &PilotInputs,
+        previous: &PerInput<f32>,
+    ) -> VirtualCommands {
+        let good = &self.inputs.good;
+        let state = AircraftState {
+            attitude_rad: good.attitude,
+            calibrated_airspeed_m_s: good.air.cas,
+            true_airspeed_m_s: good.air.tas,
+            altitude_m: good.air.altitude,
+            vertical_speed_m_s: good.air.vertical_speed,
+            beta_rad: good.air.beta,
+        };
+        let throttle_now = [
+            mean_over(previous, &[Input::Throttle1, Input::Throttle2]),
+            mean_over(previous, &[Input::Throttle3, Input::Throttle4]),
+        ];
+        let loops = self
+            .loops
+            .step(self.ts_s, &state, pilot, &self.inputs.modes, throttle_now);
+        let last_unmet = self.output.status.unmet;
+        let [roll_nm, pitch_nm, yaw_nm] = self.ndi.moments(
+            condition,
+            good.air.alpha,
+            good.air.beta,
+            good.rates,
+            loops.rate_command_rad_s,
+            [last_unmet.roll_nm, last_unmet.pitch_nm, last_unmet.yaw_nm],
+        );
+        let [throttle_left, throttle_right] = loops.throttle;
+        VirtualCommands {
+            roll_nm,
+            pitch_nm,
+            yaw_nm,
+            throttle_left,
+            throttle_right,
+            speed_brake_rad: loops.speed_brake_rad,
+        }
+    }
+
+    /// The stabilizer's command: the slow trim off the elevators while the stabilizer is in
+    /// use (taking over where it is), neutral while it is excluded.
+    fn stabilizer_trim(&mut self, condition: &FlightCondition, previous: &PerInput<f32>) -> f32 {
+        let stabilizer_nominal = matches!(
+            self.reconfiguration.channels()[Input::Stabilizer].stage,
+            Stage::Nominal | Stage::Readmitting
+        );
+        if stabilizer_nominal {
+            if !self.trim.engaged() {
+                self.trim
+                    .reset(self.inputs.good.positions[Input::Stabilizer]);
+            }
+            let d = Derivatives::at_mach(condition.mach);
+            let elevator = mean_over(previous, &[Input::ElevatorLeft, Input::ElevatorRight]);
+            self.trim.step(self.ts_s, elevator, d.cm_de / d.cm_ih)
+        } else {
+            self.trim.reset(reconfiguration::neutral(Input::Stabilizer));
+            self.trim.command()
+        }
+    }
+
+    /// Sends the commands (finite and within the limits whatever happened before), commits
+    /// them to the fault monitoring's actuator models, and writes the status.
+    fn commit(&mut self, now: Instant, control: Control) -> &FccOutputs {
+        let Control {
+            mut commands,
+            demand,
+            unmet,
+            passes,
+            saturated,
+            degraded,
+        } = control;
+        let limits = self.distribution.travel_limits();
+        for (u, &(min, max)) in commands.iter_mut().zip(limits.iter()) {
+            *u = if u.is_finite() {
+                u.clamp(min, max)
+            } else {
+                0.0_f32.clamp(min, max)
+            };
+        }
+        self.fdd.commit(&commands);
+        self.output.commands = commands;
+        // Every field by name (the channels were written by `monitor`): a new one cannot be
+        // missed.
+        let FccStatus {
+            now: status_now,
+            cycle,
+            channels: _,
+            reconfiguration,
+            stage,
+            demand: status_demand,
+            unmet: status_unmet,
+            passes: status_passes,
+            saturated: status_saturated,
+            quality,
+            degraded: status_degraded,
+        } = &mut self.output.status;
+        *status_now = now;
+        *cycle = cycle.saturating_add(1);
+        *reconfiguration = *self.reconfiguration.channels();
+        *stage = self.reconfiguration.overall();
+        *status_demand = demand;
+        *status_unmet = unmet;
+        *status_passes = passes;
+        *status_saturated = saturated;
+        *quality = self.inputs.quality;
+        *status_degraded = degraded;
+        &self.output
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)] // tests may index
+mod tests {
+    use super::*;
+    use crate::control::autopilot::{ModeSelection, PilotInputs};
+    use crate::inputs::{Input, ACTUATORS};
+    use crate::io::Measurements;
+
+    fn cruise_inputs() -> FccInputs {
+        let mut positions = PerInput::splat(0.0);
+        for input in [
+            Input::Throttle1,
+            Input::Throttle2,
+            Input::Throttle3,
+            Input::Throttle4,
+        ] {
+            positions[input] = 0.6;
+        }
+        FccInputs {
+            measurements: Measurements {
+                body_rates_rad_s: [0.0; 3],
+                specific_force_m_s2: [0.0, 0.0, -9.81],
+                attitude_rad: [0.0, 0.04, 1.0],
+                true_airspeed_m_s: 205.0,
+                calibrated_airspeed_m_s: 150.0,
+                mach: 0.65,
+                altitude_m: 6_096.0,
+                vertical_speed_m_s: 0.0,
+                alpha_rad: 0.04,
+                beta_rad: 0.0,
+                actuator_positions: positions,
+            },
+            pilot: PilotInputs {
+                throttle_levers: [0.6, 0.6],
+                ..PilotInputs::default()
+            },
+            modes: ModeSelection::default(),
+        }
+    }
+
+    #[test]
+    fn the_rate_is_validated_from_50_to_400_hz() {
+        for rate in [50, 100, 400] {
+            assert!(
+                FlightControlComputer::new(&FccConfig::standard(rate)).is_ok(),
+                "{rate}"
+            );
+        }
+        for rate in [0, 49, 401] {
+            let result = FlightControlComputer::new(&FccConfig::standard(rate)).map(|_| ());
+            assert!(result.is_err(), "{rate}");
+        }
+        let mut config = FccConfig::standard(100);
+        config.rate_hz = 200;
+        assert_eq!(
+            FlightControlComputer::new(&config).map(|_| ()),
+            Err(FccConfigError::FddSampleTime)
+        );
+    }
+
+    #[test]
+    fn stale_data_is_held_then_degrades_and_garbage_never_panics() {
+        let Ok(mut fcc) = FlightControlComputer::new(&FccConfig::default()) else {
+            return;
+        };
+        let good = cruise_inputs();
+        let mut k = 0_u64;
+        let mut step = |fcc: &mut FlightControlComputer, inputs: &FccInputs| {
+            k += 1;
+            *fcc.step(Instant::of_step(k, 10_000), inputs)
+        };
+        for _ in 0..50 {
+            assert!(!step(&mut fcc, &good).status.degraded);
+        }
+        // Rates lost: held for max_stale_cycles (20 at 100 Hz), then degraded.
+        let mut lost = good;
+        lost.measurements.body_rates_rad_s = [f32::NAN; 3];
+        for n in 1..=25_u32 {
+            let out = step(&mut fcc, &lost);
+            assert_eq!(out.status.quality.rates.stale_cycles, n);
+            assert_eq!(out.status.degraded, n > 20, "{n}");
+            assert!(out.commands.iter().all(|u| u.is_finite()));
+        }
+        assert!(!step(&mut fcc, &good).status.degraded);
+        // Random bit patterns in every field, a xorshift so the test is reproducible.
+        let mut seed = 0x9e37_79b9_u32;
+        let mut random = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            f32::from_bits(seed)
+        };
+        for _ in 0..2_000 {
+            let mut garbage = good;
+            let m = &mut garbage.measurements;
+            for v in m
+                .body_rates_rad_s
+                .iter_mut()
+                .chain(m.attitude_rad.iter_mut())
+            {
+                *v = random();
+            }
+            for v in m.actuator_positions.iter_mut() {
+                *v = random();
+            }
+            m.mach = random();
+            m.true_airspeed_m_s = random();
+            garbage.pilot.stick_roll = random();
+            garbage.pilot.throttle_levers = [random(), random()];
+            let out = step(&mut fcc, &garbage);
+            for (u, spec) in out.commands.iter().zip(ACTUATORS.iter()) {
+                assert!(u.is_finite() && *u >= spec.min && *u <= spec.max);
+            }
+        }
+    }
+}
