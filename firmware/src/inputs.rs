@@ -526,11 +526,11 @@ pub const ACTUATORS: PerInput<ActuatorSpec> = PerInput::new([
 ]);
 
 /// Calibrated airspeed up to which the rudder has its full travel (m/s; 150 kt).
-pub const RUDDER_FULL_TRAVEL_CAS_M_S: f32 = 77.17;
+pub const RUDDER_FULL_TRAVEL_CAS_MPS: f32 = 77.17;
 /// The least rudder travel, reached at 411 kt and held above (rad; 4°).
 pub const RUDDER_MIN_TRAVEL: f32 = deg(4.0);
 
-/// The rudder's travel (± this, rad) at calibrated airspeed `cas_m_s`: the 747's rudder ratio
+/// The rudder's travel (± this, rad) at calibrated airspeed `cas_mps`: the 747's rudder ratio
 /// changer.
 ///
 /// The 747 gears the rudder to its pedals through a ratio changer that the air data computers
@@ -542,22 +542,22 @@ pub const RUDDER_MIN_TRAVEL: f32 = deg(4.0);
 /// The limit acts at the actuator, as a variable stop: the plant bounds both commands and a
 /// runaway by it, and the FCC keeps its commands inside it. A calibrated airspeed that is not
 /// a number gives the full travel.
-pub fn rudder_travel_limit(cas_m_s: f32) -> f32 {
+pub fn rudder_travel_limit(cas_mps: f32) -> f32 {
     let full = RUDDER.max;
-    if cas_m_s.is_nan() || cas_m_s <= RUDDER_FULL_TRAVEL_CAS_M_S {
+    if cas_mps.is_nan() || cas_mps <= RUDDER_FULL_TRAVEL_CAS_MPS {
         return full;
     }
-    let ratio = RUDDER_FULL_TRAVEL_CAS_M_S / cas_m_s;
+    let ratio = RUDDER_FULL_TRAVEL_CAS_MPS / cas_mps;
     (full * ratio * ratio).clamp(RUDDER_MIN_TRAVEL, full)
 }
 
 impl Input {
-    /// The input's position limits (min, max) at calibrated airspeed `cas_m_s`: the actuator's
+    /// The input's position limits (min, max) at calibrated airspeed `cas_mps`: the actuator's
     /// limits, with the rudder's narrowed by [`rudder_travel_limit`].
-    pub fn travel_limits(self, cas_m_s: f32) -> (f32, f32) {
+    pub fn travel_limits(self, cas_mps: f32) -> (f32, f32) {
         let spec = self.actuator();
         if self == Input::Rudder {
-            let limit = rudder_travel_limit(cas_m_s);
+            let limit = rudder_travel_limit(cas_mps);
             (-limit, limit)
         } else {
             (spec.min, spec.max)
@@ -575,7 +575,7 @@ mod tests {
         let kt = |v: f32| v * 0.514_444;
         // Full travel to 150 kt, and for an unknown airspeed.
         assert_eq!(rudder_travel_limit(kt(100.0)), deg(30.0));
-        assert_eq!(rudder_travel_limit(RUDDER_FULL_TRAVEL_CAS_M_S), deg(30.0));
+        assert_eq!(rudder_travel_limit(RUDDER_FULL_TRAVEL_CAS_MPS), deg(30.0));
         assert_eq!(rudder_travel_limit(f32::NAN), deg(30.0));
         // 30° × (150/271)² = 9.19° at Mach 0.8, 10 km (CAS 271 kt); 30° × (150/300)² = 7.5°.
         assert!((rudder_travel_limit(kt(271.0)) - deg(9.19)).abs() < deg(0.01));

@@ -43,14 +43,14 @@ impl Record {
         };
         let (thr_tag, thr) = match self.inputs.modes.thrust {
             ThrustMode::Manual => (0, 0.0),
-            ThrustMode::AirspeedHold { airspeed_m_s } => (1, airspeed_m_s),
+            ThrustMode::AirspeedHold { airspeed_mps } => (1, airspeed_mps),
         };
         let air = [
-            m.true_airspeed_m_s,
-            m.calibrated_airspeed_m_s,
+            m.true_airspeed_mps,
+            m.calibrated_airspeed_mps,
             m.mach,
             m.altitude_m,
-            m.vertical_speed_m_s,
+            m.vertical_speed_mps,
             m.alpha_rad,
             m.beta_rad,
         ];
@@ -65,7 +65,7 @@ impl Record {
         let floats = m
             .body_rates_rad_s
             .iter()
-            .chain(&m.specific_force_m_s2)
+            .chain(&m.specific_force_mps2)
             .chain(&m.attitude_rad)
             .chain(&air)
             .chain(&m.actuator_positions)
@@ -110,7 +110,7 @@ impl Record {
                 _ => LongitudinalMode::RateCommandAttitudeHold,
             },
             thrust: match thr_tag {
-                1 => ThrustMode::AirspeedHold { airspeed_m_s: thr },
+                1 => ThrustMode::AirspeedHold { airspeed_mps: thr },
                 _ => ThrustMode::Manual,
             },
         };
@@ -118,13 +118,13 @@ impl Record {
             inputs: FccInputs {
                 measurements: Measurements {
                     body_rates_rad_s: rates,
-                    specific_force_m_s2: force,
+                    specific_force_mps2: force,
                     attitude_rad: attitude,
-                    true_airspeed_m_s: tas,
-                    calibrated_airspeed_m_s: cas,
+                    true_airspeed_mps: tas,
+                    calibrated_airspeed_mps: cas,
                     mach,
                     altitude_m: altitude,
-                    vertical_speed_m_s: vs,
+                    vertical_speed_mps: vs,
                     alpha_rad: alpha,
                     beta_rad: beta,
                     actuator_positions: PerInput::new(positions),

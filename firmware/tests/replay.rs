@@ -79,13 +79,13 @@ fn closed_loop_recording() -> Vec<u8> {
         let inputs = FccInputs {
             measurements: Measurements {
                 body_rates_rad_s: w,
-                specific_force_m_s2: [0.0, 0.0, -9.81],
+                specific_force_mps2: [0.0, 0.0, -9.81],
                 attitude_rad: att,
-                true_airspeed_m_s: tas,
-                calibrated_airspeed_m_s: cas,
+                true_airspeed_mps: tas,
+                calibrated_airspeed_mps: cas,
                 mach,
                 altitude_m: h,
-                vertical_speed_m_s: vs,
+                vertical_speed_mps: vs,
                 alpha_rad: alpha,
                 beta_rad: beta,
                 actuator_positions: x,

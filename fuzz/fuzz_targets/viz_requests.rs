@@ -50,8 +50,8 @@ fn check(request: &Request) {
             if let LongitudinalMode::AltitudeHold { altitude_m } = m.longitudinal {
                 assert!(altitude_m.is_finite(), "{m:?}");
             }
-            if let ThrustMode::AirspeedHold { airspeed_m_s } = m.thrust {
-                assert!(airspeed_m_s.is_finite(), "{m:?}");
+            if let ThrustMode::AirspeedHold { airspeed_mps } = m.thrust {
+                assert!(airspeed_mps.is_finite(), "{m:?}");
             }
         }
         Request::InjectFault(f) => assert!(f.check(0, CHECK_RATE_HZ).is_ok(), "{f:?}"),

@@ -57,7 +57,7 @@ pub const NO_SELECTION: ModeSelection = ModeSelection {
         altitude_m: f32::NAN,
     },
     thrust: ThrustMode::AirspeedHold {
-        airspeed_m_s: f32::NAN,
+        airspeed_mps: f32::NAN,
     },
 };
 
@@ -120,10 +120,10 @@ pub fn encode_positions(positions: &[f32; INPUT_COUNT], counter: u8) -> [Frame; 
 pub fn encode_sensors(m: &Measurements, counter: u8) -> [Frame; SENSOR_FRAMES] {
     let packed = [
         m.body_rates_rad_s,
-        m.specific_force_m_s2,
+        m.specific_force_mps2,
         m.attitude_rad,
-        [m.true_airspeed_m_s, m.calibrated_airspeed_m_s, m.mach],
-        [m.alpha_rad, m.beta_rad, m.vertical_speed_m_s],
+        [m.true_airspeed_mps, m.calibrated_airspeed_mps, m.mach],
+        [m.alpha_rad, m.beta_rad, m.vertical_speed_mps],
     ];
     let mut frames = [Frame::full(0, [0; 8]); SENSOR_FRAMES];
     for (index, frame) in frames.iter_mut().enumerate() {
@@ -178,7 +178,7 @@ pub fn encode_cockpit(
         LongitudinalMode::RateCommandAttitudeHold => f32::NAN,
     };
     let airspeed = match modes.thrust {
-        ThrustMode::AirspeedHold { airspeed_m_s } => airspeed_m_s,
+        ThrustMode::AirspeedHold { airspeed_mps } => airspeed_mps,
         ThrustMode::Manual => f32::NAN,
     };
     let values = [
@@ -681,7 +681,7 @@ fn modes_of(targets: [f32; 3]) -> ModeSelection {
             ThrustMode::Manual
         } else {
             ThrustMode::AirspeedHold {
-                airspeed_m_s: airspeed,
+                airspeed_mps: airspeed,
             }
         },
     }
@@ -758,17 +758,17 @@ impl MeasurementAssembler {
             let [a, b, c] = decode_short3(message, body);
             match sensor {
                 0 => m.body_rates_rad_s = [a, b, c],
-                1 => m.specific_force_m_s2 = [a, b, c],
+                1 => m.specific_force_mps2 = [a, b, c],
                 2 => m.attitude_rad = [a, b, c],
                 3 => {
-                    m.true_airspeed_m_s = a;
-                    m.calibrated_airspeed_m_s = b;
+                    m.true_airspeed_mps = a;
+                    m.calibrated_airspeed_mps = b;
                     m.mach = c;
                 }
                 4 => {
                     m.alpha_rad = a;
                     m.beta_rad = b;
-                    m.vertical_speed_m_s = c;
+                    m.vertical_speed_mps = c;
                 }
                 _ => {
                     if let Body::Float(altitude) = body {
@@ -950,13 +950,13 @@ mod tests {
         }
         Measurements {
             body_rates_rad_s: [0.05, -0.02, 0.001],
-            specific_force_m_s2: [1.2, -0.3, -9.81],
+            specific_force_mps2: [1.2, -0.3, -9.81],
             attitude_rad: [0.1, 0.04, 6.2],
-            true_airspeed_m_s: 240.0,
-            calibrated_airspeed_m_s: 150.0,
+            true_airspeed_mps: 240.0,
+            calibrated_airspeed_mps: 150.0,
             mach: 0.8,
             altitude_m: 10_668.0,
-            vertical_speed_m_s: -2.5,
+            vertical_speed_mps: -2.5,
             alpha_rad: 0.042,
             beta_rad: -0.001,
             actuator_positions: positions,
@@ -1031,7 +1031,7 @@ mod tests {
                 lateral: LateralMode::HeadingHold { heading_rad: 0.7 },
                 longitudinal: LongitudinalMode::RateCommandAttitudeHold,
                 thrust: ThrustMode::AirspeedHold {
-                    airspeed_m_s: 150.0,
+                    airspeed_mps: 150.0,
                 },
             },
         )
@@ -1055,15 +1055,15 @@ mod tests {
         for k in 0..3 {
             assert!(close(got.body_rates_rad_s[k], m.body_rates_rad_s[k], 1e-4));
             assert!(close(
-                got.specific_force_m_s2[k],
-                m.specific_force_m_s2[k],
+                got.specific_force_mps2[k],
+                m.specific_force_mps2[k],
                 1e-3
             ));
             assert!(close(got.attitude_rad[k], m.attitude_rad[k], 1e-4));
         }
-        assert!(close(got.true_airspeed_m_s, 240.0, 0.02));
+        assert!(close(got.true_airspeed_mps, 240.0, 0.02));
         assert!(close(got.mach, 0.8, 5e-5));
-        assert!(close(got.vertical_speed_m_s, -2.5, 0.005));
+        assert!(close(got.vertical_speed_mps, -2.5, 0.005));
         assert!(close(got.alpha_rad, 0.042, 5e-5));
         assert_eq!(got.altitude_m, 10_668.0);
         for (sent, back) in m.actuator_positions.iter().zip(got.actuator_positions) {
@@ -1162,7 +1162,7 @@ mod tests {
         assert_eq!(
             cycle.modes.thrust,
             ThrustMode::AirspeedHold {
-                airspeed_m_s: 150.0
+                airspeed_mps: 150.0
             }
         );
         assert_eq!(cycle.inputs().pilot, cycle.pilot);

@@ -37,7 +37,7 @@ use validation::InputValidation;
 /// much above the measured one (m/s), so that an air-data error up to it never drives a
 /// healthy rudder into its stop, where the actuator would not follow the command and the
 /// residual would grow. It costs 4 % of the travel at cruise (8.8° of 9.2°).
-pub const TRAVEL_CAS_MARGIN_M_S: f32 = 3.0;
+pub const TRAVEL_CAS_MARGIN_MPS: f32 = 3.0;
 
 /// The flight control computer.
 #[derive(Clone, Debug)]
@@ -156,7 +156,7 @@ impl FlightControlComputer {
         let cas = self.inputs.good.air.cas;
         let stops = PerInput::from_fn(|input| input.travel_limits(cas));
         self.fdd.set_travel_limits(&stops);
-        let travel = PerInput::from_fn(|input| input.travel_limits(cas + TRAVEL_CAS_MARGIN_M_S));
+        let travel = PerInput::from_fn(|input| input.travel_limits(cas + TRAVEL_CAS_MARGIN_MPS));
         self.distribution.set_travel_limits(&travel);
     }
 
@@ -239,10 +239,10 @@ impl FlightControlComputer {
         let good = &self.inputs.good;
         let state = AircraftState {
             attitude_rad: good.attitude,
-            calibrated_airspeed_m_s: good.air.cas,
-            true_airspeed_m_s: good.air.tas,
+            calibrated_airspeed_mps: good.air.cas,
+            true_airspeed_mps: good.air.tas,
             altitude_m: good.air.altitude,
-            vertical_speed_m_s: good.air.vertical_speed,
+            vertical_speed_mps: good.air.vertical_speed,
             beta_rad: good.air.beta,
         };
         let throttle_now = [
@@ -364,13 +364,13 @@ mod tests {
         FccInputs {
             measurements: Measurements {
                 body_rates_rad_s: [0.0; 3],
-                specific_force_m_s2: [0.0, 0.0, -9.81],
+                specific_force_mps2: [0.0, 0.0, -9.81],
                 attitude_rad: [0.0, 0.04, 1.0],
-                true_airspeed_m_s: 205.0,
-                calibrated_airspeed_m_s: 150.0,
+                true_airspeed_mps: 205.0,
+                calibrated_airspeed_mps: 150.0,
                 mach: 0.65,
                 altitude_m: 6_096.0,
-                vertical_speed_m_s: 0.0,
+                vertical_speed_mps: 0.0,
                 alpha_rad: 0.04,
                 beta_rad: 0.0,
                 actuator_positions: positions,
@@ -449,7 +449,7 @@ mod tests {
                 *v = random();
             }
             m.mach = random();
-            m.true_airspeed_m_s = random();
+            m.true_airspeed_mps = random();
             garbage.pilot.stick_roll = random();
             garbage.pilot.throttle_levers = [random(), random()];
             let out = step(&mut fcc, &garbage);

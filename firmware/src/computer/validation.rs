@@ -145,11 +145,11 @@ impl InputValidation {
         self.quality.attitude.update(attitude_ok);
 
         let air = AirData {
-            tas: m.true_airspeed_m_s,
-            cas: m.calibrated_airspeed_m_s,
+            tas: m.true_airspeed_mps,
+            cas: m.calibrated_airspeed_mps,
             mach: m.mach,
             altitude: m.altitude_m,
-            vertical_speed: m.vertical_speed_m_s,
+            vertical_speed: m.vertical_speed_mps,
             alpha: m.alpha_rad,
             beta: m.beta_rad,
         };
@@ -203,7 +203,7 @@ fn modes_finite(modes: &ModeSelection) -> bool {
     };
     let thrust = match modes.thrust {
         ThrustMode::Manual => true,
-        ThrustMode::AirspeedHold { airspeed_m_s } => airspeed_m_s.is_finite(),
+        ThrustMode::AirspeedHold { airspeed_mps } => airspeed_mps.is_finite(),
     };
     lateral && longitudinal && thrust
 }

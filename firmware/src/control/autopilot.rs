@@ -114,7 +114,7 @@ pub enum ThrustMode {
     /// Autothrottle holds a calibrated airspeed (m/s).
     AirspeedHold {
         /// Calibrated airspeed to hold (m/s).
-        airspeed_m_s: f32,
+        airspeed_mps: f32,
     },
 }
 
@@ -135,13 +135,13 @@ pub struct AircraftState {
     /// φ, θ, ψ (rad).
     pub attitude_rad: [f32; 3],
     /// Calibrated airspeed (m/s).
-    pub calibrated_airspeed_m_s: f32,
+    pub calibrated_airspeed_mps: f32,
     /// True airspeed (m/s).
-    pub true_airspeed_m_s: f32,
+    pub true_airspeed_mps: f32,
     /// Pressure altitude (m).
     pub altitude_m: f32,
     /// Vertical speed (m/s, up).
-    pub vertical_speed_m_s: f32,
+    pub vertical_speed_mps: f32,
     /// Sideslip (rad).
     pub beta_rad: f32,
 }
@@ -202,11 +202,11 @@ impl FlightLoops {
         throttle_now: [f32; 2],
     ) -> LoopCommands {
         let [phi, theta, psi] = state.attitude_rad;
-        let speed = state.true_airspeed_m_s.max(30.0);
+        let speed = state.true_airspeed_mps.max(30.0);
         let flight_path_error = |altitude_m: f32| {
             let vs_command = (K_ALTITUDE * (altitude_m - state.altitude_m))
                 .clamp(-MAX_VERTICAL_SPEED, MAX_VERTICAL_SPEED);
-            (vs_command - state.vertical_speed_m_s) / speed
+            (vs_command - state.vertical_speed_mps) / speed
         };
         if !self.engaged || *modes != self.modes {
             // Bumpless: holds and integrators start from the present state.
@@ -286,8 +286,8 @@ impl FlightLoops {
 
         let throttle = match modes.thrust {
             ThrustMode::Manual => pilot.throttle_levers.map(|lever| clean(lever, 0.0, 1.0)),
-            ThrustMode::AirspeedHold { airspeed_m_s } => {
-                let error = airspeed_m_s - state.calibrated_airspeed_m_s;
+            ThrustMode::AirspeedHold { airspeed_mps } => {
+                let error = airspeed_mps - state.calibrated_airspeed_mps;
                 let proportional = K_SPEED * error;
                 // Anti-windup: the integrator stops where the sum would leave [0, 1].
                 let integral = (self.speed_integral + KI_SPEED * error * ts_s)
@@ -368,10 +368,10 @@ mod tests {
     fn level(phi: f32) -> AircraftState {
         AircraftState {
             attitude_rad: [phi, 0.03, 1.0],
-            calibrated_airspeed_m_s: 150.0,
-            true_airspeed_m_s: 205.0,
+            calibrated_airspeed_mps: 150.0,
+            true_airspeed_mps: 205.0,
             altitude_m: 6_096.0,
-            vertical_speed_m_s: 0.0,
+            vertical_speed_mps: 0.0,
             beta_rad: 0.0,
         }
     }
@@ -409,7 +409,7 @@ mod tests {
                 altitude_m: 6_200.0,
             },
             thrust: ThrustMode::AirspeedHold {
-                airspeed_m_s: 160.0,
+                airspeed_mps: 160.0,
             },
         };
         let out = loops.step(0.01, &level(0.0), &PilotInputs::default(), &modes, [0.6; 2]);

@@ -236,7 +236,7 @@ pub struct FlightCondition {
     /// Mach number.
     pub mach: f32,
     /// True airspeed (m/s).
-    pub true_airspeed_m_s: f32,
+    pub true_airspeed_mps: f32,
     /// Air density over sea-level density σ.
     pub density_ratio: f32,
 }
@@ -256,14 +256,14 @@ impl FlightCondition {
     pub fn from_air_data(
         mach: f32,
         altitude_m: f32,
-        true_airspeed_m_s: f32,
+        true_airspeed_mps: f32,
     ) -> Result<FlightCondition, AirDataError> {
-        if !(mach.is_finite() && altitude_m.is_finite() && true_airspeed_m_s.is_finite()) {
+        if !(mach.is_finite() && altitude_m.is_finite() && true_airspeed_mps.is_finite()) {
             return Err(AirDataError::NotFinite);
         }
         if !(0.05..=1.0).contains(&mach)
             || !(-600.0..=16_000.0).contains(&altitude_m)
-            || !(15.0..=350.0).contains(&true_airspeed_m_s)
+            || !(15.0..=350.0).contains(&true_airspeed_mps)
         {
             return Err(AirDataError::OutOfEnvelope);
         }
@@ -272,7 +272,7 @@ impl FlightCondition {
         Ok(FlightCondition {
             dynamic_pressure_pa: (0.7 * pressure_pa * mach * mach).max(MIN_DYNAMIC_PRESSURE_PA),
             mach,
-            true_airspeed_m_s,
+            true_airspeed_mps,
             density_ratio: density / 1.225,
         })
     }
@@ -302,7 +302,7 @@ pub fn aero_moments_nm(
     let d = Derivatives::at_mach(condition.mach);
     let [p, q, r] = rates;
     let qs = condition.dynamic_pressure_pa * WING_AREA_M2;
-    let v2 = 2.0 * condition.true_airspeed_m_s;
+    let v2 = 2.0 * condition.true_airspeed_mps;
     let lat = SPAN_M / v2;
     let lon = CHORD_M / v2;
     [
@@ -411,7 +411,7 @@ mod tests {
         FlightCondition::from_air_data(0.65, 6_096.0, 205.0).unwrap_or(FlightCondition {
             dynamic_pressure_pa: f32::NAN,
             mach: f32::NAN,
-            true_airspeed_m_s: f32::NAN,
+            true_airspeed_mps: f32::NAN,
             density_ratio: f32::NAN,
         })
     }

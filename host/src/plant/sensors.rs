@@ -141,13 +141,13 @@ impl From<&SensorOutputs> for fcc::io::Measurements {
         let f = |x: f64| x as f32;
         fcc::io::Measurements {
             body_rates_rad_s: s.body_rates_rad_s.map(f),
-            specific_force_m_s2: s.specific_force_mps2.map(f),
+            specific_force_mps2: s.specific_force_mps2.map(f),
             attitude_rad: s.attitude_rad.map(f),
-            true_airspeed_m_s: f(s.true_airspeed_mps),
-            calibrated_airspeed_m_s: f(s.calibrated_airspeed_mps),
+            true_airspeed_mps: f(s.true_airspeed_mps),
+            calibrated_airspeed_mps: f(s.calibrated_airspeed_mps),
             mach: f(s.mach),
             altitude_m: f(s.altitude_m),
-            vertical_speed_m_s: f(s.vertical_speed_mps),
+            vertical_speed_mps: f(s.vertical_speed_mps),
             alpha_rad: f(s.alpha_rad),
             beta_rad: f(s.beta_rad),
             actuator_positions: s.actuator_positions.map(f).into(),

@@ -100,7 +100,7 @@ impl Simulation {
                 altitude_m: pressure_altitude_m(scenario.initial.altitude_m) as f32,
             },
             thrust: ThrustMode::AirspeedHold {
-                airspeed_m_s: trimmed.calibrated_airspeed_mps as f32,
+                airspeed_mps: trimmed.calibrated_airspeed_mps as f32,
             },
         };
         let cycles = (scenario.duration_s / scenario.fcc_period_s()).round() as u64;

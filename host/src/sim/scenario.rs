@@ -556,7 +556,7 @@ impl Scenario {
             }
             if let Some(airspeed) = step.airspeed_mps {
                 modes.thrust = ThrustMode::AirspeedHold {
-                    airspeed_m_s: airspeed as f32,
+                    airspeed_mps: airspeed as f32,
                 };
             }
         }

@@ -238,7 +238,7 @@ pub fn parse(text: &str, latest: Option<&Snapshot>) -> Result<Parsed, RequestErr
 fn modes(
     heading_rad: Option<f32>,
     altitude_m: Option<f32>,
-    airspeed_m_s: Option<f32>,
+    airspeed_mps: Option<f32>,
 ) -> ModeSelection {
     ModeSelection {
         lateral: heading_rad.map_or(LateralMode::RateCommandBankHold, |heading_rad| {
@@ -247,8 +247,8 @@ fn modes(
         longitudinal: altitude_m.map_or(LongitudinalMode::RateCommandAttitudeHold, |altitude_m| {
             LongitudinalMode::AltitudeHold { altitude_m }
         }),
-        thrust: airspeed_m_s.map_or(ThrustMode::Manual, |airspeed_m_s| {
-            ThrustMode::AirspeedHold { airspeed_m_s }
+        thrust: airspeed_mps.map_or(ThrustMode::Manual, |airspeed_mps| {
+            ThrustMode::AirspeedHold { airspeed_mps }
         }),
     }
 }
@@ -331,10 +331,10 @@ mod tests {
             m.longitudinal,
             LongitudinalMode::AltitudeHold { altitude_m: 3000.0 }
         );
-        let ThrustMode::AirspeedHold { airspeed_m_s } = m.thrust else {
+        let ThrustMode::AirspeedHold { airspeed_mps } = m.thrust else {
             panic!("{m:?}")
         };
-        assert!((airspeed_m_s - 154.333).abs() < 1e-2, "{airspeed_m_s}");
+        assert!((airspeed_mps - 154.333).abs() < 1e-2, "{airspeed_mps}");
         let off = parse(r#"{"type":"autopilot","engage":false}"#, None).unwrap();
         assert_eq!(off.request, Request::Modes(ModeSelection::default()));
     }
@@ -364,7 +364,7 @@ mod tests {
                     LongitudinalMode::RateCommandAttitudeHold => true,
                 };
                 let airspeed = match m.thrust {
-                    ThrustMode::AirspeedHold { airspeed_m_s } => airspeed_m_s.is_finite(),
+                    ThrustMode::AirspeedHold { airspeed_mps } => airspeed_mps.is_finite(),
                     ThrustMode::Manual => true,
                 };
                 heading && altitude && airspeed

@@ -294,8 +294,8 @@ impl Snapshot {
                     LongitudinalMode::RateCommandAttitudeHold => None,
                 },
                 airspeed_hold_kt: match modes.thrust {
-                    ThrustMode::AirspeedHold { airspeed_m_s } => {
-                        Some((f64::from(airspeed_m_s) * MPS_TO_KT) as f32)
+                    ThrustMode::AirspeedHold { airspeed_mps } => {
+                        Some((f64::from(airspeed_mps) * MPS_TO_KT) as f32)
                     }
                     ThrustMode::Manual => None,
                 },

@@ -11,7 +11,7 @@ pub(crate) fn cruise() -> FlightCondition {
     FlightCondition::from_air_data(0.65, 6_096.0, 205.0).unwrap_or(FlightCondition {
         dynamic_pressure_pa: 13_771.0,
         mach: 0.65,
-        true_airspeed_m_s: 205.0,
+        true_airspeed_mps: 205.0,
         density_ratio: 0.533,
     })
 }
