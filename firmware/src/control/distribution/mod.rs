@@ -387,6 +387,22 @@ fn preferred(input: Input, demand: &VirtualCommands) -> f32 {
     }
 }
 
+/// The twelve spoilers in index order, whose mean position is the speed brake's.
+const SPOILERS: [Input; 12] = [
+    Input::SpoilerLeft1,
+    Input::SpoilerLeft2,
+    Input::SpoilerLeft3,
+    Input::SpoilerLeft4,
+    Input::SpoilerLeft5,
+    Input::SpoilerLeft6,
+    Input::SpoilerRight1,
+    Input::SpoilerRight2,
+    Input::SpoilerRight3,
+    Input::SpoilerRight4,
+    Input::SpoilerRight5,
+    Input::SpoilerRight6,
+];
+
 /// The part of `demand` that `commands` do not produce, in the units of the six commands.
 fn unmet(
     demand: &VirtualCommands,
@@ -397,16 +413,12 @@ fn unmet(
     let remaining = residual(&boxes.target, &boxes.columns, commands, boxes.roles);
     let moments = b.to_physical(remaining);
     let mean = |inputs: &[Input]| mean_over(commands, inputs);
-    let spoilers: [Input; 12] = core::array::from_fn(|k| {
-        Input::from_index(Input::SpoilerLeft1.index().saturating_add(k))
-            .unwrap_or(Input::SpoilerLeft1)
-    });
     VirtualCommands {
         roll_nm: moments[ROLL],
         pitch_nm: moments[PITCH],
         yaw_nm: moments[YAW],
         throttle_left: demand.throttle_left - mean(&[Input::Throttle1, Input::Throttle2]),
         throttle_right: demand.throttle_right - mean(&[Input::Throttle3, Input::Throttle4]),
-        speed_brake_rad: demand.speed_brake_rad - mean(&spoilers),
+        speed_brake_rad: demand.speed_brake_rad - mean(&SPOILERS),
     }
 }

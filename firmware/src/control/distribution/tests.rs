@@ -410,3 +410,11 @@ fn a_demand_that_is_not_a_number_holds_the_last_commands() {
     };
     assert!(ControlDistribution::new(config, &trimmed_start()).is_err());
 }
+
+#[test]
+fn the_speed_brake_is_the_mean_of_every_spoiler_in_index_order() {
+    let spoilers = Input::ALL
+        .into_iter()
+        .filter(|i| i.kind() == InputKind::Spoiler);
+    assert!(SPOILERS.into_iter().eq(spoilers));
+}
