@@ -201,34 +201,52 @@ impl FlightLoops {
         modes: &ModeSelection,
         throttle_now: [f32; 2],
     ) -> LoopCommands {
-        let [phi, theta, psi] = state.attitude_rad;
-        let speed = state.true_airspeed_mps.max(30.0);
-        let flight_path_error = |altitude_m: f32| {
-            let vs_command = (K_ALTITUDE * (altitude_m - state.altitude_m))
-                .clamp(-MAX_VERTICAL_SPEED, MAX_VERTICAL_SPEED);
-            (vs_command - state.vertical_speed_mps) / speed
-        };
         if !self.engaged || *modes != self.modes {
-            // Bumpless: holds and integrators start from the present state.
-            self.bank_hold_rad = phi.clamp(-BANK_LIMIT_RAD, BANK_LIMIT_RAD);
-            self.pitch_hold_rad = match modes.longitudinal {
-                // The attitude command starts at the present attitude.
-                LongitudinalMode::AltitudeHold { altitude_m } => {
-                    let error = clean(flight_path_error(altitude_m), -0.2, 0.2);
-                    theta - K_FLIGHT_PATH * error
-                }
-                LongitudinalMode::RateCommandAttitudeHold => theta,
-            };
-            self.pitch_integral = 0.0;
-            let [left, right] = throttle_now;
-            self.speed_integral = 0.5 * (left + right);
-            self.modes = *modes;
-            self.engaged = true;
+            self.engage(state, modes, throttle_now);
         }
-        let stick_roll = clean(pilot.stick_roll, -1.0, 1.0);
-        let stick_pitch = clean(pilot.stick_pitch, -1.0, 1.0);
+        let phi_dot = self.roll_rate(state, modes, clean(pilot.stick_roll, -1.0, 1.0));
+        let theta_dot = self
+            .pitch_rate(ts_s, state, modes, clean(pilot.stick_pitch, -1.0, 1.0))
+            .clamp(-MAX_PITCH_RATE, MAX_PITCH_RATE);
+        let pedals = clean(pilot.pedals, -1.0, 1.0);
+        let commands = LoopCommands {
+            rate_command_rad_s: body_rates(state, phi_dot, theta_dot, pedals),
+            throttle: self.throttle(ts_s, state, pilot, modes),
+            speed_brake_rad: clean(pilot.speed_brake_lever, 0.0, 1.0) * SPEED_BRAKE_FULL_RAD,
+        };
+        if commands.rate_command_rad_s.iter().all(|v| v.is_finite()) {
+            commands
+        } else {
+            LoopCommands {
+                rate_command_rad_s: [0.0; 3],
+                ..commands
+            }
+        }
+    }
 
-        let phi_dot = match modes.lateral {
+    /// Bumpless engagement of `modes`: holds and integrators start from the present state.
+    fn engage(&mut self, state: &AircraftState, modes: &ModeSelection, throttle_now: [f32; 2]) {
+        let [phi, theta, _] = state.attitude_rad;
+        self.bank_hold_rad = phi.clamp(-BANK_LIMIT_RAD, BANK_LIMIT_RAD);
+        self.pitch_hold_rad = match modes.longitudinal {
+            // The attitude command starts at the present attitude.
+            LongitudinalMode::AltitudeHold { altitude_m } => {
+                let error = clean(flight_path_error(state, altitude_m), -0.2, 0.2);
+                theta - K_FLIGHT_PATH * error
+            }
+            LongitudinalMode::RateCommandAttitudeHold => theta,
+        };
+        self.pitch_integral = 0.0;
+        let [left, right] = throttle_now;
+        self.speed_integral = 0.5 * (left + right);
+        self.modes = *modes;
+        self.engaged = true;
+    }
+
+    /// The roll rate φ̇ the lateral mode commands (`stick_roll` in [-1, 1]).
+    fn roll_rate(&mut self, state: &AircraftState, modes: &ModeSelection, stick_roll: f32) -> f32 {
+        let [phi, _, psi] = state.attitude_rad;
+        match modes.lateral {
             LateralMode::RateCommandBankHold if stick_roll.abs() > STICK_DEADBAND => {
                 self.bank_hold_rad = phi.clamp(-BANK_LIMIT_RAD, BANK_LIMIT_RAD);
                 let commanded = stick_roll * MAX_ROLL_RATE;
@@ -247,9 +265,20 @@ impl FlightLoops {
                     .clamp(-HEADING_BANK_LIMIT, HEADING_BANK_LIMIT);
                 (K_BANK * (bank - phi)).clamp(-HEADING_ROLL_RATE, HEADING_ROLL_RATE)
             }
-        };
+        }
+    }
 
-        let theta_dot = match modes.longitudinal {
+    /// The pitch rate θ̇ the longitudinal mode commands (`stick_pitch` in [-1, 1]), before
+    /// its limit.
+    fn pitch_rate(
+        &mut self,
+        ts_s: f32,
+        state: &AircraftState,
+        modes: &ModeSelection,
+        stick_pitch: f32,
+    ) -> f32 {
+        let [_, theta, _] = state.attitude_rad;
+        match modes.longitudinal {
             LongitudinalMode::RateCommandAttitudeHold if stick_pitch.abs() > STICK_DEADBAND => {
                 self.pitch_hold_rad = theta;
                 self.pitch_integral = 0.0;
@@ -262,29 +291,25 @@ impl FlightLoops {
                 K_PITCH * error + self.pitch_integral
             }
             LongitudinalMode::AltitudeHold { altitude_m } => {
-                let error = clean(flight_path_error(altitude_m), -0.2, 0.2);
+                let error = clean(flight_path_error(state, altitude_m), -0.2, 0.2);
                 self.pitch_integral = (self.pitch_integral + KI_FLIGHT_PATH * error * ts_s)
                     .clamp(-MAX_FLIGHT_PATH_PITCH, MAX_FLIGHT_PATH_PITCH);
                 let theta_command =
                     self.pitch_hold_rad + K_FLIGHT_PATH * error + self.pitch_integral;
                 K_PITCH * (theta_command - theta)
             }
-        };
-        let theta_dot = theta_dot.clamp(-MAX_PITCH_RATE, MAX_PITCH_RATE);
+        }
+    }
 
-        // Coordinated turn: ψ̇ = g tan φ / V.
-        let psi_dot = G * libm::tanf(phi.clamp(-1.0, 1.0)) / speed;
-        let (s_phi, c_phi) = (libm::sinf(phi), libm::cosf(phi));
-        let (s_theta, c_theta) = (libm::sinf(theta), libm::cosf(theta));
-        let pedals = clean(pilot.pedals, -1.0, 1.0);
-        let p = phi_dot - psi_dot * s_theta;
-        let q = theta_dot * c_phi + psi_dot * s_phi * c_theta;
-        let r = -theta_dot * s_phi
-            + psi_dot * c_phi * c_theta
-            + pedals * MAX_PEDAL_YAW_RATE
-            + K_SIDESLIP * clean(state.beta_rad, -0.3, 0.3);
-
-        let throttle = match modes.thrust {
+    /// The two throttle commands: the levers, or the autothrottle holding its airspeed.
+    fn throttle(
+        &mut self,
+        ts_s: f32,
+        state: &AircraftState,
+        pilot: &PilotInputs,
+        modes: &ModeSelection,
+    ) -> [f32; 2] {
+        match modes.thrust {
             ThrustMode::Manual => pilot.throttle_levers.map(|lever| clean(lever, 0.0, 1.0)),
             ThrustMode::AirspeedHold { airspeed_mps } => {
                 let error = airspeed_mps - state.calibrated_airspeed_mps;
@@ -296,28 +321,44 @@ impl FlightLoops {
                 let command = clean(self.speed_integral + proportional, 0.0, 1.0);
                 [command, command]
             }
-        };
-        let commands = LoopCommands {
-            rate_command_rad_s: [p, q, r],
-            throttle,
-            speed_brake_rad: clean(pilot.speed_brake_lever, 0.0, 1.0) * SPEED_BRAKE_FULL_RAD,
-        };
-        if commands.rate_command_rad_s.iter().all(|v| v.is_finite()) {
-            commands
-        } else {
-            LoopCommands {
-                rate_command_rad_s: [0.0; 3],
-                ..commands
-            }
         }
     }
+}
+
+/// The airspeed the turn and flight-path laws divide by (m/s), never below 30.
+fn loop_speed(state: &AircraftState) -> f32 {
+    state.true_airspeed_mps.max(30.0)
+}
+
+/// The flight-path error (rad) towards `altitude_m`: the vertical speed the altitude error
+/// commands, within its limit, less the present one, over the speed.
+fn flight_path_error(state: &AircraftState, altitude_m: f32) -> f32 {
+    let vs_command = (K_ALTITUDE * (altitude_m - state.altitude_m))
+        .clamp(-MAX_VERTICAL_SPEED, MAX_VERTICAL_SPEED);
+    (vs_command - state.vertical_speed_mps) / loop_speed(state)
+}
+
+/// The body rates p, q, r that give the Euler rates φ̇, θ̇ in a coordinated turn
+/// (ψ̇ = g tan φ / V), with the pedals' yaw rate and the sideslip damping added to r.
+fn body_rates(state: &AircraftState, phi_dot: f32, theta_dot: f32, pedals: f32) -> [f32; 3] {
+    let [phi, theta, _] = state.attitude_rad;
+    let psi_dot = G * libm::tanf(phi.clamp(-1.0, 1.0)) / loop_speed(state);
+    let (s_phi, c_phi) = (libm::sinf(phi), libm::cosf(phi));
+    let (s_theta, c_theta) = (libm::sinf(theta), libm::cosf(theta));
+    let p = phi_dot - psi_dot * s_theta;
+    let q = theta_dot * c_phi + psi_dot * s_phi * c_theta;
+    let r = -theta_dot * s_phi
+        + psi_dot * c_phi * c_theta
+        + pedals * MAX_PEDAL_YAW_RATE
+        + K_SIDESLIP * clean(state.beta_rad, -0.3, 0.3);
+    [p, q, r]
 }
 
 /// Automatic stabilizer trim: moves the stabilizer at its own slow rate towards the position
 /// that would carry the elevators' mean pitching moment, so the elevators come back to
 /// neutral and keep their authority for manoeuvres and for reconfiguration.
 ///
-/// The trim moves at ratio·δe / [`TRIM_TIME_CONSTANT_S`], within the screw jack's 0.5°/s:
+/// The trim moves at ratio·δe / `TRIM_TIME_CONSTANT_S`, within the screw jack's 0.5°/s:
 /// a first-order follower of the elevators' offset. (It used to move a fixed half of the
 /// offset every cycle, 50/s at 100 Hz, so any elevator offset above 0.02° drove it at its
 /// rate limit, back and forth with the elevators' every move: a relay in the pitch loop.)
