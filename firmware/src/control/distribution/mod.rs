@@ -387,21 +387,13 @@ fn preferred(input: Input, demand: &VirtualCommands) -> f32 {
     }
 }
 
-/// The twelve spoilers in index order, whose mean position is the speed brake's.
-const SPOILERS: [Input; 12] = [
-    Input::SpoilerLeft1,
-    Input::SpoilerLeft2,
-    Input::SpoilerLeft3,
-    Input::SpoilerLeft4,
-    Input::SpoilerLeft5,
-    Input::SpoilerLeft6,
-    Input::SpoilerRight1,
-    Input::SpoilerRight2,
-    Input::SpoilerRight3,
-    Input::SpoilerRight4,
-    Input::SpoilerRight5,
-    Input::SpoilerRight6,
-];
+/// The twelve spoilers, whose mean position is the speed brake's: the inputs from
+/// `SpoilerLeft1` on, in index order (a range of the list out of bounds would fail the build).
+const SPOILERS: &[Input] = Input::ALL
+    .split_at(Input::SpoilerLeft1.index())
+    .1
+    .split_at(12)
+    .0;
 
 /// The part of `demand` that `commands` do not produce, in the units of the six commands.
 fn unmet(
@@ -419,6 +411,6 @@ fn unmet(
         yaw_nm: moments[YAW],
         throttle_left: demand.throttle_left - mean(&[Input::Throttle1, Input::Throttle2]),
         throttle_right: demand.throttle_right - mean(&[Input::Throttle3, Input::Throttle4]),
-        speed_brake_rad: demand.speed_brake_rad - mean(&SPOILERS),
+        speed_brake_rad: demand.speed_brake_rad - mean(SPOILERS),
     }
 }

@@ -416,5 +416,5 @@ fn the_speed_brake_is_the_mean_of_every_spoiler_in_index_order() {
     let spoilers = Input::ALL
         .into_iter()
         .filter(|i| i.kind() == InputKind::Spoiler);
-    assert!(SPOILERS.into_iter().eq(spoilers));
+    assert!(SPOILERS.iter().copied().eq(spoilers));
 }
