@@ -348,19 +348,12 @@ impl FlightControlComputer {
 mod tests {
     use super::*;
     use crate::control::autopilot::{ModeSelection, PilotInputs};
-    use crate::inputs::{Input, ACTUATORS};
+    use crate::inputs::ACTUATORS;
     use crate::io::Measurements;
 
     fn cruise_inputs() -> FccInputs {
-        let mut positions = PerInput::splat(0.0);
-        for input in [
-            Input::Throttle1,
-            Input::Throttle2,
-            Input::Throttle3,
-            Input::Throttle4,
-        ] {
-            positions[input] = 0.6;
-        }
+        // The throttles at 0.6, every surface at zero.
+        let positions = crate::control::distribution::tests::trimmed_start();
         FccInputs {
             measurements: Measurements {
                 body_rates_rad_s: [0.0; 3],
