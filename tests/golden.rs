@@ -27,7 +27,10 @@ fn stored() -> Vec<(String, u64)> {
         .filter(|line| !line.trim_start().starts_with('#') && !line.trim().is_empty())
         .map(|line| {
             let (path, hash) = line.split_once(' ').unwrap();
-            (path.to_string(), u64::from_str_radix(hash.trim(), 16).unwrap())
+            (
+                path.to_string(),
+                u64::from_str_radix(hash.trim(), 16).unwrap(),
+            )
         })
         .collect()
 }
@@ -38,7 +41,9 @@ fn check(file: &str) {
         .find(|(path, _)| path == file)
         .unwrap_or_else(|| panic!("{file} has no stored hash"));
     let loaded = scenario::load(&root().join(file)).unwrap();
-    let summary = run_scenario(&loaded, &RunOptions::default()).unwrap().summary;
+    let summary = run_scenario(&loaded, &RunOptions::default())
+        .unwrap()
+        .summary;
     assert_eq!(
         summary.state_hash,
         format!("{expected:016x}"),
