@@ -18,7 +18,7 @@
 //! frames included, so the figure is the load of every cycle, not an average.
 
 use super::frame::MAX_DLC;
-use super::message::{MessageClass, CLASS_COUNT, MESSAGES};
+use super::table::{MessageClass, CLASS_COUNT, MESSAGES};
 
 /// Worst-case length in bits of a data frame with an 11-bit identifier and `dlc` data bytes,
 /// intermission included.

@@ -1,24 +1,30 @@
 //! The wire format of the bus, defined once for both ends: frames, the CANaerospace data
-//! field, scaling, the message table and its bus load.
+//! field, scaling, the nodes, the message table, the codes its frames carry, each message's
+//! meaning ([`Repr`]) and the table's bus load.
 //!
 //! Nothing here does I/O or reads a clock, and nothing panics on any input: every parser takes
 //! arbitrary bytes and answers with a value or a small error enum.
 
 pub mod canas;
+mod codes;
 mod frame;
 pub mod load;
-mod message;
+mod node;
+mod repr;
 pub mod scaling;
+mod table;
 pub mod udp;
 
 pub use canas::{DataType, Packet, PacketError};
+pub use codes::{stage_code, stage_of, ChannelState};
 pub use frame::{Frame, FrameError, MAX_DLC, MAX_STANDARD_ID};
 pub use load::{bus_load, worst_case_frame_bits, BusLoad, ClassLoad};
-pub use message::{
-    stage_code, stage_of, Body, ChannelState, Evaluation, Identification, Message, MessageClass,
-    MessageSpec, Node, NodeState, ParseError, Repr, Signal, SignalKind, CLASS_COUNT,
-    COCKPIT_BASE_ID, COCKPIT_FRAMES, COMMAND_BASE_ID, COMMAND_FRAMES, EVALUATION_ID,
-    FAULT_STATES_ID, FCC_STATUS_ID, FEEDBACK_BASE_ID, FEEDBACK_FRAMES, HEARTBEAT_BASE_ID,
-    HEARTBEAT_FRAMES, IDENTIFICATION_ID, MESSAGES, MESSAGE_COUNT, MONITOR_FRAMES, SENSOR_BASE_ID,
-    SENSOR_FRAMES, STATUS_FRAMES, VALUES_PER_FRAME,
+pub use node::{Node, NodeState};
+pub use repr::{Body, Evaluation, Identification, ParseError, Repr};
+pub use table::{
+    Message, MessageClass, MessageSpec, Signal, SignalKind, CLASS_COUNT, COCKPIT_BASE_ID,
+    COCKPIT_FRAMES, COMMAND_BASE_ID, COMMAND_FRAMES, EVALUATION_ID, FAULT_STATES_ID, FCC_STATUS_ID,
+    FEEDBACK_BASE_ID, FEEDBACK_FRAMES, HEARTBEAT_BASE_ID, HEARTBEAT_FRAMES, IDENTIFICATION_ID,
+    MESSAGES, MESSAGE_COUNT, MONITOR_FRAMES, SENSOR_BASE_ID, SENSOR_FRAMES, STATUS_FRAMES,
+    VALUES_PER_FRAME,
 };
