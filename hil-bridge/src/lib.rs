@@ -32,8 +32,8 @@ pub mod wire;
 pub use cycle::{
     encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
     encode_positions, encode_sensors, encode_status, monitored_input, AcceptError, ChannelMonitor,
-    CommandAssembler, CommandCycle, FccStatus, MeasurementAssembler, MeasurementCycle, MessageMask,
-    MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters,
+    CommandAssembler, CommandCycle, MeasurementAssembler, MeasurementCycle, MessageMask,
+    MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters, StatusReport,
 };
 pub use sequence::{Continuity, SequenceCounters, SequenceError, SequenceTracker};
 pub use wire::{bus_load, BusLoad, Frame, Message, Repr};

@@ -43,8 +43,8 @@ pub use measurements::{
     MEASUREMENT_FRAMES,
 };
 pub use monitor::{
-    encode_heartbeat, encode_monitor, encode_status, monitored_input, ChannelMonitor, FccStatus,
-    MonitorAssembler, MonitorCycle, MonitorTable,
+    encode_heartbeat, encode_monitor, encode_status, monitored_input, ChannelMonitor,
+    MonitorAssembler, MonitorCycle, MonitorTable, StatusReport,
 };
 pub use sensors::encode_sensors;
 pub use slots::{AcceptError, MessageMask, RejectCounters};

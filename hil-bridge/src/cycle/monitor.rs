@@ -10,8 +10,8 @@ use fcc::inputs::{Input, INPUT_COUNT};
 use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
 use crate::wire::{
-    scaling, stage_code, stage_of, Body, ChannelState, Evaluation, Frame, Identification, Message,
-    Node, NodeState, Repr, MONITOR_FRAMES, STATUS_FRAMES,
+    scaling, stage_code, stage_of, Body, ChannelIndication, Evaluation, Frame, Identification,
+    Message, Node, NodeState, Repr, MONITOR_FRAMES, STATUS_FRAMES,
 };
 
 /// Rows a [`MonitorAssembler`] collects: the fault states, the status, the two monitor frames
@@ -20,27 +20,27 @@ const MONITOR_ROWS: usize = STATUS_FRAMES + MONITOR_FRAMES + 1;
 
 /// The FCC's status and health as its two status frames carry them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct FccStatus {
+pub struct StatusReport {
     /// Fault state of each input channel, indexed like [`fcc::inputs::Input::ALL`].
-    pub channel_states: [ChannelState; INPUT_COUNT],
+    pub channel_states: [ChannelIndication; INPUT_COUNT],
     /// Reconfiguration stage (0 = nominal control law).
     pub reconfiguration_stage: u8,
     /// FCC cycles since start.
     pub cycle: u32,
 }
 
-impl FccStatus {
+impl StatusReport {
     /// The status frames' view of the FCC's status at cycle `cycle`: a channel excluded from
     /// the distribution is failed, one detected but not confirmed suspected, an input without
     /// a channel unmonitored.
-    pub fn of(status: &fcc::fcc::FccStatus, cycle: u32) -> FccStatus {
+    pub fn of(status: &fcc::fcc::FccStatus, cycle: u32) -> StatusReport {
         use fcc::fdd::ChannelState as Monitoring;
-        FccStatus {
+        StatusReport {
             channel_states: status.channels.map(|channel| match channel {
-                None => ChannelState::Unmonitored,
-                Some(c) if c.state.excluded() => ChannelState::Failed,
-                Some(c) if c.state == Monitoring::Detected => ChannelState::Suspected,
-                Some(_) => ChannelState::Healthy,
+                None => ChannelIndication::Unmonitored,
+                Some(c) if c.state.excluded() => ChannelIndication::Failed,
+                Some(c) if c.state == Monitoring::Detected => ChannelIndication::Suspected,
+                Some(_) => ChannelIndication::Healthy,
             }),
             reconfiguration_stage: stage_code(status.stage),
             cycle,
@@ -49,7 +49,7 @@ impl FccStatus {
 }
 
 /// The two status frames of one cycle (ids 330, 331).
-pub fn encode_status(status: &FccStatus, counter: u8) -> [Frame; STATUS_FRAMES] {
+pub fn encode_status(status: &StatusReport, counter: u8) -> [Frame; STATUS_FRAMES] {
     [
         Repr {
             message: Message::FAULT_STATES,
@@ -150,7 +150,7 @@ pub struct MonitorTable {
     /// Per input, indexed like [`fcc::inputs::Input::ALL`].
     pub channels: [ChannelMonitor; INPUT_COUNT],
     /// The fault states of the last `FCC_FAULT_STATES` (all healthy before the first).
-    pub channel_states: [ChannelState; INPUT_COUNT],
+    pub channel_states: [ChannelIndication; INPUT_COUNT],
     /// The most severe reconfiguration stage of the last `FCC_STATUS`.
     pub stage: Stage,
     /// The FCC's cycle counter of the last `FCC_STATUS`.
@@ -163,7 +163,7 @@ impl Default for MonitorTable {
     fn default() -> Self {
         MonitorTable {
             channels: [ChannelMonitor::default(); INPUT_COUNT],
-            channel_states: [ChannelState::Healthy; INPUT_COUNT],
+            channel_states: [ChannelIndication::Healthy; INPUT_COUNT],
             stage: Stage::Nominal,
             fcc_cycle: None,
             fcc_state: None,
@@ -319,7 +319,7 @@ mod tests {
             let frames = encode_monitor(&status, cycle, counter)
                 .into_iter()
                 .chain(encode_status(
-                    &FccStatus::of(&status, cycle as u32),
+                    &StatusReport::of(&status, cycle as u32),
                     counter,
                 ))
                 .chain([encode_heartbeat(Node::Fcc, NodeState::Degraded, counter)]);
@@ -337,7 +337,7 @@ mod tests {
         assert_eq!(table.stage, Stage::Compensated);
         assert_eq!(table.fcc_cycle, Some(23));
         assert_eq!(table.fcc_state, Some(NodeState::Degraded));
-        assert_eq!(table.channel_states[k], ChannelState::Failed);
+        assert_eq!(table.channel_states[k], ChannelIndication::Failed);
         let row = table.channels[k];
         let e = row.evaluation.unwrap();
         assert_eq!(e.state, Some(fcc::fdd::ChannelState::Identified));
@@ -366,8 +366,8 @@ mod tests {
             Err(AcceptError::NotCollected(2000))
         );
         let status = encode_status(
-            &FccStatus {
-                channel_states: [ChannelState::Healthy; INPUT_COUNT],
+            &StatusReport {
+                channel_states: [ChannelIndication::Healthy; INPUT_COUNT],
                 reconfiguration_stage: 1,
                 cycle: 77,
             },

@@ -14,7 +14,7 @@ use fcc::fdd::{ChannelState as MonitoringState, FaultType};
 /// in `FDD_EVALUATION`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 #[repr(u8)]
-pub enum ChannelState {
+pub enum ChannelIndication {
     /// No fault indicated.
     #[default]
     Healthy = 0,
@@ -26,19 +26,19 @@ pub enum ChannelState {
     Unmonitored = 3,
 }
 
-impl ChannelState {
+impl ChannelIndication {
     /// The two bits on the bus.
     pub(crate) const fn bits(self) -> u64 {
         self as u64
     }
 
     /// The indication of the low two bits of `bits` (every pair of bits has one).
-    pub(crate) const fn from_bits(bits: u64) -> ChannelState {
+    pub(crate) const fn from_bits(bits: u64) -> ChannelIndication {
         match bits & 0b11 {
-            0 => ChannelState::Healthy,
-            1 => ChannelState::Suspected,
-            2 => ChannelState::Failed,
-            _ => ChannelState::Unmonitored,
+            0 => ChannelIndication::Healthy,
+            1 => ChannelIndication::Suspected,
+            2 => ChannelIndication::Failed,
+            _ => ChannelIndication::Unmonitored,
         }
     }
 }
@@ -127,7 +127,7 @@ mod tests {
     #[test]
     fn every_code_decodes_to_what_was_encoded_and_no_other_code_decodes() {
         for bits in 0..4u64 {
-            assert_eq!(ChannelState::from_bits(bits).bits(), bits);
+            assert_eq!(ChannelIndication::from_bits(bits).bits(), bits);
         }
         let mut monitoring = 0;
         let mut stages = 0;

@@ -16,7 +16,7 @@ mod table;
 pub mod udp;
 
 pub use canas::{DataType, Packet, PacketError};
-pub use codes::{stage_code, stage_of, ChannelState};
+pub use codes::{stage_code, stage_of, ChannelIndication};
 pub use frame::{Frame, FrameError, MAX_DLC, MAX_STANDARD_ID};
 pub use load::{bus_load, worst_case_frame_bits, BusLoad, ClassLoad};
 pub use node::{Node, NodeState};

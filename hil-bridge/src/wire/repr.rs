@@ -14,7 +14,7 @@ use fcc::inputs::{Input, INPUT_COUNT};
 use super::canas::{DataType, Packet};
 use super::codes::{
     fault_type_code, fault_type_of, monitoring_code, monitoring_of, stage_code, stage_of,
-    ChannelState,
+    ChannelIndication,
 };
 use super::frame::{Frame, MAX_DLC};
 use super::node::NodeState;
@@ -107,7 +107,7 @@ pub enum Body {
     /// One IEEE 754 value.
     Float(f32),
     /// The fault state of every input channel.
-    ChannelStates([ChannelState; INPUT_COUNT]),
+    ChannelStates([ChannelIndication; INPUT_COUNT]),
     /// The FCC's reconfiguration stage and its cycle counter.
     FccStatus {
         /// Reconfiguration stage (0 = nominal control law).
@@ -325,19 +325,19 @@ fn parse_body(data_type: DataType, word: u64) -> Option<Body> {
 
 /// The 48-bit payload of `FCC_FAULT_STATES`: two bits an input, input 0 in the two most
 /// significant bits.
-fn channel_states_word(states: &[ChannelState; INPUT_COUNT]) -> u64 {
+fn channel_states_word(states: &[ChannelIndication; INPUT_COUNT]) -> u64 {
     states
         .iter()
         .fold(0u64, |word, state| (word << 2) | state.bits())
 }
 
 /// The indications of a 48-bit `FCC_FAULT_STATES` payload ([`channel_states_word`] reversed).
-fn channel_states_of(packed_u48: u64) -> [ChannelState; INPUT_COUNT] {
-    let mut states = [ChannelState::Healthy; INPUT_COUNT];
+fn channel_states_of(packed_u48: u64) -> [ChannelIndication; INPUT_COUNT] {
+    let mut states = [ChannelIndication::Healthy; INPUT_COUNT];
     for (index, state) in states.iter_mut().enumerate() {
         // Input 0 sits in the two most significant bits of the 48.
         let shift = 46usize.saturating_sub(index.saturating_mul(2));
-        *state = ChannelState::from_bits(packed_u48 >> shift);
+        *state = ChannelIndication::from_bits(packed_u48 >> shift);
     }
     states
 }
@@ -461,10 +461,10 @@ mod tests {
     #[test]
     fn fault_state_frame_parse_and_emit() {
         let repr = Repr::parse(&frame(330, FAULT_FRAME)).unwrap();
-        let mut states = [ChannelState::Healthy; INPUT_COUNT];
-        states[0] = ChannelState::Failed;
-        states[1] = ChannelState::Suspected;
-        states[23] = ChannelState::Unmonitored;
+        let mut states = [ChannelIndication::Healthy; INPUT_COUNT];
+        states[0] = ChannelIndication::Failed;
+        states[1] = ChannelIndication::Suspected;
+        states[23] = ChannelIndication::Unmonitored;
         assert_eq!(repr.body, Body::ChannelStates(states));
         assert_eq!(repr.emit(), frame(330, FAULT_FRAME));
     }

@@ -23,7 +23,7 @@
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
-use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
+use hil_bridge::wire::{Body, ChannelIndication, Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
@@ -64,12 +64,12 @@ pub struct BusFaultEvent {
     pub t_s: f64,
 }
 
-fn state_name(state: ChannelState) -> &'static str {
+fn state_name(state: ChannelIndication) -> &'static str {
     match state {
-        ChannelState::Healthy => "healthy",
-        ChannelState::Suspected => "suspected",
-        ChannelState::Failed => "failed",
-        ChannelState::Unmonitored => "unmonitored",
+        ChannelIndication::Healthy => "healthy",
+        ChannelIndication::Suspected => "suspected",
+        ChannelIndication::Failed => "failed",
+        ChannelIndication::Unmonitored => "unmonitored",
     }
 }
 
@@ -137,7 +137,7 @@ pub struct HostSide {
     simulation: Simulation,
     meter: BusLoadMeter,
     period_us: u64,
-    fault_states: [ChannelState; INPUT_COUNT],
+    fault_states: [ChannelIndication; INPUT_COUNT],
     events: Vec<BusFaultEvent>,
     cycle: u64,
 }
@@ -149,7 +149,7 @@ impl HostSide {
             simulation: Simulation::new(loaded)?,
             meter: BusLoadMeter::default(),
             period_us: 1_000_000 / u64::from(loaded.scenario.fcc_rate_hz.max(1)),
-            fault_states: [ChannelState::Healthy; INPUT_COUNT],
+            fault_states: [ChannelIndication::Healthy; INPUT_COUNT],
             events: Vec::new(),
             cycle: 0,
         })

@@ -532,7 +532,7 @@ impl Budget {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hil_bridge::{encode_commands, encode_measurements, encode_status, FccStatus};
+    use hil_bridge::{encode_commands, encode_measurements, encode_status, StatusReport};
 
     const MS: u64 = 1_000_000;
 
@@ -606,7 +606,7 @@ mod tests {
                 .iter()
                 .chain(&encode_measurements(&fcc::io::Measurements::MISSING, k))
                 .chain(&hil_bridge::encode_cockpit(&cockpit, &modes, k))
-                .chain(&encode_status(&FccStatus::of(&status, 0), k))
+                .chain(&encode_status(&StatusReport::of(&status, 0), k))
                 .chain(&hil_bridge::encode_monitor(&status, u64::from(k), k))
             {
                 meter.count(frame);

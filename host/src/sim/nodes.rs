@@ -23,9 +23,9 @@ use hil_bridge::wire::{
 };
 use hil_bridge::{
     encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
-    encode_status, AcceptError, CommandAssembler, CommandCycle, FccStatus, Frame,
-    MeasurementAssembler, MeasurementCycle, Message, MonitorAssembler, MonitorTable,
-    RejectCounters, SequenceCounters,
+    encode_status, AcceptError, CommandAssembler, CommandCycle, Frame, MeasurementAssembler,
+    MeasurementCycle, Message, MonitorAssembler, MonitorTable, RejectCounters, SequenceCounters,
+    StatusReport,
 };
 
 use crate::plant::{Plant, SensorOutputs};
@@ -211,7 +211,7 @@ impl FccNode {
         let parts = encode_commands(&outputs.commands, counter)
             .into_iter()
             .chain(encode_status(
-                &FccStatus::of(&outputs.status, k as u32),
+                &StatusReport::of(&outputs.status, k as u32),
                 counter,
             ))
             .chain(encode_monitor(&outputs.status, k, counter))

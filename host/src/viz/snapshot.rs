@@ -15,7 +15,7 @@ use fcc::control::autopilot::{
 use fcc::control::reconfiguration::Stage;
 use fcc::fdd::{ChannelState as Monitoring, FaultType};
 use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
-use hil_bridge::wire::{ChannelState, NodeState};
+use hil_bridge::wire::{ChannelIndication, NodeState};
 use hil_bridge::{ChannelMonitor, MonitorTable};
 use serde::Serialize;
 
@@ -162,18 +162,18 @@ pub struct FccView<'a> {
 
 /// The monitoring state to show: the input's last evaluation (up to 24 cycles old), unless
 /// the fault states, sent every cycle, already put the channel in another class.
-fn monitoring_name(row: &ChannelMonitor, now: ChannelState) -> &'static str {
+fn monitoring_name(row: &ChannelMonitor, now: ChannelIndication) -> &'static str {
     let evaluated = row.evaluation.map(|e| e.state);
     match (now, evaluated) {
-        (ChannelState::Unmonitored, _) | (_, Some(None)) => "unmonitored",
-        (ChannelState::Suspected, _) => Monitoring::Detected.name(),
-        (ChannelState::Failed, Some(Some(state))) if state.excluded() => state.name(),
-        (ChannelState::Failed, _) => Monitoring::Isolated.name(),
+        (ChannelIndication::Unmonitored, _) | (_, Some(None)) => "unmonitored",
+        (ChannelIndication::Suspected, _) => Monitoring::Detected.name(),
+        (ChannelIndication::Failed, Some(Some(state))) if state.excluded() => state.name(),
+        (ChannelIndication::Failed, _) => Monitoring::Isolated.name(),
         (
-            ChannelState::Healthy,
+            ChannelIndication::Healthy,
             Some(Some(state @ (Monitoring::Healthy | Monitoring::Cleared))),
         ) => state.name(),
-        (ChannelState::Healthy, _) => Monitoring::Healthy.name(),
+        (ChannelIndication::Healthy, _) => Monitoring::Healthy.name(),
     }
 }
 
