@@ -105,7 +105,17 @@ pub fn generate() -> String {
     out
 }
 
+// The sections in the order DBC readers expect them.
 fn write_dbc(out: &mut String) -> std::fmt::Result {
+    write_header(out)?;
+    write_messages(out)?;
+    write_comments(out)?;
+    write_value_tables(out)?;
+    write_value_types(out)
+}
+
+/// Version, symbols, bus timing and the nodes.
+fn write_header(out: &mut String) -> std::fmt::Result {
     writeln!(out, "VERSION \"ftc-bus 1\"")?;
     writeln!(out)?;
     writeln!(out, "NS_ :")?;
@@ -116,7 +126,11 @@ fn write_dbc(out: &mut String) -> std::fmt::Result {
     writeln!(out, "BS_:")?;
     writeln!(out)?;
     let nodes: std::vec::Vec<&str> = Node::ALL.iter().map(|n| n.name()).collect();
-    writeln!(out, "BU_: {}", nodes.join(" "))?;
+    writeln!(out, "BU_: {}", nodes.join(" "))
+}
+
+/// Every message (`BO_`) with its signals (`SG_`).
+fn write_messages(out: &mut String) -> std::fmt::Result {
     for spec in &MESSAGES {
         writeln!(out)?;
         writeln!(
@@ -150,6 +164,11 @@ fn write_dbc(out: &mut String) -> std::fmt::Result {
             )?;
         }
     }
+    Ok(())
+}
+
+/// The comments (`CM_`) of the bus, its nodes and its messages.
+fn write_comments(out: &mut String) -> std::fmt::Result {
     writeln!(out)?;
     writeln!(
         out,
@@ -166,6 +185,11 @@ fn write_dbc(out: &mut String) -> std::fmt::Result {
     for spec in &MESSAGES {
         writeln!(out, "CM_ BO_ {} \"{}\";", spec.id, comment(spec))?;
     }
+    Ok(())
+}
+
+/// The names of enumerated signals' values (`VAL_`).
+fn write_value_tables(out: &mut String) -> std::fmt::Result {
     for spec in &MESSAGES {
         match spec.class {
             MessageClass::Status if spec.data_type.is_packed() => {
@@ -211,6 +235,11 @@ fn write_dbc(out: &mut String) -> std::fmt::Result {
             _ => {}
         }
     }
+    Ok(())
+}
+
+/// The float signals (`SIG_VALTYPE_`; every other signal is an integer).
+fn write_value_types(out: &mut String) -> std::fmt::Result {
     for spec in &MESSAGES {
         for signal in spec.signals.iter().filter(|s| s.kind == SignalKind::Float) {
             writeln!(out, "SIG_VALTYPE_ {} {} : 1;", spec.id, signal.name)?;
