@@ -4,8 +4,10 @@
 //!
 //! Owns the whole simulated aircraft between the FCC's commands u and its measurements y:
 //! - [`actuators`]: eq. (7)–(8) with the fault inputs f; [`faults`]: the fault schedule;
-//! - [`dynamics`]: rigid body in six degrees of freedom (quaternion attitude, latitude,
-//!   longitude, altitude over a spherical earth) with four elastic modes in mean axes, and RK4;
+//! - [`dynamics`]: rigid body in six degrees of freedom with four elastic modes in mean axes,
+//!   and RK4, over the state of [`state`]; [`kinematics`]: quaternion attitude, latitude,
+//!   longitude and altitude over a spherical earth; [`aero`]: the coefficient tables, surface
+//!   loads, forces and moments; [`engines`]: thrust;
 //! - [`aircraft`]: the data file with every number's source; [`atmosphere`]: ISA;
 //!   [`turbulence`]: wind, Dryden turbulence, 1−cosine gusts; [`sensors`]; [`trim`]; [`modes`].
 //!
@@ -18,13 +20,17 @@
 //!   bits of every state for hashing.
 
 pub mod actuators;
+pub mod aero;
 pub mod aircraft;
 pub mod atmosphere;
 pub mod dynamics;
+pub mod engines;
 pub mod faults;
+pub mod kinematics;
 pub mod modes;
 pub mod rng;
 pub mod sensors;
+pub mod state;
 pub mod trim;
 pub mod turbulence;
 
@@ -38,14 +44,15 @@ pub use trim::{Trim, TrimConditions, TrimError};
 pub use turbulence::{DiscreteGust, EnvironmentConfig, TurbulenceSeverity};
 
 use actuators::ActuatorBank;
+use aero::{Loads, SurfaceLoads};
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
-use dynamics::{
-    euler_from_quaternion, ix, Aux, Frozen, Loads, Model, StateVector, SurfaceLoads, MODE_COUNT,
-};
+use dynamics::{Aux, Frozen, Model};
 use faults::CHANNEL_COUNT;
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
+use kinematics::euler_from_quaternion;
 use sensors::Sensors;
 use serde::{Deserialize, Serialize};
+use state::{ix, StateVector, MODE_COUNT};
 use turbulence::Turbulence;
 
 /// Everything a run of the plant is built from.
@@ -298,7 +305,7 @@ impl Plant {
         let loads = plant.freeze(plant.gust_at(0.0));
         let (_, aux) = plant.model.derivative(&plant.frozen, &loads, &plant.x);
         plant.aux = aux;
-        plant.thrust_n = plant.frozen.thrust_n;
+        plant.thrust_n = plant.frozen.thrust.per_engine_n;
         plant.period_end = plant.attitude_and_air_data(aux);
         let truth = plant.truth();
         plant.sensors = Sensors::new(
@@ -440,7 +447,7 @@ impl Plant {
         self.aux = self
             .model
             .rk4_mut(&self.frozen, &start, &end, &mut self.x, h);
-        self.thrust_n = self.frozen.thrust_n;
+        self.thrust_n = self.frozen.thrust.per_engine_n;
         self.step_index += 1;
         // The sensor lags see the truth once per command period (held between): the air data
         // lags are 50 ms and slower, so this costs nothing in accuracy and saves the air-data

@@ -10,7 +10,9 @@
 
 use super::aircraft::AircraftData;
 use super::atmosphere::Atmosphere;
-use super::dynamics::{euler_from_quaternion, ix, quaternion_from_euler, Model, StateVector};
+use super::dynamics::Model;
+use super::kinematics::{euler_from_quaternion, quaternion_from_euler};
+use super::state::{ix, StateVector};
 use super::trim::Trim;
 use nalgebra::{Complex, Matrix4};
 use serde::Serialize;

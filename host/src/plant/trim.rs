@@ -15,9 +15,9 @@
 
 use super::aircraft::AircraftData;
 use super::atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere, EARTH_RADIUS_M};
-use super::dynamics::{
-    dcm_body_to_ned, ix, quaternion_from_euler, Model, StateVector, MODE_COUNT, STATE_COUNT,
-};
+use super::dynamics::Model;
+use super::kinematics::{dcm_body_to_ned, quaternion_from_euler};
+use super::state::{ix, StateVector, MODE_COUNT, STATE_COUNT};
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
@@ -423,7 +423,7 @@ impl Trim {
             mach,
             calibrated_airspeed_mps: calibrated_airspeed_mps(mach, air.pressure_pa),
             lift_coefficient: cl_needed,
-            thrust_n: frozen.thrust_n,
+            thrust_n: frozen.thrust.per_engine_n,
             iterations,
             residual,
         })

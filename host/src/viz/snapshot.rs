@@ -19,7 +19,7 @@ use hil_bridge::wire::{ChannelState, NodeState};
 use hil_bridge::{ChannelMonitor, MonitorTable};
 use serde::Serialize;
 
-use crate::plant::dynamics::MODE_COUNT;
+use crate::plant::state::MODE_COUNT;
 use crate::plant::{ActuatorFault, ActuatorFaultKind, PlantState};
 
 const MPS_TO_KT: f64 = 3600.0 / 1852.0;
