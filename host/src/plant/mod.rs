@@ -9,7 +9,8 @@
 //!   longitude and altitude over a spherical earth; [`aero`]: the coefficient tables, surface
 //!   loads, forces and moments; [`engines`]: thrust;
 //! - [`aircraft`]: the data file with every number's source; [`atmosphere`]: ISA;
-//!   [`turbulence`]: wind, Dryden turbulence, 1−cosine gusts; [`sensors`]; [`trim`]; [`modes`].
+//!   [`turbulence`]: wind, Dryden turbulence, 1−cosine gusts; [`gusts`]: when the aircraft
+//!   enters each gust; [`sensors`]; [`trim`]; [`modes`].
 //!
 //! Guarantees:
 //! - Time advances only through [`Plant::step`] / [`Plant::advance`], by a fixed step
@@ -26,6 +27,7 @@ pub mod atmosphere;
 pub mod dynamics;
 pub mod engines;
 pub mod faults;
+pub mod gusts;
 pub mod kinematics;
 pub mod modes;
 pub mod rng;
@@ -49,6 +51,7 @@ use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
 use dynamics::{Aux, Frozen, Model};
 use faults::CHANNEL_COUNT;
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
+use gusts::DiscreteGusts;
 use kinematics::euler_from_quaternion;
 use sensors::Sensors;
 use serde::{Deserialize, Serialize};
@@ -195,9 +198,9 @@ pub struct PlantState {
 pub struct Plant {
     model: Model,
     atmosphere: Atmosphere,
-    environment: EnvironmentConfig,
-    /// Per discrete gust, the true airspeed it was entered with (m/s); `None` before.
-    gust_entry_speed_mps: Vec<Option<f64>>,
+    /// The steady wind, north, east, down (m/s).
+    wind_ned_mps: [f64; 3],
+    gusts: DiscreteGusts,
     turbulence: Turbulence,
     actuators: ActuatorBank,
     sensors: Sensors,
@@ -279,8 +282,8 @@ impl Plant {
         let mut plant = Plant {
             model,
             atmosphere,
-            environment: config.environment.clone(),
-            gust_entry_speed_mps: vec![None; config.environment.gusts.len()],
+            wind_ned_mps: config.environment.wind_ned_mps,
+            gusts: DiscreteGusts::new(&config.environment.gusts),
             turbulence,
             actuators,
             sensors: Sensors::new(
@@ -302,7 +305,7 @@ impl Plant {
             period_end: PeriodEnd::default(),
             end_loads: SurfaceLoads::default(),
         };
-        let loads = plant.freeze(plant.gust_at(0.0));
+        let loads = plant.freeze(plant.with_turbulence(plant.gusts.at(0.0)));
         let (_, aux) = plant.model.derivative(&plant.frozen, &loads, &plant.x);
         plant.aux = aux;
         plant.thrust_n = plant.frozen.thrust.per_engine_n;
@@ -338,52 +341,10 @@ impl Plant {
         &self.model
     }
 
-    /// The turbulence now plus the discrete gusts at time `t_s` (body axes, m/s).
-    fn gust_at(&self, t_s: f64) -> [f64; 3] {
-        self.with_turbulence(self.discrete_gusts_at(t_s))
-    }
-
     /// The turbulence now plus the discrete gusts `discrete` (body axes, m/s).
     fn with_turbulence(&self, discrete: [f64; 3]) -> [f64; 3] {
         let turbulence = self.turbulence.velocity_mps();
         core::array::from_fn(|k| turbulence[k] + discrete[k])
-    }
-
-    /// The discrete gusts at time `t_s` (body axes, m/s), each at the distance flown into it
-    /// at the airspeed it was entered with.
-    fn discrete_gusts_at(&self, t_s: f64) -> [f64; 3] {
-        let mut gust = [0.0; 3];
-        for (g, speed) in self
-            .environment
-            .gusts
-            .iter()
-            .zip(&self.gust_entry_speed_mps)
-        {
-            let Some(speed) = speed else {
-                continue;
-            };
-            let v = g.velocity_mps(speed * (t_s - g.t_start_s));
-            for k in 0..3 {
-                gust[k] += v[k];
-            }
-        }
-        gust
-    }
-
-    /// Latch the airspeed of each gust the step ending at `t_end_s` enters: the gust is then a
-    /// shape in time, the same at every plant rate (a distance of the changing airspeed times
-    /// the time since entry would move with the step it was read in).
-    fn enter_gusts(&mut self, t_end_s: f64) {
-        for (g, speed) in self
-            .environment
-            .gusts
-            .iter()
-            .zip(self.gust_entry_speed_mps.iter_mut())
-        {
-            if speed.is_none() && t_end_s > g.t_start_s {
-                *speed = Some(self.aux.airspeed_mps);
-            }
-        }
     }
 
     /// Rebuild `self.frozen` for a step from the current state and the gust `gust` at its
@@ -393,7 +354,7 @@ impl Plant {
             &mut self.frozen,
             &self.atmosphere,
             &self.x,
-            self.environment.wind_ned_mps,
+            self.wind_ned_mps,
             gust,
             self.actuators.positions(),
             self.actuators.efficiency(),
@@ -422,19 +383,16 @@ impl Plant {
         // The turbulence filters' output before and after this step's draw: the air the step
         // starts and ends in.
         let t_start = self.time_s();
-        self.enter_gusts(t_end);
-        let d0 = self.discrete_gusts_at(t_start);
-        let start = self.freeze(self.with_turbulence(d0));
+        let gusts = self
+            .gusts
+            .over_step(t_start, t_start + 0.5 * h, t_end, self.aux.airspeed_mps);
+        let start = self.freeze(self.with_turbulence(gusts.start_mps));
         self.turbulence
             .advance(h, self.aux.airspeed_mps, self.x[ix::ALT]);
-        let d1 = self.discrete_gusts_at(t_end);
-        self.frozen.set_gust_at_end(self.with_turbulence(d1));
-        if self.gust_entry_speed_mps.iter().any(Option::is_some) {
-            let mid = self.discrete_gusts_at(t_start + 0.5 * h);
-            self.frozen
-                .set_gust_midpoint_departure(core::array::from_fn(|k| {
-                    mid[k] - 0.5 * (d0[k] + d1[k])
-                }));
+        self.frozen
+            .set_gust_at_end(self.with_turbulence(gusts.end_mps));
+        if let Some(departure) = gusts.midpoint_departure_mps {
+            self.frozen.set_gust_midpoint_departure(departure);
         }
         self.actuators
             .advance(h, t_end, self.aux.alpha_rad, self.aux.beta_rad);
@@ -650,12 +608,7 @@ impl Plant {
         self.actuators.push_bits(&mut out);
         self.turbulence.push_bits(&mut out);
         self.sensors.push_bits(&mut out);
-        out.extend(
-            self.gust_entry_speed_mps
-                .iter()
-                .flatten()
-                .map(|v| v.to_bits()),
-        );
+        self.gusts.push_bits(&mut out);
         out
     }
 }
@@ -789,20 +742,20 @@ mod tests {
             config.environment.gusts = vec![gust];
             let mut plant = Plant::new(config).expect("plant");
             plant.advance(0.5, &trim);
-            assert_eq!(plant.gust_entry_speed_mps, vec![None]);
+            assert_eq!(plant.gusts.entry_speeds_mps(), [None]);
             plant.advance(0.01, &trim);
-            let speed = plant.gust_entry_speed_mps[0].expect("entered");
+            let speed = plant.gusts.entry_speeds_mps()[0].expect("entered");
             // In trim at 200 m/s the airspeed before entry is the trimmed one.
             assert!((speed - 200.0).abs() < 1e-3, "{speed}");
-            let peak = plant.discrete_gusts_at(0.5 + 40.0 / speed);
+            let peak = plant.gusts.at(0.5 + 40.0 / speed);
             for (p, a) in peak.iter().zip(gust.amplitude_mps) {
                 assert!((p - a).abs() < 1e-12, "{peak:?}");
             }
             // A quarter of the way in, (1 − cos(π/2))/2 = 1/2 of the peak; gone after 2d.
-            let quarter = plant.discrete_gusts_at(0.5 + 20.0 / speed);
+            let quarter = plant.gusts.at(0.5 + 20.0 / speed);
             assert!((quarter[2] - 3.0).abs() < 1e-12, "{quarter:?}");
-            assert_eq!(plant.discrete_gusts_at(0.5 + 80.0 / speed + 1e-6), [0.0; 3]);
-            assert_eq!(plant.discrete_gusts_at(0.499), [0.0; 3]);
+            assert_eq!(plant.gusts.at(0.5 + 80.0 / speed + 1e-6), [0.0; 3]);
+            assert_eq!(plant.gusts.at(0.499), [0.0; 3]);
         }
     }
 
