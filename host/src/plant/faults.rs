@@ -103,7 +103,8 @@ pub const CHANNEL_COUNT: usize = 16 + fcc::inputs::INPUT_COUNT;
 
 impl SensorChannel {
     /// The channel's index into the plant's sensor arrays.
-    pub fn index(self) -> usize {
+    #[inline]
+    pub const fn index(self) -> usize {
         match self {
             SensorChannel::RollRate => 0,
             SensorChannel::PitchRate => 1,

@@ -456,7 +456,6 @@ impl Plant {
     /// True values of every sensor channel at a command period's end (`self.period_end`
     /// current).
     fn truth(&self) -> [f64; CHANNEL_COUNT] {
-        let mut t = [0.0; CHANNEL_COUNT];
         let end = &self.period_end;
         let aux = &end.aux;
         let r = self.model.sensor_station;
@@ -486,20 +485,25 @@ impl Plant {
             rates[0] += shape[2] * eta_dot;
         }
         let euler = end.euler_rad;
-        t[0..3].copy_from_slice(&rates);
-        t[3..6].copy_from_slice(&accel);
-        t[6] = euler[0];
-        t[7] = euler[1];
-        t[8] = euler[2].rem_euclid(2.0 * core::f64::consts::PI);
-        t[9] = aux.airspeed_mps;
-        t[10] = end.calibrated_airspeed_mps;
-        t[11] = aux.mach;
-        t[12] = Atmosphere::pressure_altitude_of_geopotential_m(end.geopotential_m);
-        t[13] = -aux.velocity_ned_mps[2];
-        t[14] = aux.alpha_rad;
-        t[15] = aux.beta_rad;
-        t[16..].copy_from_slice(self.actuators.positions());
-        t
+        SensorOutputs {
+            time_s: self.time_s(),
+            body_rates_rad_s: rates,
+            specific_force_mps2: accel,
+            attitude_rad: [
+                euler[0],
+                euler[1],
+                euler[2].rem_euclid(2.0 * core::f64::consts::PI),
+            ],
+            true_airspeed_mps: aux.airspeed_mps,
+            calibrated_airspeed_mps: end.calibrated_airspeed_mps,
+            mach: aux.mach,
+            altitude_m: Atmosphere::pressure_altitude_of_geopotential_m(end.geopotential_m),
+            vertical_speed_mps: -aux.velocity_ned_mps[2],
+            alpha_rad: aux.alpha_rad,
+            beta_rad: aux.beta_rad,
+            actuator_positions: *self.actuators.positions(),
+        }
+        .to_channels()
     }
 
     /// Activates `fault` now (its t_on_s is replaced by the current time; t_off_s kept if

@@ -11,7 +11,7 @@
 
 use super::faults::{is_active, SensorChannel, SensorFault, SensorFaultKind, CHANNEL_COUNT};
 use super::rng::Rng;
-use fcc::inputs::INPUT_COUNT;
+use fcc::inputs::{Input, INPUT_COUNT};
 use serde::{Deserialize, Serialize};
 
 /// The model of one channel.
@@ -161,22 +161,64 @@ impl SensorOutputs {
         self.into()
     }
 
+    /// The reading whose channels, at their [`SensorChannel::index`], are `c`.
     fn from_channels(time_s: f64, c: &[f64; CHANNEL_COUNT]) -> Self {
-        let mut actuator_positions = [0.0; INPUT_COUNT];
-        actuator_positions.copy_from_slice(&c[16..]);
-        Self {
+        let mut reading = Self {
             time_s,
-            body_rates_rad_s: [c[0], c[1], c[2]],
-            specific_force_mps2: [c[3], c[4], c[5]],
-            attitude_rad: [c[6], c[7], c[8]],
-            true_airspeed_mps: c[9],
-            calibrated_airspeed_mps: c[10],
-            mach: c[11],
-            altitude_m: c[12],
-            vertical_speed_mps: c[13],
-            alpha_rad: c[14],
-            beta_rad: c[15],
-            actuator_positions,
+            body_rates_rad_s: [0.0; 3],
+            specific_force_mps2: [0.0; 3],
+            attitude_rad: [0.0; 3],
+            true_airspeed_mps: 0.0,
+            calibrated_airspeed_mps: 0.0,
+            mach: 0.0,
+            altitude_m: 0.0,
+            vertical_speed_mps: 0.0,
+            alpha_rad: 0.0,
+            beta_rad: 0.0,
+            actuator_positions: [0.0; INPUT_COUNT],
+        };
+        reading.for_each_channel(|channel, value| *value = c[channel.index()]);
+        reading
+    }
+
+    /// This reading's channels, each at its [`SensorChannel::index`]: the plant's true values
+    /// go to the sensor models this way.
+    pub fn to_channels(&self) -> [f64; CHANNEL_COUNT] {
+        let mut c = [0.0; CHANNEL_COUNT];
+        let mut reading = *self;
+        reading.for_each_channel(|channel, value| c[channel.index()] = *value);
+        c
+    }
+
+    /// Calls `f` with each channel and the field of this reading that holds it: the one
+    /// statement of which field is which channel, read by [`from_channels`](Self::from_channels)
+    /// and [`to_channels`](Self::to_channels) alike (the channels' order is
+    /// [`SensorChannel::index`]'s alone). Inlined, each call is one load and one store at a
+    /// constant index.
+    #[inline(always)]
+    fn for_each_channel(&mut self, mut f: impl FnMut(SensorChannel, &mut f64)) {
+        use SensorChannel as C;
+        let [p, q, r] = &mut self.body_rates_rad_s;
+        f(C::RollRate, p);
+        f(C::PitchRate, q);
+        f(C::YawRate, r);
+        let [x, y, z] = &mut self.specific_force_mps2;
+        f(C::SpecificForceX, x);
+        f(C::SpecificForceY, y);
+        f(C::SpecificForceZ, z);
+        let [roll, pitch, heading] = &mut self.attitude_rad;
+        f(C::Roll, roll);
+        f(C::Pitch, pitch);
+        f(C::Heading, heading);
+        f(C::TrueAirspeed, &mut self.true_airspeed_mps);
+        f(C::CalibratedAirspeed, &mut self.calibrated_airspeed_mps);
+        f(C::Mach, &mut self.mach);
+        f(C::Altitude, &mut self.altitude_m);
+        f(C::VerticalSpeed, &mut self.vertical_speed_mps);
+        f(C::Alpha, &mut self.alpha_rad);
+        f(C::Beta, &mut self.beta_rad);
+        for (input, value) in Input::ALL.into_iter().zip(&mut self.actuator_positions) {
+            f(C::ActuatorPosition(input), value);
         }
     }
 }
@@ -319,10 +361,27 @@ impl Sensors {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcc::inputs::Input;
 
     fn truth(value: f64) -> [f64; CHANNEL_COUNT] {
         [value; CHANNEL_COUNT]
+    }
+
+    #[test]
+    fn a_reading_round_trips_through_its_channels_at_their_indices() {
+        // Every channel a different value: its own index.
+        let c: [f64; CHANNEL_COUNT] = core::array::from_fn(|i| i as f64);
+        let reading = SensorOutputs::from_channels(2.5, &c);
+        assert_eq!(reading.to_channels(), c);
+        assert_eq!(
+            reading.attitude_rad[2],
+            SensorChannel::Heading.index() as f64
+        );
+        assert_eq!(reading.beta_rad, SensorChannel::Beta.index() as f64);
+        let rudder = SensorChannel::ActuatorPosition(Input::Rudder).index();
+        assert_eq!(
+            reading.actuator_positions[Input::Rudder.index()],
+            rudder as f64
+        );
     }
 
     #[test]
