@@ -24,49 +24,25 @@
 //! `layout` message, then `state` messages; client messages as for `/api/request`, each
 //! answered with a `reply`).
 
+mod auth;
+mod config;
 pub mod fgfs;
+mod outgoing;
 pub mod request;
 mod server;
+mod shared;
 pub mod snapshot;
 
-use std::collections::VecDeque;
 use std::net::{SocketAddr, TcpListener};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::thread::JoinHandle;
 
+pub use config::{VizConfig, STREAM_HZ};
 pub use request::{Request, RequestError};
+pub use shared::REQUEST_QUEUE;
 pub use snapshot::{FccView, Layout, Snapshot};
 
-/// Frames sent to each client per second (at most; fewer if the loop publishes fewer).
-pub const STREAM_HZ: u32 = 60;
-
-/// Requests held for the closed loop before new ones are refused.
-pub const REQUEST_QUEUE: usize = 1024;
-
-/// Where and how the server listens.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct VizConfig {
-    /// Address to listen on (default 127.0.0.1:8080; port 0 picks a free one).
-    pub bind: SocketAddr,
-    /// The shared secret clients must present; required off loopback.
-    pub token: Option<String>,
-    /// Origins besides the page's own allowed to use the API from a browser, as
-    /// `scheme://host:port` (for a supervisor's page served elsewhere).
-    pub allowed_origins: Vec<String>,
-    /// Where to send FlightGear native-FDM datagrams, if anywhere.
-    pub fgfs: Option<SocketAddr>,
-}
-
-impl Default for VizConfig {
-    fn default() -> Self {
-        VizConfig {
-            bind: SocketAddr::from(([127, 0, 0, 1], 8080)),
-            token: None,
-            allowed_origins: Vec::new(),
-            fgfs: None,
-        }
-    }
-}
+use shared::Shared;
 
 /// Why the server did not start.
 #[derive(Debug, thiserror::Error)]
@@ -87,13 +63,6 @@ pub enum VizError {
     },
 }
 
-/// What the closed loop and the server share.
-pub(crate) struct Shared {
-    pub(crate) requests: Mutex<VecDeque<Request>>,
-    /// `pause` and `resume` are taken (else refused with [`RequestError::NotPausable`]).
-    pub(crate) pausable: std::sync::atomic::AtomicBool,
-}
-
 /// The running server. Dropping it stops the server and joins its thread.
 pub struct VizServer {
     local_addr: SocketAddr,
@@ -111,7 +80,7 @@ impl VizServer {
             return Err(VizError::TokenRequired(config.bind));
         }
         for origin in &config.allowed_origins {
-            if server::origin_authority(origin).is_none() {
+            if auth::origin_authority(origin).is_none() {
                 return Err(VizError::BadOrigin(origin.clone()));
             }
         }
@@ -146,10 +115,7 @@ impl VizServer {
             }
             None => None,
         };
-        let shared = Arc::new(Shared {
-            requests: Mutex::new(VecDeque::new()),
-            pausable: std::sync::atomic::AtomicBool::new(true),
-        });
+        let shared = Arc::new(Shared::new());
         let (snapshots, snapshot_rx) = tokio::sync::watch::channel(None);
         let (shutdown, shutdown_rx) = tokio::sync::oneshot::channel();
         let runtime = tokio::runtime::Builder::new_current_thread()
@@ -159,7 +125,7 @@ impl VizServer {
                 what: "the server runtime",
                 source,
             })?;
-        let settings = server::Settings::new(&config, token, local_addr);
+        let settings = auth::Settings::new(&config, token, local_addr);
         let thread_shared = shared.clone();
         let thread = std::thread::Builder::new()
             .name("viz-server".into())
@@ -200,18 +166,13 @@ impl VizServer {
     /// Whether `pause` and `resume` are taken (the default) or refused with
     /// [`RequestError::NotPausable`] (a HIL session, whose FCC keeps its own time).
     pub fn set_pausable(&self, pausable: bool) {
-        self.shared
-            .pausable
-            .store(pausable, std::sync::atomic::Ordering::Relaxed);
+        self.shared.set_pausable(pausable);
     }
 
     /// The requests received since the last call, oldest first. Never blocks for long (a
     /// mutex the server holds only to push one request).
     pub fn drain_requests(&self) -> Vec<Request> {
-        match self.shared.requests.lock() {
-            Ok(mut queue) => queue.drain(..).collect(),
-            Err(poisoned) => poisoned.into_inner().drain(..).collect(),
-        }
+        self.shared.drain()
     }
 }
 

@@ -1,6 +1,7 @@
-//! The axum side of the visualisation server: routes, the authorisation of each request, the
-//! WebSocket clients and the frame broadcaster. Everything here runs on the server's own
-//! current-thread tokio runtime.
+//! The axum side of the visualisation server: routes, the WebSocket clients and the frame
+//! broadcaster. Every route's requests pass [`super::auth`] first (the [`Authorised`]
+//! extractor of each handler). Everything here runs on the server's own current-thread tokio
+//! runtime.
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -8,171 +9,26 @@ use std::time::Duration;
 
 use axum::body::Body;
 use axum::extract::ws::{Message, Utf8Bytes, WebSocket, WebSocketUpgrade};
-use axum::extract::{ConnectInfo, State};
-use axum::http::{header, HeaderMap, HeaderValue, StatusCode, Uri};
+use axum::extract::{FromRef, State};
+use axum::http::{header, HeaderValue, StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::Router;
 use rust_embed::RustEmbed;
-use serde::Serialize;
 use tokio::sync::{oneshot, watch};
 
+use super::auth::{Authorised, Gate, Settings};
+use super::config::STREAM_HZ;
 use super::fgfs::NetFdm;
-use super::request::{self, Request, RequestError, MAX_MESSAGE_BYTES};
+use super::outgoing::{json_response, reply_json, Outgoing};
+use super::request::{self, RequestError, MAX_MESSAGE_BYTES};
+use super::shared::Shared;
 use super::snapshot::{Layout, Snapshot};
-use super::{Shared, VizConfig, REQUEST_QUEUE, STREAM_HZ};
-use std::sync::atomic::Ordering;
 
 /// The front end, built into `host/web/dist` by `host/web/build.sh` and committed.
 #[derive(RustEmbed)]
 #[folder = "web/dist/"]
 struct Assets;
-
-/// The authority (`host[:port]`) of an origin `scheme://authority`, or `None` if it is not one.
-pub(crate) fn origin_authority(origin: &str) -> Option<&str> {
-    let rest = origin
-        .strip_prefix("http://")
-        .or_else(|| origin.strip_prefix("https://"))?;
-    let ok = !rest.is_empty()
-        && rest
-            .bytes()
-            .all(|b| b.is_ascii_alphanumeric() || b".-:[]_".contains(&b));
-    ok.then_some(rest)
-}
-
-/// Who may do what, fixed at start.
-pub(crate) struct Settings {
-    token: Option<String>,
-    allowed_origins: Vec<String>,
-    /// `Host` values that name this server on loopback.
-    loopback_hosts: Vec<String>,
-}
-
-/// Why a request was refused before it was read.
-#[derive(Debug, PartialEq, Eq)]
-enum Refusal {
-    Token,
-    Origin(String),
-    Host(String),
-}
-
-impl Refusal {
-    fn status(&self) -> StatusCode {
-        match self {
-            Refusal::Token => StatusCode::UNAUTHORIZED,
-            Refusal::Origin(_) | Refusal::Host(_) => StatusCode::FORBIDDEN,
-        }
-    }
-
-    fn reason(&self) -> String {
-        match self {
-            Refusal::Token => "missing or wrong token".into(),
-            Refusal::Origin(o) => format!("origin {o:?} not allowed"),
-            Refusal::Host(h) => format!("host {h:?} is not this server's loopback name"),
-        }
-    }
-}
-
-/// Compares without returning early, so the time taken does not tell how much of a guessed
-/// token was right.
-fn same_secret(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    let diff = a
-        .iter()
-        .zip(b.iter())
-        .fold(a.len() ^ b.len(), |acc, (x, y)| acc | usize::from(x ^ y));
-    diff == 0
-}
-
-fn query_token(query: Option<&str>) -> Option<&str> {
-    query?
-        .split('&')
-        .find_map(|pair| pair.strip_prefix("token="))
-}
-
-impl Settings {
-    pub(crate) fn new(config: &VizConfig, token: Option<String>, local: SocketAddr) -> Settings {
-        let port = local.port();
-        let mut loopback_hosts = vec![
-            format!("127.0.0.1:{port}"),
-            format!("localhost:{port}"),
-            format!("[::1]:{port}"),
-        ];
-        if local.ip().is_loopback() {
-            loopback_hosts.push(local.to_string());
-        }
-        Settings {
-            token,
-            allowed_origins: config
-                .allowed_origins
-                .iter()
-                .map(|o| o.to_ascii_lowercase())
-                .collect(),
-            loopback_hosts,
-        }
-    }
-
-    /// Checks a request. `api` requests (everything but the front end's files) need the token.
-    fn authorise(
-        &self,
-        headers: &HeaderMap,
-        query: Option<&str>,
-        api: bool,
-    ) -> Result<(), Refusal> {
-        let host = headers
-            .get(header::HOST)
-            .and_then(|h| h.to_str().ok())
-            .unwrap_or("")
-            .to_ascii_lowercase();
-        match &self.token {
-            Some(token) if api => {
-                let bearer = headers
-                    .get(header::AUTHORIZATION)
-                    .and_then(|h| h.to_str().ok())
-                    .and_then(|h| h.strip_prefix("Bearer "));
-                let presented = bearer.or_else(|| query_token(query)).unwrap_or("");
-                if !same_secret(presented, token) {
-                    return Err(Refusal::Token);
-                }
-            }
-            Some(_) => {}
-            None => {
-                if !self.loopback_hosts.contains(&host) {
-                    return Err(Refusal::Host(host));
-                }
-            }
-        }
-        if let Some(origin) = headers.get(header::ORIGIN) {
-            let origin = origin.to_str().unwrap_or("").to_ascii_lowercase();
-            let same = origin_authority(&origin) == Some(host.as_str());
-            if !(same || self.allowed_origins.contains(&origin)) {
-                return Err(Refusal::Origin(origin));
-            }
-        }
-        Ok(())
-    }
-}
-
-#[derive(Serialize)]
-#[serde(tag = "type", rename_all = "snake_case")]
-enum Outgoing<'a> {
-    State(&'a Snapshot),
-    Layout(&'a Layout),
-    Reply {
-        id: Option<serde_json::Value>,
-        ok: bool,
-        error: Option<String>,
-    },
-}
-
-fn reply_json(id: Option<serde_json::Value>, result: Result<(), &RequestError>) -> String {
-    let reply = Outgoing::Reply {
-        id,
-        ok: result.is_ok(),
-        error: result.err().map(|e| e.to_string()),
-    };
-    serde_json::to_string(&reply).unwrap_or_else(|_| r#"{"type":"reply","ok":false}"#.into())
-}
 
 #[derive(Clone)]
 struct App {
@@ -183,29 +39,22 @@ struct App {
     layout: Utf8Bytes,
 }
 
+/// What [`Authorised`] checks requests against.
+impl FromRef<App> for Arc<Settings> {
+    fn from_ref(app: &App) -> Self {
+        app.settings.clone()
+    }
+}
+
 impl App {
     /// Parses one client message and queues its request; the reply's JSON and its outcome.
     fn handle(&self, text: &str, peer: SocketAddr) -> (String, bool) {
         let latest = self.latest.borrow().clone();
         let outcome = match request::parse(text, latest.as_deref()) {
-            Ok(parsed)
-                if matches!(parsed.request, Request::Pause | Request::Resume)
-                    && !self.shared.pausable.load(Ordering::Relaxed) =>
-            {
-                Err((parsed.id, RequestError::NotPausable))
-            }
-            Ok(parsed) => {
-                let mut queue = match self.shared.requests.lock() {
-                    Ok(q) => q,
-                    Err(poisoned) => poisoned.into_inner(),
-                };
-                if queue.len() >= REQUEST_QUEUE {
-                    Err((parsed.id, RequestError::QueueFull))
-                } else {
-                    queue.push_back(parsed.request);
-                    Ok(parsed.id)
-                }
-            }
+            Ok(parsed) => match self.shared.accept(parsed.request) {
+                Ok(()) => Ok(parsed.id),
+                Err(e) => Err((parsed.id, e)),
+            },
             Err(e) => Err((None, e)),
         };
         match outcome {
@@ -216,37 +65,46 @@ impl App {
             }
         }
     }
-
-    fn refuse(&self, refusal: &Refusal, what: &str, peer: SocketAddr) -> Response {
-        let reason = refusal.reason();
-        eprintln!("viz: {what} from {peer} refused: {reason}");
-        let body = reply_json(None, Err(&RequestError::Invalid(reason)));
-        json_response(refusal.status(), body)
-    }
 }
 
-fn json_response(status: StatusCode, body: String) -> Response {
-    (
-        status,
-        [(
-            header::CONTENT_TYPE,
-            HeaderValue::from_static("application/json"),
-        )],
-        body,
-    )
-        .into_response()
+/// The routes' gates: what each needs and what the log calls it.
+enum PostRequest {}
+enum GetLayout {}
+enum GetState {}
+enum WebSocketRoute {}
+enum FrontEnd {}
+
+impl Gate for PostRequest {
+    const WHAT: &'static str = "POST /api/request";
+    const API: bool = true;
+}
+
+impl Gate for GetLayout {
+    const WHAT: &'static str = "GET /api/layout";
+    const API: bool = true;
+}
+
+impl Gate for GetState {
+    const WHAT: &'static str = "GET /api/state";
+    const API: bool = true;
+}
+
+impl Gate for WebSocketRoute {
+    const WHAT: &'static str = "WebSocket";
+    const API: bool = true;
+}
+
+impl Gate for FrontEnd {
+    const WHAT: &'static str = "GET";
+    const API: bool = false;
 }
 
 async fn post_request(
     State(app): State<App>,
-    ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    uri: Uri,
-    headers: HeaderMap,
+    authorised: Authorised<PostRequest>,
     body: Body,
 ) -> Response {
-    if let Err(r) = app.settings.authorise(&headers, uri.query(), true) {
-        return app.refuse(&r, "POST /api/request", peer);
-    }
+    let peer = authorised.peer;
     let bytes = match axum::body::to_bytes(body, MAX_MESSAGE_BYTES).await {
         Ok(b) => b,
         Err(_) => {
@@ -267,27 +125,11 @@ async fn post_request(
     json_response(status, reply)
 }
 
-async fn get_layout(
-    State(app): State<App>,
-    ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    uri: Uri,
-    headers: HeaderMap,
-) -> Response {
-    if let Err(r) = app.settings.authorise(&headers, uri.query(), true) {
-        return app.refuse(&r, "GET /api/layout", peer);
-    }
+async fn get_layout(State(app): State<App>, _: Authorised<GetLayout>) -> Response {
     json_response(StatusCode::OK, app.layout.as_str().to_string())
 }
 
-async fn get_state(
-    State(app): State<App>,
-    ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    uri: Uri,
-    headers: HeaderMap,
-) -> Response {
-    if let Err(r) = app.settings.authorise(&headers, uri.query(), true) {
-        return app.refuse(&r, "GET /api/state", peer);
-    }
+async fn get_state(State(app): State<App>, _: Authorised<GetState>) -> Response {
     let frame = app.frames.borrow().clone();
     match frame {
         Some(f) => json_response(StatusCode::OK, f.as_str().to_string()),
@@ -298,16 +140,14 @@ async fn get_state(
     }
 }
 
+/// The upgrade is read before the authorisation, as it always was: a malformed upgrade gets
+/// axum's own reply whoever sends it.
 async fn get_ws(
     State(app): State<App>,
-    ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    uri: Uri,
-    headers: HeaderMap,
     ws: WebSocketUpgrade,
+    authorised: Authorised<WebSocketRoute>,
 ) -> Response {
-    if let Err(r) = app.settings.authorise(&headers, uri.query(), true) {
-        return app.refuse(&r, "WebSocket", peer);
-    }
+    let peer = authorised.peer;
     ws.max_message_size(MAX_MESSAGE_BYTES)
         .on_upgrade(move |socket| client(socket, app, peer))
 }
@@ -354,15 +194,7 @@ async fn client(mut socket: WebSocket, app: App, peer: SocketAddr) {
     }
 }
 
-async fn get_asset(
-    State(app): State<App>,
-    ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    uri: Uri,
-    headers: HeaderMap,
-) -> Response {
-    if let Err(r) = app.settings.authorise(&headers, uri.query(), false) {
-        return app.refuse(&r, "GET", peer);
-    }
+async fn get_asset(_: Authorised<FrontEnd>, uri: Uri) -> Response {
     let path = uri.path().trim_start_matches('/');
     let path = if path.is_empty() { "index.html" } else { path };
     let Some(file) = Assets::get(path) else {
@@ -483,115 +315,5 @@ pub(crate) async fn serve(
             }
         }
         _ = shutdown => {}
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn settings(token: Option<&str>, origins: &[&str]) -> Settings {
-        let config = VizConfig {
-            allowed_origins: origins.iter().map(|s| s.to_string()).collect(),
-            ..VizConfig::default()
-        };
-        Settings::new(
-            &config,
-            token.map(String::from),
-            "127.0.0.1:8080".parse().unwrap(),
-        )
-    }
-
-    fn headers(pairs: &[(header::HeaderName, &str)]) -> HeaderMap {
-        let mut h = HeaderMap::new();
-        for (k, v) in pairs {
-            h.insert(k, HeaderValue::from_str(v).unwrap());
-        }
-        h
-    }
-
-    #[test]
-    fn loopback_without_token_checks_host_and_origin() {
-        let s = settings(None, &["http://supervisor:9000"]);
-        let host = (header::HOST, "127.0.0.1:8080");
-        assert_eq!(
-            s.authorise(&headers(std::slice::from_ref(&host)), None, true),
-            Ok(())
-        );
-        let page = (header::ORIGIN, "http://127.0.0.1:8080");
-        assert_eq!(
-            s.authorise(&headers(&[host.clone(), page]), None, true),
-            Ok(())
-        );
-        let listed = (header::ORIGIN, "http://supervisor:9000");
-        assert_eq!(
-            s.authorise(&headers(&[host.clone(), listed]), None, true),
-            Ok(())
-        );
-        let evil = (header::ORIGIN, "http://evil.example");
-        assert!(matches!(
-            s.authorise(&headers(&[host, evil]), None, true),
-            Err(Refusal::Origin(_))
-        ));
-        // DNS rebinding: the attacker's name resolves to 127.0.0.1; Origin and Host agree.
-        let rebound = [
-            (header::HOST, "evil.example:8080"),
-            (header::ORIGIN, "http://evil.example:8080"),
-        ];
-        assert!(matches!(
-            s.authorise(&headers(&rebound), None, false),
-            Err(Refusal::Host(_))
-        ));
-    }
-
-    #[test]
-    fn with_a_token_the_api_needs_it_and_files_do_not() {
-        let s = settings(Some("s3cret"), &[]);
-        let host = (header::HOST, "10.1.2.3:8080");
-        assert_eq!(
-            s.authorise(&headers(std::slice::from_ref(&host)), None, false),
-            Ok(())
-        );
-        assert_eq!(
-            s.authorise(&headers(std::slice::from_ref(&host)), None, true),
-            Err(Refusal::Token)
-        );
-        assert_eq!(
-            s.authorise(
-                &headers(std::slice::from_ref(&host)),
-                Some("token=s3cre"),
-                true
-            ),
-            Err(Refusal::Token)
-        );
-        assert_eq!(
-            s.authorise(
-                &headers(std::slice::from_ref(&host)),
-                Some("a=1&token=s3cret"),
-                true
-            ),
-            Ok(())
-        );
-        let bearer = (header::AUTHORIZATION, "Bearer s3cret");
-        assert_eq!(
-            s.authorise(&headers(&[host.clone(), bearer.clone()]), None, true),
-            Ok(())
-        );
-        let evil = (header::ORIGIN, "http://evil.example");
-        assert!(matches!(
-            s.authorise(&headers(&[host, bearer, evil]), None, true),
-            Err(Refusal::Origin(_))
-        ));
-    }
-
-    #[test]
-    fn secrets_compare_whole() {
-        assert!(same_secret("abc", "abc"));
-        assert!(!same_secret("abc", "abd"));
-        assert!(!same_secret("abc", "abcd"));
-        assert!(!same_secret("", "a"));
-        assert_eq!(origin_authority("http://h:1"), Some("h:1"));
-        assert_eq!(origin_authority("ftp://h"), None);
-        assert_eq!(origin_authority("http://h/x"), None);
     }
 }
