@@ -6,9 +6,9 @@
 use std::path::{Path, PathBuf};
 
 use ftc_host::campaign::{self, spec::Campaign, Plan, Shard};
-use ftc_host::error::InputError;
-use ftc_host::sim::scenario::{from_text, load};
 use ftc_host::sim::{run_scenario, RunOptions};
+use ftc_scenario::error::InputError;
+use ftc_scenario::{from_text, load};
 
 fn campaign_text(runs: usize) -> String {
     format!(
@@ -316,7 +316,7 @@ fn tune_writes_a_deterministic_fdd_file_that_runs_load() {
     );
 
     // The FDD file loads as ftc run and the HIL load it, and the image as the firmware does.
-    let loaded = ftc_host::fdd_file::load(&out.join("fdd-tuned.toml")).unwrap();
+    let loaded = ftc_scenario::fdd_file::load(&out.join("fdd-tuned.toml")).unwrap();
     assert_eq!(loaded, outcome.config);
     let image = std::fs::read(out.join("fdd-tuned.img")).unwrap();
     assert_eq!(

@@ -4,8 +4,8 @@
 
 use fcc::inputs::Input;
 use ftc_host::sim::run::Simulation;
-use ftc_host::sim::scenario::{from_text, LoadedScenario};
 use ftc_host::sim::{run_scenario, state_hash, RunOptions};
+use ftc_scenario::{from_text, LoadedScenario};
 
 const DEMO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
 

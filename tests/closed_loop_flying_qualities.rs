@@ -9,7 +9,7 @@
 //! all (the low-speed flight in moderate turbulence over 16 seeds).
 
 use ftc_host::sim::run::{CycleRecord, Simulation};
-use ftc_host::sim::scenario::from_text;
+use ftc_scenario::from_text;
 
 /// What one run measured.
 #[derive(Debug)]

@@ -5,7 +5,7 @@
 use fcc::fdd::{FddConfig, FddSystem};
 use fcc::inputs::INPUT_COUNT;
 use fcc::time::Instant;
-use ftc_host::fdd_file::FddFile;
+use ftc_scenario::fdd_file::FddFile;
 
 const FILE: &str = include_str!("../examples/fdd/two_channels.toml");
 const RECORDING: &str = include_str!("../examples/fdd/stuck_aileron.csv");

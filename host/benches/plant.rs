@@ -4,7 +4,8 @@
 //! `cargo bench -p ftc-host --bench plant`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use ftc_host::plant::{Plant, PlantConfig, TrimConditions, TurbulenceSeverity};
+use ftc_host::plant::{Plant, PlantConfig, TrimConditions};
+use ftc_scenario::TurbulenceSeverity;
 use std::hint::black_box;
 
 fn plant(rate_hz: f64) -> (Plant, [f64; 24]) {

@@ -16,7 +16,7 @@ mod jsbsim;
 use std::time::Instant;
 
 use ftc_host::sim::run::Simulation;
-use ftc_host::sim::scenario::{from_text, LoadedScenario};
+use ftc_scenario::{from_text, LoadedScenario};
 
 /// One closed-loop run: (wall time s, cycles, frames a cycle, final altitude m).
 fn fly(loaded: &LoadedScenario) -> anyhow::Result<(f64, u64, u64, f64)> {

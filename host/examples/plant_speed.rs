@@ -26,10 +26,8 @@ use std::io::Write;
 use std::time::Instant;
 
 use fcc::inputs::Input;
-use ftc_host::plant::{
-    DiscreteGust, Plant, PlantConfig, SensorConfig, SensorOutputs, TrimConditions,
-    TurbulenceSeverity,
-};
+use ftc_host::plant::{Plant, PlantConfig, SensorConfig, SensorOutputs, TrimConditions};
+use ftc_scenario::{DiscreteGust, TurbulenceSeverity};
 
 /// What the commands and the air do during the run.
 #[derive(Clone, Copy, PartialEq)]

@@ -6,8 +6,6 @@
 
 pub mod campaign;
 pub mod cli;
-pub mod error;
-pub mod fdd_file;
 pub mod hil;
 pub mod plant;
 pub mod replay;

@@ -4,7 +4,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use ftc_host::cli::{run, Cli};
-use ftc_host::error::{InputError, EXIT_BAD_INPUT};
+use ftc_scenario::error::{InputError, EXIT_BAD_INPUT};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();

@@ -14,7 +14,7 @@ use std::io::{Read, Write};
 use fcc::fdd::{ChannelSample, ChannelState, ChannelStatus, FddConfig, FddSystem};
 use fcc::time::Instant;
 
-use crate::error::InputError;
+use ftc_scenario::error::InputError;
 
 /// What a replay found, per channel.
 #[derive(Clone, Debug, PartialEq)]

@@ -10,9 +10,10 @@ use std::time::{Duration, Instant};
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
 use fcc::inputs::Input;
-use ftc_host::plant::{ActuatorFaultKind, Plant, PlantConfig, TrimConditions};
+use ftc_host::plant::{Plant, PlantConfig, TrimConditions};
 use ftc_host::viz::fgfs::NetFdm;
 use ftc_host::viz::{FccView, Request, Snapshot, VizConfig, VizServer};
+use ftc_scenario::ActuatorFaultKind;
 
 fn snapshot(t_s: f64) -> Snapshot {
     let config = PlantConfig::trimmed(&TrimConditions::new(3000.0, 200.0), 1).unwrap();

@@ -16,11 +16,11 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use ftc_host::cli::hil::{budget_of, timing_text, write_atomically};
-use ftc_host::error::{InputError, EXIT_BAD_INPUT};
 use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
 use ftc_host::hil::timing::Budget;
-use ftc_host::hil::{session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
-use ftc_host::sim::scenario;
+use ftc_host::hil::{with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use ftc_scenario::error::{InputError, EXIT_BAD_INPUT};
+use ftc_scenario::scenario::{self, session_scenario};
 
 /// The FCC on the bus.
 #[derive(Debug, Parser)]

@@ -24,8 +24,8 @@ use serde::Serialize;
 
 use crate::campaign::spec::{Campaign, ClearanceCase, DrawnFault, BOX_DIMENSIONS};
 use crate::plant::rng::Rng;
-use crate::plant::TurbulenceSeverity;
 use crate::sim::RunOptions;
+use ftc_scenario::TurbulenceSeverity;
 
 /// The worst case found for one criterion.
 #[derive(Clone, Debug, PartialEq, Serialize)]

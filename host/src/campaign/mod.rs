@@ -31,11 +31,11 @@ use rayon::prelude::*;
 use crate::campaign::metrics::Metrics;
 use crate::campaign::record::RunRecord;
 use crate::campaign::spec::{Campaign, FaultKind, RunCase};
-use crate::error::InputError;
-use crate::plant::ActuatorFaultKind;
-use crate::sim::scenario::{LoadedScenario, Scenario};
 use crate::sim::summary::fnv1a;
 use crate::sim::RunOptions;
+use ftc_scenario::error::InputError;
+use ftc_scenario::ActuatorFaultKind;
+use ftc_scenario::{LoadedScenario, Scenario};
 
 /// One of N deterministic partitions of a campaign: run i belongs to shard i mod N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -206,7 +206,9 @@ pub fn run_scenario_text(
         .map_err(|e| InputError::new(format!("{}: cannot write: {e}", scenario.name)))?;
     let parsed = Scenario::parse(&text, &scenario.name)?;
     let fdd = match &campaign.fdd_text {
-        Some(fdd) => crate::fdd_file::FddFile::parse(fdd, "fdd.toml")?.to_config("fdd.toml")?,
+        Some(fdd) => {
+            ftc_scenario::fdd_file::FddFile::parse(fdd, "fdd.toml")?.to_config("fdd.toml")?
+        }
         None => fcc::fdd::FddConfig::standard(parsed.fcc_period_s() as f32),
     };
     Ok((

@@ -40,7 +40,7 @@
 //!
 //! Run `i` draws everything from its own stream `(seed, i)`, so it does not depend on which
 //! other runs exist, on the order runs are flown in, on threads or on shards. Its scenario is an
-//! ordinary scenario file ([`crate::sim::scenario::Scenario`]); the campaign flies the text it
+//! ordinary scenario file ([`ftc_scenario::Scenario`]); the campaign flies the text it
 //! writes to `runs/NNNNN.toml`, so `ftc run` on that file flies the same run.
 
 use std::path::{Path, PathBuf};
@@ -48,10 +48,10 @@ use std::path::{Path, PathBuf};
 use fcc::inputs::{Input, InputKind};
 use serde::{Deserialize, Serialize};
 
-use crate::error::InputError;
 use crate::plant::rng::Rng;
-use crate::plant::{ActuatorFault, ActuatorFaultKind, OscillationMode, TurbulenceSeverity};
-use crate::sim::scenario::{AeroScale, Environment, Initial, Scenario, Uncertainty};
+use ftc_scenario::error::InputError;
+use ftc_scenario::{ActuatorFault, ActuatorFaultKind, OscillationMode, TurbulenceSeverity};
+use ftc_scenario::{AeroScale, Environment, Initial, Scenario, Uncertainty};
 
 /// A closed interval `[low, high]`, drawn uniformly.
 pub type Range = [f64; 2];
@@ -82,7 +82,7 @@ pub struct FlightSpace {
 }
 
 fn default_weight() -> Range {
-    [crate::plant::trim::DEFAULT_WEIGHT_KG; 2]
+    [ftc_scenario::DEFAULT_WEIGHT_KG; 2]
 }
 
 fn default_turbulence() -> Vec<TurbulenceSeverity> {
@@ -328,7 +328,7 @@ fn default_fcc_rate() -> u32 {
 }
 
 fn default_plant_rate() -> f64 {
-    crate::sim::scenario::default_plant_rate_hz(default_fcc_rate())
+    ftc_scenario::default_plant_rate_hz(default_fcc_rate())
 }
 
 fn default_reference() -> bool {
@@ -400,14 +400,14 @@ impl Campaign {
     pub fn parse(text: &str, origin: &str, base: &Path) -> Result<Campaign, InputError> {
         let mut file: CampaignFile =
             toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
-        if !crate::sim::scenario::names_key(text, "plant_rate_hz") {
-            file.plant_rate_hz = crate::sim::scenario::default_plant_rate_hz(file.fcc_rate_hz);
+        if !ftc_scenario::names_key(text, "plant_rate_hz") {
+            file.plant_rate_hz = ftc_scenario::default_plant_rate_hz(file.fcc_rate_hz);
         }
         file.check(origin)?;
         let fdd_text = match &file.fdd {
             Some(path) => {
                 let resolved = base.join(path);
-                crate::fdd_file::load(&resolved)?;
+                ftc_scenario::fdd_file::load(&resolved)?;
                 Some(std::fs::read_to_string(&resolved).map_err(|e| {
                     InputError::new(format!("{}: cannot read: {e}", resolved.display()))
                 })?)

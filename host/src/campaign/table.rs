@@ -24,9 +24,9 @@ use parquet::schema::types::Type;
 
 use crate::campaign::record::RunRecord;
 use crate::campaign::spec::{DrawnFault, FaultKind, RunCase};
-use crate::error::InputError;
-use crate::plant::TurbulenceSeverity;
-use crate::sim::scenario::{AeroScale, Initial, Uncertainty};
+use ftc_scenario::error::InputError;
+use ftc_scenario::TurbulenceSeverity;
+use ftc_scenario::{AeroScale, Initial, Uncertainty};
 
 /// One cell.
 #[derive(Clone, Debug, PartialEq)]

@@ -31,7 +31,7 @@
 //! **The chosen point** of each channel's front: no false alarm first (the practice for
 //! flight actuator monitoring: zero false alarms), then the shortest delay, then the smallest
 //! detectable fault. It is written as an FDD file (`fdd-tuned.toml`, the format of
-//! [`crate::fdd_file`]: a scenario's `fdd = "..."`, the HIL and `ftc run` load it) and as the
+//! [`ftc_scenario::fdd_file`]: a scenario's `fdd = "..."`, the HIL and `ftc run` load it) and as the
 //! firmware's image (`fdd-tuned.img`).
 
 use std::fmt::Write as _;
@@ -574,7 +574,7 @@ pub fn tune(
     config
         .validate()
         .map_err(|e| anyhow::anyhow!("tuned configuration: {e}"))?;
-    let file = crate::fdd_file::FddFile::from_config(&config);
+    let file = ftc_scenario::fdd_file::FddFile::from_config(&config);
     let text = format!(
         "# Tuned by ftc tune on campaign {:?} ({} flights, seed {}); see docs/campaign.md.\n{}",
         campaign.file.name,

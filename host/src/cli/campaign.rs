@@ -115,7 +115,8 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
 }
 
 fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
-    let missing = |what: &str| crate::error::InputError::new(format!("ftc campaign: {what}"));
+    let missing =
+        |what: &str| ftc_scenario::error::InputError::new(format!("ftc campaign: {what}"));
     let path = args
         .campaign
         .as_ref()

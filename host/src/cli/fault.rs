@@ -10,7 +10,7 @@ use clap::{Args, Subcommand, ValueEnum};
 use fcc::inputs::Input;
 use serde_json::json;
 
-use crate::error::InputError;
+use ftc_scenario::error::InputError;
 
 /// The fault subcommands.
 #[derive(Debug, Subcommand)]

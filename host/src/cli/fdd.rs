@@ -6,8 +6,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 
-use crate::error::InputError;
 use crate::replay::{replay, report, ReplayError};
+use ftc_scenario::error::InputError;
 
 /// `ftc fdd` subcommands.
 #[derive(Debug, Subcommand)]
@@ -44,7 +44,7 @@ pub struct StandardArgs {
 pub fn run(command: FddCommand) -> anyhow::Result<()> {
     match command {
         FddCommand::Replay(args) => {
-            let config = crate::fdd_file::load(&args.config)?;
+            let config = ftc_scenario::fdd_file::load(&args.config)?;
             let origin = args.input.display().to_string();
             let input = File::open(&args.input)
                 .map_err(|e| InputError::new(format!("{origin}: cannot open: {e}")))?;
@@ -74,7 +74,7 @@ pub fn run(command: FddCommand) -> anyhow::Result<()> {
             config
                 .validate()
                 .map_err(|e| InputError::new(format!("--rate-hz {}: {e}", args.rate_hz)))?;
-            let file = crate::fdd_file::FddFile::from_config(&config);
+            let file = ftc_scenario::fdd_file::FddFile::from_config(&config);
             print!("{}", toml::to_string(&file)?);
             Ok(())
         }

@@ -16,12 +16,12 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::error::InputError;
 use crate::hil::fcc_side::FccReport;
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
 use crate::hil::timing::{Budget, TimingReport};
-use crate::hil::{load_budget, session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
-use crate::sim::scenario;
+use crate::hil::{load_budget, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use ftc_scenario::error::InputError;
+use ftc_scenario::scenario::{self, session_scenario};
 
 /// Arguments of `ftc hil`.
 #[derive(Debug, Args)]

@@ -5,9 +5,9 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::sim::scenario::{self, LoadedScenario};
 use crate::sim::summary::Summary;
 use crate::sim::{run_scenario, LogFormat, RunOptions};
+use ftc_scenario::scenario::{self, LoadedScenario};
 
 /// The demo scenario: the source document's Fig. 7 stuck aileron.
 pub const DEMO_SCENARIO: &str = include_str!("../../../scenarios/fig7-stuck-aileron.toml");
@@ -82,7 +82,7 @@ fn fly(
     let viz = match live.map(LiveArgs::viz_config) {
         Some(Some(config)) => {
             if !config.bind.ip().is_loopback() && config.token.as_deref().unwrap_or("").is_empty() {
-                return Err(crate::error::InputError::new(format!(
+                return Err(ftc_scenario::error::InputError::new(format!(
                     "--viz-bind {} is not a loopback address: give --viz-token",
                     config.bind
                 ))

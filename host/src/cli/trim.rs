@@ -5,10 +5,10 @@
 
 use clap::Args;
 
-use crate::error::InputError;
-use crate::plant::trim::DEFAULT_WEIGHT_KG;
 use crate::plant::{Plant, Trim, TrimConditions};
 use fcc::inputs::Input;
+use ftc_scenario::error::InputError;
+use ftc_scenario::DEFAULT_WEIGHT_KG;
 
 /// Arguments of `ftc trim`.
 #[derive(Debug, Args)]

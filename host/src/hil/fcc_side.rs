@@ -26,6 +26,9 @@
 
 use fcc::fcc::replay::OutputDigest;
 use fcc::fcc::{FccConfig, FccOutputs};
+use ftc_scenario::error::InputError;
+use ftc_scenario::{cycle_time_s, cycles_of, FalseAlarm, FaultAssessment, FaultSummary};
+use ftc_scenario::{LoadedScenario, Scenario};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{encode_heartbeat, Frame, Message, MessageMask, Repr};
@@ -34,13 +37,9 @@ use serde::{Deserialize, Serialize};
 use super::clock::{now_ns, sleep_until_ns, Schedule};
 use super::port::{BusPort, Link};
 use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
-use super::{cycles_of, Mode, SessionOnBus};
-use crate::error::InputError;
+use super::{Mode, SessionOnBus};
 use crate::sim::nodes::FccNode;
 pub use crate::sim::nodes::FCC_FRAMES;
-use crate::sim::run::cycle_time_s;
-use crate::sim::scenario::{LoadedScenario, Scenario};
-use crate::sim::summary::{Assessment, FalseAlarm, FaultSummary};
 
 /// All 17 messages the FCC reads: positions, sensors, cockpit (rows 8..25 of the table).
 const FCC_INPUTS: MessageMask = MessageMask::rows(COMMAND_FRAMES, FCC_INPUT_FRAMES);
@@ -54,7 +53,7 @@ const ANNOUNCE_PERIOD_NS: u64 = 100_000_000;
 pub struct FccSide {
     node: FccNode,
     scenario: Scenario,
-    assessment: Assessment,
+    assessment: FaultAssessment,
     digest: OutputDigest,
     meter: BusLoadMeter,
     cycles: u64,
@@ -72,7 +71,7 @@ impl FccSide {
         Ok(FccSide {
             node,
             scenario: scenario.clone(),
-            assessment: Assessment::new(scenario),
+            assessment: FaultAssessment::new(scenario),
             digest: OutputDigest::default(),
             meter: BusLoadMeter::default(),
             cycles: 0,
@@ -432,7 +431,7 @@ pub fn run<P: BusPort>(
     if !config.budget.is_empty() {
         timing.budget = Some(config.budget.check(&timing));
     }
-    let summary = side.assessment.clone().finish(0);
+    let summary = side.assessment.clone().finish();
     Ok(FccReport {
         scenario: loaded.scenario.name.clone(),
         bus,

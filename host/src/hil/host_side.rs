@@ -23,6 +23,7 @@
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
+use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
@@ -30,9 +31,8 @@ use serde::{Deserialize, Serialize};
 use super::clock::{now_ns, sleep_until_ns, Schedule};
 use super::port::{BusPort, Link};
 use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
-use super::{cycles_of, Mode, SessionOnBus};
+use super::{Mode, SessionOnBus};
 use crate::sim::run::Simulation;
-use crate::sim::scenario::LoadedScenario;
 use crate::sim::summary::fnv1a;
 use crate::sim::Live;
 
@@ -98,7 +98,7 @@ pub struct HilSummary {
     pub plant_state_hash: String,
     /// The FCC's fault summary, from its report (`--fcc-report`).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub faults: Option<Vec<crate::sim::summary::FaultSummary>>,
+    pub faults: Option<Vec<ftc_scenario::FaultSummary>>,
     /// Fault states as the FCC reported them on the bus.
     pub bus_fault_states: Vec<BusFaultEvent>,
     /// Faults injected from the web page's fault control panel (`--viz`); the FCC's report
@@ -144,7 +144,7 @@ pub struct HostSide {
 
 impl HostSide {
     /// The aircraft of `loaded`.
-    pub fn new(loaded: &LoadedScenario) -> Result<HostSide, crate::error::InputError> {
+    pub fn new(loaded: &LoadedScenario) -> Result<HostSide, ftc_scenario::error::InputError> {
         Ok(HostSide {
             simulation: Simulation::new(loaded)?,
             meter: BusLoadMeter::default(),
@@ -258,7 +258,7 @@ impl SessionOnBus for HostSession<'_> {
 }
 
 /// The serde `kind` of a fault, as scenario files name it.
-fn kind_name(fault: &crate::plant::ActuatorFault) -> String {
+fn kind_name(fault: &ftc_scenario::ActuatorFault) -> String {
     crate::viz::snapshot::fault_kind_name(&fault.kind).to_string()
 }
 

@@ -27,14 +27,11 @@ pub mod host_side;
 pub mod port;
 pub mod timing;
 
-use std::path::PathBuf;
-
-use fcc::fdd::FddConfig;
 use hil_bridge::MessageMask;
 use serde::{Deserialize, Serialize};
 
-use crate::error::InputError;
-use crate::sim::scenario::LoadedScenario;
+use ftc_scenario::error::InputError;
+use ftc_scenario::LoadedScenario;
 
 /// Untimed warm-up cycles a real-time session runs before its first release (0.5 s of
 /// simulated flight at 100 Hz): the cold first cycles of a traced guest run all fell in its
@@ -144,54 +141,6 @@ pub trait SessionOnBus {
     fn run<P: port::BusPort>(self, port: P) -> anyhow::Result<Self::Output>;
 }
 
-/// The scenario as a session runs it: at `rate_hz` if given (the plant rate becomes the
-/// smallest whole multiple of it at or above the scenario's, and the standard FDD bank is
-/// re-designed for the new sample time), for `duration_s` if given, with the FDD file `fdd`
-/// if given.
-pub fn session_scenario(
-    loaded: &LoadedScenario,
-    rate_hz: Option<u32>,
-    duration_s: Option<f64>,
-    fdd: Option<&PathBuf>,
-) -> Result<LoadedScenario, InputError> {
-    let mut out = loaded.clone();
-    let origin = out.scenario.name.clone();
-    if let Some(rate) = rate_hz.filter(|&r| r != out.scenario.fcc_rate_hz) {
-        if out.scenario.fdd.is_some() && fdd.is_none() {
-            return Err(InputError::new(format!(
-                "{origin}: the scenario's FDD file is designed for {} Hz; give --fdd for {rate} Hz",
-                out.scenario.fcc_rate_hz
-            )));
-        }
-        let scenario = &mut out.scenario;
-        scenario.fcc_rate_hz = rate;
-        let multiple = (scenario.plant_rate_hz / f64::from(rate.max(1)))
-            .ceil()
-            .max(1.0);
-        scenario.plant_rate_hz = multiple * f64::from(rate);
-        out.fdd = FddConfig::standard(scenario.fcc_period_s() as f32);
-    }
-    if let Some(duration) = duration_s {
-        out.scenario.duration_s = duration;
-    }
-    if let Some(path) = fdd {
-        out.fdd = crate::fdd_file::load(path)?;
-    }
-    out.scenario.check(&origin)?;
-    if (f64::from(out.fdd.ts_s) - out.scenario.fcc_period_s()).abs() > 1e-7 {
-        return Err(InputError::new(format!(
-            "{origin}: the FDD configuration's ts_s = {} does not match {} Hz",
-            out.fdd.ts_s, out.scenario.fcc_rate_hz
-        )));
-    }
-    Ok(out)
-}
-
-/// Cycles a session of `loaded` runs.
-pub fn cycles_of(loaded: &LoadedScenario) -> u64 {
-    (loaded.scenario.duration_s / loaded.scenario.fcc_period_s()).round() as u64
-}
-
 /// Reads a budget file's `[timing]` table.
 pub fn load_budget(path: &std::path::Path) -> Result<timing::Budget, InputError> {
     let origin = path.display();
@@ -208,7 +157,7 @@ mod tests {
 
     #[test]
     fn a_warm_up_runs_both_nodes_through_their_frames_every_cycle() {
-        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+        let loaded = ftc_scenario::load(std::path::Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../scenarios/fig7-stuck-aileron.toml"
         )))

@@ -20,8 +20,8 @@
 //!   where the fault left it.
 
 use super::aircraft::AircraftData;
-use super::faults::{is_active, ActuatorFault, ActuatorFaultKind, OscillationMode};
 use fcc::inputs::{Input, ACTUATORS, INPUT_COUNT, SURFACE_COUNT};
+use ftc_scenario::faults::{is_active, ActuatorFault, ActuatorFaultKind, OscillationMode};
 
 /// Time constant with which a disconnected surface settles at its float angle (s): an
 /// undamped surface would flutter, but the actuator's damping orifices keep it a lag. [E]

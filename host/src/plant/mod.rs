@@ -3,7 +3,9 @@
 //! block, sensors block).
 //!
 //! Owns the whole simulated aircraft between the FCC's commands u and its measurements y:
-//! - [`actuators`]: eq. (7)–(8) with the fault inputs f; [`faults`]: the fault schedule;
+//! - [`actuators`]: eq. (7)–(8) with the fault inputs f of the schedule ([`faults`], the
+//!   scenario's vocabulary: `ftc_scenario`); [`uncertainty`]: the aircraft data under a
+//!   scenario's parametric uncertainty;
 //! - [`dynamics`]: rigid body in six degrees of freedom (quaternion attitude, latitude,
 //!   longitude, altitude over a spherical earth) with four elastic modes in mean axes, and RK4;
 //! - [`aircraft`]: the data file with every number's source; [`atmosphere`]: ISA;
@@ -21,32 +23,28 @@ pub mod actuators;
 pub mod aircraft;
 pub mod atmosphere;
 pub mod dynamics;
-pub mod faults;
 pub mod modes;
 pub mod rng;
 pub mod sensors;
 pub mod trim;
 pub mod turbulence;
+pub mod uncertainty;
 
 pub use aircraft::{AircraftData, AircraftError};
-pub use faults::{
-    ActuatorFault, ActuatorFaultKind, FaultError, OscillationMode, SensorChannel, SensorFault,
-    SensorFaultKind,
-};
 pub use sensors::{SensorConfig, SensorOutputs};
 pub use trim::{Trim, TrimConditions, TrimError};
-pub use turbulence::{DiscreteGust, EnvironmentConfig, TurbulenceSeverity};
+pub use turbulence::EnvironmentConfig;
 
 use actuators::ActuatorBank;
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
 use dynamics::{
     euler_from_quaternion, ix, Aux, Frozen, Loads, Model, StateVector, SurfaceLoads, MODE_COUNT,
 };
-use faults::CHANNEL_COUNT;
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
+use ftc_scenario::faults::{self, ActuatorFault, FaultError, SensorFault, CHANNEL_COUNT};
 use sensors::Sensors;
 use serde::{Deserialize, Serialize};
-use turbulence::Turbulence;
+use turbulence::{GustProfile, Turbulence};
 
 /// Everything a run of the plant is built from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -656,6 +654,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ftc_scenario::{ActuatorFaultKind, DiscreteGust, OscillationMode, TurbulenceSeverity};
 
     fn cruise(seed: u64, turbulence: TurbulenceSeverity) -> (PlantConfig, [f64; INPUT_COUNT]) {
         let mut config =

@@ -9,9 +9,9 @@
 //! Guarantees: deterministic for a seed (stream 2 of the run's seed); a lost signal reads NaN,
 //! which `fcc::io::Measurements` treats as missing.
 
-use super::faults::{is_active, SensorChannel, SensorFault, SensorFaultKind, CHANNEL_COUNT};
 use super::rng::Rng;
 use fcc::inputs::INPUT_COUNT;
+use ftc_scenario::faults::{is_active, SensorChannel, SensorFault, SensorFaultKind, CHANNEL_COUNT};
 use serde::{Deserialize, Serialize};
 
 /// The model of one channel.

@@ -19,6 +19,7 @@ use super::dynamics::{
     dcm_body_to_ned, ix, quaternion_from_euler, Model, StateVector, MODE_COUNT, STATE_COUNT,
 };
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
+use ftc_scenario::DEFAULT_WEIGHT_KG;
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
@@ -50,9 +51,6 @@ pub struct TrimConditions {
     #[serde(default)]
     pub heading_rad: f64,
 }
-
-/// Default mass: the heavier tabulated weight (kg, 636,636 lbf).
-pub const DEFAULT_WEIGHT_KG: f64 = 288_773.0;
 
 impl TrimConditions {
     /// Clean, at the default weight, heading north from (0, 0).
@@ -453,6 +451,12 @@ impl Trim {
 mod tests {
     use super::super::{Plant, PlantConfig};
     use super::*;
+
+    #[test]
+    fn the_scenario_default_weight_is_the_heaviest_tabulated_one() {
+        let data = AircraftData::b747().expect("aircraft data");
+        assert_eq!(data.mass_range_kg().1, DEFAULT_WEIGHT_KG);
+    }
 
     #[test]
     fn cruise_and_approach_trim_to_plausible_747_values() {

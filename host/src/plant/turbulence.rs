@@ -1,7 +1,9 @@
 //! The air the aircraft flies through: steady wind, Dryden turbulence (MIL-F-8785C) and
 //! discrete 1−cosine gusts.
 //!
-//! Owns the environment configuration and the turbulence shaping filters. Guarantees:
+//! Owns the plant's environment configuration, the turbulence shaping filters and the gust's
+//! velocity profile ([`GustProfile`]); the severities and gusts a scenario names are
+//! `ftc_scenario`'s. Guarantees:
 //! - Intensities and scale lengths follow MIL-F-8785C: below 1000 ft σ_w = 0.1·W20,
 //!   σ_u = σ_v = σ_w/(0.177 + 0.000823·h)^0.4, L_w = h, L_u = L_v = h/(0.177 + 0.000823·h)^1.2
 //!   (h in ft); above 2000 ft L_u = L_v = 2·L_w = 1750 ft and σ_u = σ_v = σ_w from the
@@ -18,37 +20,11 @@
 //! velocity of the air, so they subtract from the aircraft's air-relative velocity.
 
 use super::rng::Rng;
+use ftc_scenario::{DiscreteGust, TurbulenceSeverity};
 use serde::{Deserialize, Serialize};
 
 const FT: f64 = 0.3048;
 const KNOT: f64 = 0.514_444;
-
-/// Turbulence severity (MIL-F-8785C).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TurbulenceSeverity {
-    /// Calm air.
-    #[default]
-    None,
-    /// Light: W20 = 15 kt, probability of exceedance 10⁻².
-    Light,
-    /// Moderate: W20 = 30 kt, 10⁻³.
-    Moderate,
-    /// Severe: W20 = 45 kt, 10⁻⁵.
-    Severe,
-}
-
-/// A discrete 1−cosine gust: v(x) = (V_m/2)·(1 − cos(π·x/d)) for 0 ≤ x ≤ 2d, x the distance
-/// flown since `t_start_s` (MIL-F-8785C discrete gust).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DiscreteGust {
-    /// Time the aircraft enters the gust (s).
-    pub t_start_s: f64,
-    /// Half-length d (m): the gust peaks d after its start.
-    pub half_length_m: f64,
-    /// Peak air velocity V_m along each body axis (m/s); vertical positive down.
-    pub amplitude_mps: [f64; 3],
-}
 
 /// The environment of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -232,9 +208,15 @@ impl Turbulence {
     }
 }
 
-impl DiscreteGust {
+/// The air velocity of a discrete gust along the flight path.
+pub trait GustProfile {
     /// The gust's air velocity along the body axes after flying `distance_m` into it.
-    pub fn velocity_mps(&self, distance_m: f64) -> [f64; 3] {
+    fn velocity_mps(&self, distance_m: f64) -> [f64; 3];
+}
+
+impl GustProfile for DiscreteGust {
+    /// v(x) = (V_m/2)·(1 − cos(π·x/d)) for 0 ≤ x ≤ 2d, zero outside (and for d ≤ 0).
+    fn velocity_mps(&self, distance_m: f64) -> [f64; 3] {
         if !(0.0..=2.0 * self.half_length_m).contains(&distance_m) || self.half_length_m <= 0.0 {
             return [0.0; 3];
         }

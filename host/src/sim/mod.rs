@@ -1,6 +1,5 @@
 //! The closed loop: scenarios, the two bus nodes, the run, and what a run writes.
 //!
-//! - [`scenario`]: the scenario file (initial condition, mission, environment, faults).
 //! - [`nodes`]: the aircraft node (with the cockpit) and the FCC node, which meet only through
 //!   bus frames.
 //! - [`run`]: the in-process loop over the in-memory bus, one FCC cycle at a time.
@@ -8,7 +7,6 @@
 pub mod nodes;
 pub mod output;
 pub mod run;
-pub mod scenario;
 pub mod summary;
 
 use std::path::PathBuf;
@@ -17,8 +15,8 @@ use fcc::inputs::Input;
 
 use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
 use crate::sim::run::Simulation;
-use crate::sim::scenario::LoadedScenario;
 use crate::sim::summary::{fnv1a, Assessment, Summary};
+use ftc_scenario::LoadedScenario;
 
 /// How a run reports.
 #[derive(Clone, Debug, Default)]
@@ -130,7 +128,7 @@ impl Live {
     pub(crate) fn handle_requests(
         &mut self,
         sim: &mut Simulation,
-    ) -> Vec<crate::plant::ActuatorFault> {
+    ) -> Vec<ftc_scenario::ActuatorFault> {
         use crate::viz::Request;
         let mut injected = Vec::new();
         let Some(server) = &self.server else {
@@ -141,7 +139,7 @@ impl Live {
             match request {
                 Request::InjectFault(fault) => {
                     match sim.aircraft_mut().plant_mut().inject_fault(fault) {
-                        Ok(()) => injected.push(crate::plant::ActuatorFault {
+                        Ok(()) => injected.push(ftc_scenario::ActuatorFault {
                             t_on_s: t_s,
                             ..fault
                         }),

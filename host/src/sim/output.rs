@@ -616,7 +616,7 @@ pub fn plot_flight(dir: &Path, title: &str, trace: &FlightTrace) -> anyhow::Resu
 mod tests {
     use super::*;
     use crate::sim::run::Simulation;
-    use crate::sim::scenario::from_text;
+    use ftc_scenario::from_text;
     use parquet::file::reader::{FileReader, SerializedFileReader};
     use parquet::record::RowAccessor;
 

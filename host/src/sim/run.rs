@@ -14,10 +14,13 @@ use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
 use hil_bridge::transport::LocalBus;
 use hil_bridge::Frame;
 
-use crate::error::InputError;
-use crate::plant::{AircraftData, Plant, PlantConfig, PlantState, SensorConfig, Trim};
+use crate::plant::{
+    AircraftData, EnvironmentConfig, Plant, PlantConfig, PlantState, SensorConfig, Trim,
+    TrimConditions,
+};
 use crate::sim::nodes::{AircraftNode, CockpitInputs, FccNode, AIRCRAFT_FRAMES};
-use crate::sim::scenario::{LoadedScenario, Scenario};
+use ftc_scenario::error::InputError;
+use ftc_scenario::{cycles_of, LoadedScenario, Scenario};
 
 /// Frames one direction of the bus holds: more than a cycle's worth either way.
 const BUS_CAPACITY: usize = 32;
@@ -73,7 +76,7 @@ impl Simulation {
         let scenario = &loaded.scenario;
         let origin = &scenario.name;
         let mut config = plant_config(scenario)?;
-        config.environment = scenario.environment_config();
+        config.environment = environment_config(scenario);
         config.actuator_faults = scenario.actuator_fault.clone();
         config.sensor_faults = scenario.sensor_fault.clone();
         config.sensors = SensorConfig::default();
@@ -103,7 +106,7 @@ impl Simulation {
                 airspeed_m_s: trimmed.calibrated_airspeed_mps as f32,
             },
         };
-        let cycles = (scenario.duration_s / scenario.fcc_period_s()).round() as u64;
+        let cycles = cycles_of(loaded);
         let record = CycleRecord {
             t_s: f64::NAN,
             plant: plant.state(),
@@ -251,15 +254,6 @@ impl Simulation {
     }
 }
 
-/// The time of cycle `k` of `scenario` as the plant counts it: whole plant steps times the
-/// plant step, so that a side without the plant (`fcc-hil`) reports the times `ftc run` does
-/// to the bit.
-pub fn cycle_time_s(scenario: &Scenario, k: u64) -> f64 {
-    let step_s = 1.0 / scenario.plant_rate_hz;
-    let steps_per_cycle = libm::round(scenario.fcc_period_s() / step_s).max(0.0) as u64;
-    k.saturating_mul(steps_per_cycle) as f64 * step_s
-}
-
 /// The plant's configuration before the run's environment, faults and rates: the aircraft as
 /// the scenario's `[uncertainty]` makes it (nominal without one), trimmed as it truly is. The
 /// FCC is not told: its models stay nominal.
@@ -267,17 +261,17 @@ pub fn plant_config(scenario: &Scenario) -> Result<PlantConfig, InputError> {
     let origin = &scenario.name;
     let bad = |e: String| InputError::new(format!("{origin}: initial condition: {e}"));
     let Some(uncertainty) = scenario.uncertainty else {
-        return PlantConfig::trimmed(&scenario.trim_conditions(), scenario.seed)
+        return PlantConfig::trimmed(&trim_conditions(scenario), scenario.seed)
             .map_err(|e| bad(e.to_string()));
     };
     let nominal = AircraftData::b747().map_err(|e| bad(e.to_string()))?;
-    let aircraft = uncertainty.apply(&nominal);
+    let aircraft = nominal.with_uncertainty(&uncertainty);
     let initial =
-        Trim::solve(&aircraft, &scenario.trim_conditions()).map_err(|e| bad(e.to_string()))?;
+        Trim::solve(&aircraft, &trim_conditions(scenario)).map_err(|e| bad(e.to_string()))?;
     Ok(PlantConfig {
         aircraft,
         initial,
-        environment: scenario.environment_config(),
+        environment: environment_config(scenario),
         actuator_faults: Vec::new(),
         sensor_faults: Vec::new(),
         sensors: SensorConfig::default(),
@@ -285,6 +279,32 @@ pub fn plant_config(scenario: &Scenario) -> Result<PlantConfig, InputError> {
         command_period_s: scenario.fcc_period_s(),
         surface_tau_scale: [uncertainty.actuator_tau_scale; SURFACE_COUNT],
     })
+}
+
+/// The trim conditions of the initial state (at the true mass, under uncertainty).
+pub fn trim_conditions(scenario: &Scenario) -> TrimConditions {
+    let mass_scale = scenario.uncertainty.map_or(1.0, |u| u.mass_scale);
+    TrimConditions {
+        altitude_m: scenario.initial.altitude_m,
+        airspeed_mps: scenario.initial.airspeed_mps,
+        weight_kg: scenario.initial.weight_kg * mass_scale,
+        flaps_deg: scenario.initial.flaps_deg,
+        temperature_offset_k: scenario.environment.temperature_offset_k,
+        latitude_rad: 0.0,
+        longitude_rad: 0.0,
+        heading_rad: scenario.initial.heading_deg.to_radians(),
+    }
+}
+
+/// The plant's environment: the scenario's air, with its seed.
+pub fn environment_config(scenario: &Scenario) -> EnvironmentConfig {
+    EnvironmentConfig {
+        seed: scenario.seed,
+        temperature_offset_k: scenario.environment.temperature_offset_k,
+        wind_ned_mps: scenario.environment.wind_ned_mps,
+        turbulence: scenario.environment.turbulence,
+        gusts: scenario.environment.gusts.clone(),
+    }
 }
 
 /// The pressure altitude the air-data sensor reports at geometric altitude `altitude_m` (the
@@ -301,6 +321,7 @@ fn pressure_altitude_m(altitude_m: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ftc_scenario::cycle_time_s;
 
     #[test]
     fn cycle_times_are_the_plants_to_the_bit() {
@@ -308,7 +329,7 @@ mod tests {
             "name = \"t\"\nseed = 1\nduration_s = 0.5\nfcc_rate_hz = 120\n",
             "plant_rate_hz = 1200.0\n[initial]\naltitude_m = 3000.0\nairspeed_mps = 200.0\n"
         );
-        let loaded = crate::sim::scenario::from_text(text, "t").unwrap();
+        let loaded = ftc_scenario::from_text(text, "t").unwrap();
         let mut sim = Simulation::new(&loaded).unwrap();
         let mut k = 0;
         while !sim.finished() {

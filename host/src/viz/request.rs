@@ -13,7 +13,7 @@
 //! {"type": "pause"}   {"type": "resume"}
 //! ```
 //!
-//! The fault object is the scenario file's (`crate::plant::ActuatorFaultKind`, SI units:
+//! The fault object is the scenario file's (`ftc_scenario::ActuatorFaultKind`, SI units:
 //! rad, rad/s, Hz) and is checked as the plant checks a scheduled fault; pilot inputs must be
 //! finite and within their travel. Anything else is a [`RequestError`] and produces no request.
 
@@ -23,8 +23,8 @@ use fcc::control::autopilot::{
 use fcc::inputs::Input;
 use serde::Deserialize;
 
-use crate::plant::faults::input_by_name;
-use crate::plant::{ActuatorFault, ActuatorFaultKind};
+use ftc_scenario::faults::input_by_name;
+use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
 
 use super::snapshot::Snapshot;
 

@@ -20,7 +20,8 @@ use hil_bridge::{ChannelMonitor, MonitorTable};
 use serde::Serialize;
 
 use crate::plant::dynamics::MODE_COUNT;
-use crate::plant::{ActuatorFault, ActuatorFaultKind, PlantState};
+use crate::plant::PlantState;
+use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
 
 const MPS_TO_KT: f64 = 3600.0 / 1852.0;
 

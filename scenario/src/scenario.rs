@@ -56,6 +56,10 @@
 //! the initial condition and mission use degrees where the key says `_deg`. Unknown keys,
 //! unknown input names, missing keys, and negative or inverted times are errors that name what
 //! is wrong and where.
+//!
+//! A session may run a scenario at another rate or for another duration
+//! ([`session_scenario`]); both sides count its cycles ([`cycles_of`]) and their times
+//! ([`cycle_time_s`]) the same way.
 
 use std::path::{Path, PathBuf};
 
@@ -65,10 +69,10 @@ use fcc::control::autopilot::{
 use fcc::fdd::FddConfig;
 use serde::{Deserialize, Serialize};
 
+use crate::environment::Environment;
 use crate::error::InputError;
-use crate::plant::{
-    ActuatorFault, EnvironmentConfig, SensorFault, TrimConditions, TurbulenceSeverity,
-};
+use crate::faults::{ActuatorFault, SensorFault};
+use crate::uncertainty::Uncertainty;
 
 /// The initial, trimmed flight condition.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -89,26 +93,13 @@ pub struct Initial {
     pub flaps_deg: f64,
 }
 
-fn default_weight() -> f64 {
-    crate::plant::trim::DEFAULT_WEIGHT_KG
-}
+/// The mass a file that names none flies at: the heavier tabulated weight of the aircraft data
+/// (kg, 636,636 lbf; `host/data/b747.toml`, whose heaviest mass point a test of the host's
+/// plant holds this to).
+pub const DEFAULT_WEIGHT_KG: f64 = 288_773.0;
 
-/// Environment of the run.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Environment {
-    /// Dryden turbulence severity.
-    #[serde(default)]
-    pub turbulence: TurbulenceSeverity,
-    /// Steady wind (m/s, north, east, down: the air's velocity).
-    #[serde(default)]
-    pub wind_ned_mps: [f64; 3],
-    /// ISA temperature offset (K).
-    #[serde(default)]
-    pub temperature_offset_k: f64,
-    /// Discrete 1−cosine gusts.
-    #[serde(default)]
-    pub gusts: Vec<crate::plant::DiscreteGust>,
+fn default_weight() -> f64 {
+    DEFAULT_WEIGHT_KG
 }
 
 /// Autopilot targets from `t_s` on; an absent target leaves that axis as it was.
@@ -148,185 +139,6 @@ pub struct PilotSegment {
     /// Pedals, −1..1.
     #[serde(default)]
     pub pedals: f64,
-}
-
-/// Scale factors of named aerodynamic derivatives (every Mach point and flap setting).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AeroScale {
-    /// Cmα (static stability).
-    #[serde(default = "one")]
-    pub cm_alpha: f64,
-    /// Cmq (pitch damping).
-    #[serde(default = "one")]
-    pub cm_q: f64,
-    /// Clβ (dihedral effect).
-    #[serde(default = "one")]
-    pub cl_beta: f64,
-    /// Clp (roll damping).
-    #[serde(default = "one")]
-    pub cl_p: f64,
-    /// Cnβ (directional stability).
-    #[serde(default = "one")]
-    pub cn_beta: f64,
-    /// Cnr (yaw damping).
-    #[serde(default = "one")]
-    pub cn_r: f64,
-    /// Every control derivative: ailerons, spoilers, elevators, stabilizer, rudder.
-    #[serde(default = "one")]
-    pub control_effectiveness: f64,
-}
-
-impl Default for AeroScale {
-    fn default() -> Self {
-        Self {
-            cm_alpha: 1.0,
-            cm_q: 1.0,
-            cl_beta: 1.0,
-            cl_p: 1.0,
-            cn_beta: 1.0,
-            cn_r: 1.0,
-            control_effectiveness: 1.0,
-        }
-    }
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-fn ones3() -> [f64; 3] {
-    [1.0; 3]
-}
-
-/// Parametric uncertainty of the simulated aircraft against its data file. It changes the plant
-/// only (the aircraft is trimmed as it truly is); the FCC's on-board model stays nominal, which
-/// is what a robustness assessment needs.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Uncertainty {
-    /// True mass over `initial.weight_kg` (the inertia follows the mass table at the true mass).
-    #[serde(default = "one")]
-    pub mass_scale: f64,
-    /// Centre of gravity shift from the data's reference, forward positive (m). The moments of
-    /// the aerodynamic forces are transferred to the shifted point (Cm −= Δx/c̄·CL terms,
-    /// Cn −= Δx/b·CY terms), the surfaces', engines' and sensor's arms move by Δx; the inertia's
-    /// parallel-axis change (m·Δx², under 0.1 % for a metre) is neglected.
-    #[serde(default)]
-    pub cg_shift_m: f64,
-    /// Ixx, Iyy, Izz scale factors.
-    #[serde(default = "ones3")]
-    pub inertia_scale: [f64; 3],
-    /// Aerodynamic derivative scale factors.
-    #[serde(default)]
-    pub aero_scale: AeroScale,
-    /// Scale of every surface actuator's time constant τ.
-    #[serde(default = "one")]
-    pub actuator_tau_scale: f64,
-}
-
-impl Default for Uncertainty {
-    fn default() -> Self {
-        Self {
-            mass_scale: 1.0,
-            cg_shift_m: 0.0,
-            inertia_scale: [1.0; 3],
-            aero_scale: AeroScale::default(),
-            actuator_tau_scale: 1.0,
-        }
-    }
-}
-
-impl Uncertainty {
-    /// Checks that every factor is positive and finite and the shift finite.
-    pub fn check(&self) -> Result<(), String> {
-        let a = &self.aero_scale;
-        let factors = [
-            ("mass_scale", self.mass_scale),
-            ("inertia_scale[0]", self.inertia_scale[0]),
-            ("inertia_scale[1]", self.inertia_scale[1]),
-            ("inertia_scale[2]", self.inertia_scale[2]),
-            ("actuator_tau_scale", self.actuator_tau_scale),
-            ("aero_scale.cm_alpha", a.cm_alpha),
-            ("aero_scale.cm_q", a.cm_q),
-            ("aero_scale.cl_beta", a.cl_beta),
-            ("aero_scale.cl_p", a.cl_p),
-            ("aero_scale.cn_beta", a.cn_beta),
-            ("aero_scale.cn_r", a.cn_r),
-            ("aero_scale.control_effectiveness", a.control_effectiveness),
-        ];
-        for (name, value) in factors {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} = {value} must be positive and finite"));
-            }
-        }
-        if !(self.cg_shift_m.is_finite() && self.cg_shift_m.abs() <= 5.0) {
-            return Err(format!(
-                "cg_shift_m = {} must be within ±5 m",
-                self.cg_shift_m
-            ));
-        }
-        Ok(())
-    }
-
-    /// The aircraft as it truly is: `nominal` with these factors applied.
-    pub fn apply(&self, nominal: &crate::plant::AircraftData) -> crate::plant::AircraftData {
-        let mut data = nominal.clone();
-        let [sx, sy, sz] = self.inertia_scale;
-        for m in &mut data.mass {
-            m.ixx_kgm2 *= sx;
-            m.iyy_kgm2 *= sy;
-            m.izz_kgm2 *= sz;
-            m.ixz_kgm2 *= (sx * sz).sqrt();
-        }
-        let dx = self.cg_shift_m;
-        let (kc, kb) = (
-            dx / data.geometry.mean_chord_m,
-            dx / data.geometry.wing_span_m,
-        );
-        let a = &self.aero_scale;
-        for point in data.aero.iter_mut().flat_map(|c| c.point.iter_mut()) {
-            point.cm_alpha *= a.cm_alpha;
-            point.cm_q *= a.cm_q;
-            point.cl_beta *= a.cl_beta;
-            point.cl_p *= a.cl_p;
-            point.cn_beta *= a.cn_beta;
-            point.cn_r *= a.cn_r;
-            let e = a.control_effectiveness;
-            for d in [
-                &mut point.cl_delta_a,
-                &mut point.cn_delta_a,
-                &mut point.cl_delta_e,
-                &mut point.cm_delta_e,
-                &mut point.cl_ih,
-                &mut point.cm_ih,
-                &mut point.cy_delta_r,
-                &mut point.cll_delta_r,
-                &mut point.cn_delta_r,
-                &mut point.spoiler_scale,
-            ] {
-                *d *= e;
-            }
-            // M about a point Δx ahead of the reference: M − Δx·L (and N − Δx·Y).
-            point.cm0 -= kc * point.cl0;
-            point.cm_alpha -= kc * point.cl_alpha;
-            point.cm_q -= kc * point.cl_q;
-            point.cm_delta_e -= kc * point.cl_delta_e;
-            point.cm_ih -= kc * point.cl_ih;
-            point.cn_beta -= kb * point.cy_beta;
-            point.cn_p -= kb * point.cy_p;
-            point.cn_r -= kb * point.cy_r;
-            point.cn_delta_r -= kb * point.cy_delta_r;
-        }
-        for surface in &mut data.surface {
-            surface.x_arm_m += dx;
-        }
-        for engine in &mut data.engines.position {
-            engine.x_m -= dx;
-        }
-        data.sensor_station.x_m -= dx;
-        data
-    }
 }
 
 /// A scenario file.
@@ -396,7 +208,7 @@ pub fn default_plant_rate_hz(fcc_rate_hz: u32) -> f64 {
 }
 
 /// Whether the TOML `text` (already parsed once) sets `key` at its top level.
-pub(crate) fn names_key(text: &str, key: &str) -> bool {
+pub fn names_key(text: &str, key: &str) -> bool {
     text.parse::<toml::Table>()
         .is_ok_and(|table| table.contains_key(key))
 }
@@ -508,32 +320,6 @@ impl Scenario {
         1.0 / f64::from(self.fcc_rate_hz)
     }
 
-    /// The trim conditions of the initial state (at the true mass, under uncertainty).
-    pub fn trim_conditions(&self) -> TrimConditions {
-        let mass_scale = self.uncertainty.map_or(1.0, |u| u.mass_scale);
-        TrimConditions {
-            altitude_m: self.initial.altitude_m,
-            airspeed_mps: self.initial.airspeed_mps,
-            weight_kg: self.initial.weight_kg * mass_scale,
-            flaps_deg: self.initial.flaps_deg,
-            temperature_offset_k: self.environment.temperature_offset_k,
-            latitude_rad: 0.0,
-            longitude_rad: 0.0,
-            heading_rad: self.initial.heading_deg.to_radians(),
-        }
-    }
-
-    /// The plant's environment.
-    pub fn environment_config(&self) -> EnvironmentConfig {
-        EnvironmentConfig {
-            seed: self.seed,
-            temperature_offset_k: self.environment.temperature_offset_k,
-            wind_ned_mps: self.environment.wind_ned_mps,
-            turbulence: self.environment.turbulence,
-            gusts: self.environment.gusts.clone(),
-        }
-    }
-
     /// The modes and targets in force at `t_s`, starting from `initial`.
     pub fn modes_at(&self, t_s: f64, initial: ModeSelection) -> ModeSelection {
         let mut modes = initial;
@@ -616,6 +402,63 @@ pub fn from_text(text: &str, origin: &str) -> Result<LoadedScenario, InputError>
     Ok(LoadedScenario { scenario, fdd })
 }
 
+/// The scenario as a session runs it: at `rate_hz` if given (the plant rate becomes the
+/// smallest whole multiple of it at or above the scenario's, and the standard FDD bank is
+/// re-designed for the new sample time), for `duration_s` if given, with the FDD file `fdd`
+/// if given.
+pub fn session_scenario(
+    loaded: &LoadedScenario,
+    rate_hz: Option<u32>,
+    duration_s: Option<f64>,
+    fdd: Option<&PathBuf>,
+) -> Result<LoadedScenario, InputError> {
+    let mut out = loaded.clone();
+    let origin = out.scenario.name.clone();
+    if let Some(rate) = rate_hz.filter(|&r| r != out.scenario.fcc_rate_hz) {
+        if out.scenario.fdd.is_some() && fdd.is_none() {
+            return Err(InputError::new(format!(
+                "{origin}: the scenario's FDD file is designed for {} Hz; give --fdd for {rate} Hz",
+                out.scenario.fcc_rate_hz
+            )));
+        }
+        let scenario = &mut out.scenario;
+        scenario.fcc_rate_hz = rate;
+        let multiple = (scenario.plant_rate_hz / f64::from(rate.max(1)))
+            .ceil()
+            .max(1.0);
+        scenario.plant_rate_hz = multiple * f64::from(rate);
+        out.fdd = FddConfig::standard(scenario.fcc_period_s() as f32);
+    }
+    if let Some(duration) = duration_s {
+        out.scenario.duration_s = duration;
+    }
+    if let Some(path) = fdd {
+        out.fdd = crate::fdd_file::load(path)?;
+    }
+    out.scenario.check(&origin)?;
+    if (f64::from(out.fdd.ts_s) - out.scenario.fcc_period_s()).abs() > 1e-7 {
+        return Err(InputError::new(format!(
+            "{origin}: the FDD configuration's ts_s = {} does not match {} Hz",
+            out.fdd.ts_s, out.scenario.fcc_rate_hz
+        )));
+    }
+    Ok(out)
+}
+
+/// Cycles a run of `loaded` flies: its duration in whole FCC periods.
+pub fn cycles_of(loaded: &LoadedScenario) -> u64 {
+    (loaded.scenario.duration_s / loaded.scenario.fcc_period_s()).round() as u64
+}
+
+/// The time of cycle `k` of `scenario` as the plant counts it: whole plant steps times the
+/// plant step, so that a side without the plant (`fcc-hil`) reports the times `ftc run` does
+/// to the bit.
+pub fn cycle_time_s(scenario: &Scenario, k: u64) -> f64 {
+    let step_s = 1.0 / scenario.plant_rate_hz;
+    let steps_per_cycle = libm::round(scenario.fcc_period_s() / step_s).max(0.0) as u64;
+    k.saturating_mul(steps_per_cycle) as f64 * step_s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -649,6 +492,43 @@ mod tests {
         let refused = with_rates("plant_rate_hz = 450").expect_err("450 Hz is not 100 Hz's");
         assert!(
             refused.to_string().contains("plant_rate_hz = 450"),
+            "{refused}"
+        );
+    }
+
+    #[test]
+    fn a_cycle_is_a_whole_number_of_plant_steps() {
+        let scenario = with_rates("fcc_rate_hz = 120\nplant_rate_hz = 1200").expect("parses");
+        let step_s: f64 = 1.0 / 1200.0;
+        assert_eq!(cycle_time_s(&scenario, 0), 0.0);
+        assert_eq!(
+            cycle_time_s(&scenario, 3).to_bits(),
+            (30.0 * step_s).to_bits()
+        );
+        let loaded = LoadedScenario {
+            fdd: FddConfig::standard(scenario.fcc_period_s() as f32),
+            scenario,
+        };
+        assert_eq!(cycles_of(&loaded), 120);
+    }
+
+    #[test]
+    fn a_session_at_another_rate_gets_a_multiple_plant_rate_and_a_bank_for_it() {
+        let scenario = with_rates("fcc_rate_hz = 100\nplant_rate_hz = 1000").expect("parses");
+        let loaded = LoadedScenario {
+            fdd: FddConfig::standard(scenario.fcc_period_s() as f32),
+            scenario,
+        };
+        let session = session_scenario(&loaded, Some(150), Some(2.0), None).expect("runs");
+        assert_eq!(session.scenario.fcc_rate_hz, 150);
+        assert_eq!(session.scenario.plant_rate_hz, 1050.0);
+        assert_eq!(session.scenario.duration_s, 2.0);
+        assert_eq!(session.fdd, FddConfig::standard((1.0_f64 / 150.0) as f32));
+        let mut with_file = loaded.clone();
+        with_file.scenario.fdd = Some(PathBuf::from("fdd.toml"));
+        let refused = session_scenario(&with_file, Some(150), None, None).expect_err("no --fdd");
+        assert!(
+            refused.to_string().contains("give --fdd for 150 Hz"),
             "{refused}"
         );
     }

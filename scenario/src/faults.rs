@@ -3,7 +3,9 @@
 //! Owns the fault descriptions a scenario file names (serde, snake_case tags) and their checks.
 //! Every fault acts from `t_on_s` (inclusive) to `t_off_s` (exclusive, `None` = to the end); after
 //! `t_off_s` the device works normally again. The actuator faults are the "additional inputs f"
-//! of eq. (7) in the source document (section 3.1.1); their effect is modelled in `actuators`.
+//! of eq. (7) in the source document (section 3.1.1). Their effect is modelled by the host's
+//! plant (`plant::actuators`, `plant::sensors`); the sensor channels' order here
+//! ([`SensorChannel::index`]) is the order of the plant's sensor arrays.
 
 use fcc::inputs::{Input, InputKind};
 use serde::{Deserialize, Serialize};
