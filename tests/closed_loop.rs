@@ -3,7 +3,7 @@
 //! meeting over the in-memory bus.
 
 use fcc::inputs::Input;
-use ftc_host::sim::run::Simulation;
+use ftc_host::sim::Simulation;
 use ftc_host::sim::{run_scenario, state_hash, RunOptions};
 use ftc_scenario::{from_text, LoadedScenario};
 

@@ -5,10 +5,10 @@
 //! hold's 25°, sideslip small, and no unmet pitch demand in steady flight (the pitch limit
 //! cycle the first flights showed: the fuselage bending mode in the pitch-rate feedback).
 //!
-//! Each run is a scenario text through `ftc_host::sim::run::Simulation`; 990 s of flight in
+//! Each run is a scenario text through `ftc_host::sim::Simulation`; 990 s of flight in
 //! all (the low-speed flight in moderate turbulence over 16 seeds).
 
-use ftc_host::sim::run::{CycleRecord, Simulation};
+use ftc_host::sim::{CycleRecord, Simulation};
 use ftc_scenario::from_text;
 
 /// What one run measured.

@@ -15,7 +15,7 @@ mod jsbsim;
 
 use std::time::Instant;
 
-use ftc_host::sim::run::Simulation;
+use ftc_host::sim::Simulation;
 use ftc_scenario::{from_text, LoadedScenario};
 
 /// One closed-loop run: (wall time s, cycles, frames a cycle, final altitude m).

@@ -18,13 +18,13 @@ use std::sync::Arc;
 
 use embedded_can::nb::Can;
 use fcc::fcc::replay::OutputDigest;
+use ftc_host::assessment::{fnv1a, Assessment};
 use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
 use ftc_host::hil::port::{BusPort, UdpPort};
 use ftc_host::hil::timing::Budget;
 use ftc_host::hil::{Mode, EXIT_BUDGET_EXCEEDED, WARMUP_CYCLES};
-use ftc_host::sim::run::Simulation;
-use ftc_host::sim::summary::{fnv1a, Assessment};
+use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
 use hil_bridge::inject::{FaultConfig, FaultInjector};
@@ -149,7 +149,7 @@ fn fly_in_process(loaded: &LoadedScenario) -> InProcess {
     while !sim.finished() {
         let record = *sim.step();
         digest.add(&record.fcc);
-        assessment.observe(&record, None);
+        assessment.observe(record.t_s, &record.fcc, &record.plant, None);
     }
     InProcess {
         plant_state_hash: format!("{:016x}", fnv1a(sim.plant().state_bits())),

@@ -66,6 +66,7 @@ use std::path::{Path, PathBuf};
 use fcc::control::autopilot::{
     LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
 };
+use fcc::fcc::{FccConfig, FccConfigError};
 use fcc::fdd::FddConfig;
 use serde::{Deserialize, Serialize};
 
@@ -220,6 +221,23 @@ pub struct LoadedScenario {
     pub scenario: Scenario,
     /// The FDD bank the FCC runs.
     pub fdd: FddConfig,
+}
+
+impl LoadedScenario {
+    /// The FCC's configuration: the standard one at the scenario's rate, with its FDD bank.
+    pub fn fcc_config(&self) -> FccConfig {
+        let mut config = FccConfig::standard(self.scenario.fcc_rate_hz);
+        config.fdd = self.fdd.clone();
+        config
+    }
+
+    /// The FCC's refusal of [`LoadedScenario::fcc_config`], as an error in the user's input.
+    pub fn fcc_refused(&self, error: FccConfigError) -> InputError {
+        InputError::new(format!(
+            "{}: FCC configuration: {error:?}",
+            self.scenario.name
+        ))
+    }
 }
 
 impl Scenario {

@@ -19,13 +19,13 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+use ftc_scenario::TurbulenceSeverity;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::campaign::spec::{Campaign, ClearanceCase, DrawnFault, BOX_DIMENSIONS};
 use crate::plant::rng::Rng;
 use crate::sim::RunOptions;
-use ftc_scenario::TurbulenceSeverity;
 
 /// The worst case found for one criterion.
 #[derive(Clone, Debug, PartialEq, Serialize)]

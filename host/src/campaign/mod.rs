@@ -26,16 +26,16 @@ pub mod tune;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use rayon::prelude::*;
-
-use crate::campaign::metrics::Metrics;
-use crate::campaign::record::RunRecord;
-use crate::campaign::spec::{Campaign, FaultKind, RunCase};
-use crate::sim::summary::fnv1a;
-use crate::sim::RunOptions;
 use ftc_scenario::error::InputError;
 use ftc_scenario::ActuatorFaultKind;
 use ftc_scenario::{LoadedScenario, Scenario};
+use rayon::prelude::*;
+
+use crate::assessment::fnv1a;
+use crate::campaign::metrics::Metrics;
+use crate::campaign::record::RunRecord;
+use crate::campaign::spec::{Campaign, FaultKind, RunCase};
+use crate::sim::RunOptions;
 
 /// One of N deterministic partitions of a campaign: run i belongs to shard i mod N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::assessment::Summary;
 use crate::campaign::spec::{FaultKind, RunCase};
-use crate::sim::summary::Summary;
 
 /// One run's result.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -11,7 +11,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::campaign::metrics::{Distribution, Metrics};
 use crate::campaign::record::RunRecord;
-use crate::sim::output::ensure_font;
+use crate::plots::ensure_font;
 
 fn seconds(v: Option<f64>) -> String {
     v.map_or("-".into(), |v| format!("{v:.3}"))

@@ -46,12 +46,12 @@
 use std::path::{Path, PathBuf};
 
 use fcc::inputs::{Input, InputKind};
-use serde::{Deserialize, Serialize};
-
-use crate::plant::rng::Rng;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{ActuatorFault, ActuatorFaultKind, OscillationMode, TurbulenceSeverity};
 use ftc_scenario::{AeroScale, Environment, Initial, Scenario, Uncertainty};
+use serde::{Deserialize, Serialize};
+
+use crate::plant::rng::Rng;
 
 /// A closed interval `[low, high]`, drawn uniformly.
 pub type Range = [f64; 2];
@@ -565,7 +565,7 @@ impl Campaign {
         };
         let kind = match fault.kind {
             FaultKind::StuckAt => {
-                let config = crate::sim::run::plant_config(&scenario)?;
+                let config = crate::aircraft::plant_config(&scenario)?;
                 let trimmed = config.initial.inputs[input.index()];
                 let position =
                     (trimmed + sign * fault.size).clamp(f64::from(spec.min), f64::from(spec.max));

@@ -13,6 +13,9 @@ use std::path::Path;
 use std::sync::Arc;
 
 use fcc::inputs::Input;
+use ftc_scenario::error::InputError;
+use ftc_scenario::TurbulenceSeverity;
+use ftc_scenario::{AeroScale, Initial, Uncertainty};
 use parquet::basic::{ConvertedType, Repetition, Type as PhysicalType};
 use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
 use parquet::file::metadata::KeyValue;
@@ -24,9 +27,6 @@ use parquet::schema::types::Type;
 
 use crate::campaign::record::RunRecord;
 use crate::campaign::spec::{DrawnFault, FaultKind, RunCase};
-use ftc_scenario::error::InputError;
-use ftc_scenario::TurbulenceSeverity;
-use ftc_scenario::{AeroScale, Initial, Uncertainty};
 
 /// One cell.
 #[derive(Clone, Debug, PartialEq)]

@@ -48,7 +48,7 @@ use rayon::prelude::*;
 use crate::campaign::report::{both, Drawn, Plot};
 use crate::campaign::spec::{Campaign, FaultKind};
 use crate::plant::rng::Rng;
-use crate::sim::run::Simulation;
+use crate::sim::Simulation;
 
 /// One flight's recording.
 #[derive(Clone, Debug)]

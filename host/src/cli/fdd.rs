@@ -5,9 +5,9 @@ use std::io::{BufReader, BufWriter};
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
+use ftc_scenario::error::InputError;
 
 use crate::replay::{replay, report, ReplayError};
-use ftc_scenario::error::InputError;
 
 /// `ftc fdd` subcommands.
 #[derive(Debug, Subcommand)]

@@ -15,13 +15,13 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use ftc_scenario::error::InputError;
+use ftc_scenario::scenario::{self, session_scenario};
 
 use crate::hil::fcc_side::FccReport;
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
 use crate::hil::timing::{Budget, TimingReport};
 use crate::hil::{load_budget, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
-use ftc_scenario::error::InputError;
-use ftc_scenario::scenario::{self, session_scenario};
 
 /// Arguments of `ftc hil`.
 #[derive(Debug, Args)]

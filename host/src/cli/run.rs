@@ -4,10 +4,10 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::Args;
-
-use crate::sim::summary::Summary;
-use crate::sim::{run_scenario, LogFormat, RunOptions};
 use ftc_scenario::scenario::{self, LoadedScenario};
+
+use crate::assessment::Summary;
+use crate::sim::{run_scenario, LogFormat, RunOptions};
 
 /// The demo scenario: the source document's Fig. 7 stuck aileron.
 pub const DEMO_SCENARIO: &str = include_str!("../../../scenarios/fig7-stuck-aileron.toml");

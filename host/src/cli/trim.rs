@@ -4,11 +4,11 @@
 //! user's input to fix: it ends with an [`InputError`] naming why (exit code 2).
 
 use clap::Args;
+use ftc_scenario::error::InputError;
+use ftc_scenario::DEFAULT_WEIGHT_KG;
 
 use crate::plant::{Plant, Trim, TrimConditions};
 use fcc::inputs::Input;
-use ftc_scenario::error::InputError;
-use ftc_scenario::DEFAULT_WEIGHT_KG;
 
 /// Arguments of `ftc trim`.
 #[derive(Debug, Args)]

@@ -25,7 +25,7 @@
 //! through the assembler, which counts what it rejects.
 
 use fcc::fcc::replay::OutputDigest;
-use fcc::fcc::{FccConfig, FccOutputs};
+use fcc::fcc::FccOutputs;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{cycle_time_s, cycles_of, FalseAlarm, FaultAssessment, FaultSummary};
 use ftc_scenario::{LoadedScenario, Scenario};
@@ -64,9 +64,7 @@ impl FccSide {
     /// The FCC of `loaded` (its rate and FDD bank).
     pub fn new(loaded: &LoadedScenario) -> Result<FccSide, InputError> {
         let scenario = &loaded.scenario;
-        let mut config = FccConfig::standard(scenario.fcc_rate_hz);
-        config.fdd = loaded.fdd.clone();
-        let node = FccNode::new(&config)
+        let node = FccNode::new(&loaded.fcc_config())
             .map_err(|e| InputError::new(format!("FCC configuration: {e:?}")))?;
         Ok(FccSide {
             node,

@@ -32,9 +32,9 @@ use super::clock::{now_ns, sleep_until_ns, Schedule};
 use super::port::{BusPort, Link};
 use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
 use super::{Mode, SessionOnBus};
-use crate::sim::run::Simulation;
-use crate::sim::summary::fnv1a;
-use crate::sim::Live;
+use crate::aircraft::Aircraft;
+use crate::assessment::fnv1a;
+use crate::live::Live;
 
 /// All eight command messages (rows 0..8 of the message table).
 pub(crate) const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
@@ -132,9 +132,7 @@ pub struct HostSessionConfig {
 /// The aircraft with its bus bookkeeping.
 #[derive(Debug)]
 pub struct HostSide {
-    // The in-process run's construction of the aircraft node and its cockpit; only the node is
-    // driven here.
-    simulation: Simulation,
+    aircraft: Aircraft,
     meter: BusLoadMeter,
     period_us: u64,
     fault_states: [ChannelState; INPUT_COUNT],
@@ -145,8 +143,13 @@ pub struct HostSide {
 impl HostSide {
     /// The aircraft of `loaded`.
     pub fn new(loaded: &LoadedScenario) -> Result<HostSide, ftc_scenario::error::InputError> {
+        let aircraft = Aircraft::new(&loaded.scenario)?;
+        // The FCC's configuration is refused here as `ftc run` refuses it, before the session
+        // waits for an FCC that would refuse it too.
+        fcc::fcc::FlightControlComputer::new(&loaded.fcc_config())
+            .map_err(|e| loaded.fcc_refused(e))?;
         Ok(HostSide {
-            simulation: Simulation::new(loaded)?,
+            aircraft,
             meter: BusLoadMeter::default(),
             period_us: 1_000_000 / u64::from(loaded.scenario.fcc_rate_hz.max(1)),
             fault_states: [ChannelState::Healthy; INPUT_COUNT],
@@ -157,7 +160,7 @@ impl HostSide {
 
     /// Step 1 of cycle k: the frames to send.
     pub fn transmit(&mut self) -> Vec<Frame> {
-        let frames = self.simulation.transmit_aircraft().to_vec();
+        let frames = self.aircraft.transmit().to_vec();
         for frame in &frames {
             self.meter.count(frame);
         }
@@ -181,7 +184,7 @@ impl HostSide {
             }
         }
         // Rejected frames are counted by the assemblers and change nothing.
-        let accepted = self.simulation.aircraft_mut().receive(frame).ok();
+        let accepted = self.aircraft.node_mut().receive(frame).ok();
         let repr = parsed.ok()?;
         accepted?;
         if let Body::ChannelStates(states) = repr.body {
@@ -205,23 +208,23 @@ impl HostSide {
 
     /// Step 3: the actuators apply the commands, the plant advances.
     pub fn advance(&mut self) {
-        self.simulation.aircraft_mut().advance();
+        self.aircraft.node_mut().advance();
         self.cycle += 1;
     }
 
-    /// The simulation whose aircraft node this drives (its plant, the applied commands).
-    pub fn simulation(&mut self) -> &mut Simulation {
-        &mut self.simulation
+    /// The aircraft this drives (its plant, the applied commands, its cockpit).
+    pub fn aircraft(&mut self) -> &mut Aircraft {
+        &mut self.aircraft
     }
 
     /// The hash of the plant's state bits.
     pub fn plant_state_hash(&self) -> String {
-        format!("{:016x}", fnv1a(self.simulation.plant().state_bits()))
+        format!("{:016x}", fnv1a(self.aircraft.plant().state_bits()))
     }
 
     /// Frame counters of the aircraft side: every message it receives from the FCC.
     pub fn frame_counters(&self) -> FrameCounters {
-        let aircraft = self.simulation.aircraft();
+        let aircraft = self.aircraft.node();
         let mut counters = FrameCounters::default();
         for index in 0..hil_bridge::wire::MESSAGE_COUNT {
             if let Some(c) = Message::from_index(index).and_then(|m| aircraft.counters(m)) {
@@ -325,7 +328,7 @@ pub fn run<P: BusPort>(
             }
         };
         let start = now_ns();
-        for fault in live.handle_requests(side.simulation()) {
+        for fault in live.handle_requests(side.aircraft()) {
             panel_faults.push(PanelFault {
                 actuator: fault.input.name().to_string(),
                 fault_type: kind_name(&fault),
@@ -368,7 +371,7 @@ pub fn run<P: BusPort>(
             None => incomplete += 1,
         }
         side.advance();
-        live.publish(&side.simulation);
+        live.publish(&side.aircraft);
         let end = now_ns();
         match config.mode {
             Mode::Lockstep => monitor.record_unpaced(start, end),
@@ -417,6 +420,6 @@ pub fn run<P: BusPort>(
         bus_fault_states: side.events().to_vec(),
         panel_faults,
         timing,
-        plant_bits: side.simulation.plant().state_bits(),
+        plant_bits: side.aircraft.plant().state_bits(),
     })
 }

@@ -27,11 +27,10 @@ pub mod host_side;
 pub mod port;
 pub mod timing;
 
-use hil_bridge::MessageMask;
-use serde::{Deserialize, Serialize};
-
 use ftc_scenario::error::InputError;
 use ftc_scenario::LoadedScenario;
+use hil_bridge::MessageMask;
+use serde::{Deserialize, Serialize};
 
 /// Untimed warm-up cycles a real-time session runs before its first release (0.5 s of
 /// simulated flight at 100 Hz): the cold first cycles of a traced guest run all fell in its

@@ -1,22 +1,26 @@
-//! The closed loop: scenarios, the two bus nodes, the run, and what a run writes.
+//! The closed loop in one process, and what a run writes: `ftc run`, `ftc demo`, and each run
+//! of a campaign.
 //!
-//! - [`nodes`]: the aircraft node (with the cockpit) and the FCC node, which meet only through
+//! - [`nodes`]: the FCC's node, which meets the aircraft's ([`crate::aircraft`]) only through
 //!   bus frames.
-//! - [`run`]: the in-process loop over the in-memory bus, one FCC cycle at a time.
+//! - [`Simulation`]: the in-process loop over the in-memory bus, one FCC cycle at a time.
+//! - [`run_scenario`]: a whole run with its fault-free reference, its assessment
+//!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]).
 
 pub mod nodes;
-pub mod output;
-pub mod run;
-pub mod summary;
+mod output;
+mod run;
+
+pub use run::{CycleRecord, Simulation};
 
 use std::path::PathBuf;
 
 use fcc::inputs::Input;
-
-use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
-use crate::sim::run::Simulation;
-use crate::sim::summary::{fnv1a, Assessment, Summary};
 use ftc_scenario::LoadedScenario;
+
+use crate::assessment::{fnv1a, Assessment, Summary};
+use crate::live::Live;
+use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
 
 /// How a run reports.
 #[derive(Clone, Debug, Default)]
@@ -73,142 +77,6 @@ impl Log {
         match self {
             Log::Csv(mut log) => log.flush(),
             Log::Parquet(log) => log.finish(),
-        }
-    }
-}
-
-/// The live side of a run (and of a HIL session's aircraft): the visualisation server, the
-/// cockpit it may take over, pacing. What it shows is the plant and the FCC as the aircraft
-/// side has it from the bus, so `ftc run --viz` and `ftc hil --viz` show the same thing the
-/// same way.
-pub(crate) struct Live {
-    server: Option<crate::viz::VizServer>,
-    cockpit: Option<crate::sim::nodes::CockpitInputs>,
-    pub(crate) paused: bool,
-    realtime: bool,
-    period: std::time::Duration,
-    start: std::time::Instant,
-    paced_cycles: u64,
-}
-
-impl Live {
-    /// Serves `viz` if given; paces to the wall clock at `period_s` if `realtime`.
-    pub(crate) fn start(
-        viz: Option<&crate::viz::VizConfig>,
-        realtime: bool,
-        period_s: f64,
-    ) -> anyhow::Result<Live> {
-        let server = match viz {
-            Some(config) => {
-                let server = crate::viz::VizServer::start(config.clone())?;
-                eprintln!("visualisation on http://{}", server.local_addr());
-                Some(server)
-            }
-            None => None,
-        };
-        Ok(Live {
-            server,
-            cockpit: None,
-            paused: false,
-            realtime,
-            period: std::time::Duration::from_secs_f64(period_s),
-            start: std::time::Instant::now(),
-            paced_cycles: 0,
-        })
-    }
-
-    /// Refuses `pause` and `resume` from now on (a HIL session: the FCC keeps its own time).
-    pub(crate) fn refuse_pause(&self) {
-        if let Some(server) = &self.server {
-            server.set_pausable(false);
-        }
-    }
-
-    /// Applies the requests that arrived; returns the faults injected, for the assessment.
-    pub(crate) fn handle_requests(
-        &mut self,
-        sim: &mut Simulation,
-    ) -> Vec<ftc_scenario::ActuatorFault> {
-        use crate::viz::Request;
-        let mut injected = Vec::new();
-        let Some(server) = &self.server else {
-            return injected;
-        };
-        for request in server.drain_requests() {
-            let t_s = sim.plant().time_s();
-            match request {
-                Request::InjectFault(fault) => {
-                    match sim.aircraft_mut().plant_mut().inject_fault(fault) {
-                        Ok(()) => injected.push(ftc_scenario::ActuatorFault {
-                            t_on_s: t_s,
-                            ..fault
-                        }),
-                        Err(e) => eprintln!("fault on {} refused: {e}", fault.input.name()),
-                    }
-                }
-                Request::ClearFault(input) => sim.aircraft_mut().plant_mut().clear_fault(input),
-                Request::Pilot(pilot) => {
-                    let mut cockpit = self.cockpit.unwrap_or_else(|| sim.scripted_cockpit(t_s));
-                    cockpit.pilot = pilot;
-                    self.cockpit = Some(cockpit);
-                }
-                Request::Modes(modes) => {
-                    let mut cockpit = self.cockpit.unwrap_or_else(|| sim.scripted_cockpit(t_s));
-                    cockpit.modes = modes;
-                    self.cockpit = Some(cockpit);
-                }
-                Request::Pause => self.paused = true,
-                Request::Resume => {
-                    self.paused = false;
-                    // Pacing restarts from now: the pause is not made up for by running fast.
-                    self.start = std::time::Instant::now();
-                    self.paced_cycles = 0;
-                }
-            }
-        }
-        if self.cockpit.is_some() {
-            sim.set_cockpit(self.cockpit);
-        }
-        injected
-    }
-
-    /// Hands the server the present frame: the plant now, the FCC as its frames brought it,
-    /// the cockpit as the aircraft last sent it.
-    pub(crate) fn publish(&self, sim: &Simulation) {
-        let Some(server) = &self.server else {
-            return;
-        };
-        let plant = sim.plant();
-        let cockpit = sim.last_cockpit();
-        let fcc = crate::viz::FccView {
-            commands: sim.aircraft().applied(),
-            monitor: sim.aircraft().monitor(),
-        };
-        let snapshot = crate::viz::Snapshot::new(
-            plant.time_s(),
-            &plant.state(),
-            &fcc,
-            &cockpit.pilot,
-            &cockpit.modes,
-            self.paused,
-        )
-        .with_faults(&plant.active_faults());
-        server.publish(&snapshot);
-    }
-
-    /// Sleeps to the next absolute deadline when paced (never accumulating drift).
-    pub(crate) fn pace(&mut self) {
-        if self.realtime || self.paused {
-            let pause_poll = std::time::Duration::from_millis(20);
-            if self.paused {
-                std::thread::sleep(pause_poll);
-                return;
-            }
-            self.paced_cycles += 1;
-            let due = self.start + self.period.mul_f64(self.paced_cycles as f64);
-            if let Some(wait) = due.checked_duration_since(std::time::Instant::now()) {
-                std::thread::sleep(wait);
-            }
         }
     }
 }
@@ -293,17 +161,22 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
         scenario.fcc_period_s(),
     )?;
     while !sim.finished() {
-        for fault in live.handle_requests(&mut sim) {
+        for fault in live.handle_requests(sim.aircraft_mut()) {
             assessment.add_fault(&fault);
         }
         if live.paused {
-            live.publish(&sim);
+            live.publish(sim.aircraft());
             live.pace();
             continue;
         }
         let record = *sim.step();
         let reference_record = reference.as_mut().map(|r| *r.step());
-        assessment.observe(&record, reference_record.as_ref());
+        assessment.observe(
+            record.t_s,
+            &record.fcc,
+            &record.plant,
+            reference_record.as_ref().map(|r| &r.plant),
+        );
         if let Some(log) = log.as_mut() {
             log.write(&record)?;
         }
@@ -318,7 +191,7 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
                 bar.set_position(sim.cycle());
             }
         }
-        live.publish(&sim);
+        live.publish(sim.aircraft());
         live.pace();
     }
     if let Some(bar) = bar {

@@ -16,10 +16,10 @@ use std::path::Path;
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
 
+use crate::assessment::Summary;
+use crate::plots::ensure_font;
 use crate::sim::run::CycleRecord;
-use crate::sim::summary::Summary;
 
 /// One value of a log row: a number, a named state (its code in Parquet, its name in CSV), or
 /// nothing (a channel the FDD does not monitor).
@@ -309,17 +309,6 @@ pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
     serde_json::to_writer_pretty(&mut file, summary)?;
     file.write_all(b"\n")?;
     file.flush()
-}
-
-/// The font the plots use (DejaVu Sans, shipped with the project: see its license file).
-const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
-
-pub(crate) fn ensure_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // The bytes are valid TrueType; a failure would only lose the labels.
-        let _ = register_font("sans-serif", FontStyle::Normal, FONT);
-    });
 }
 
 /// The series a Fig. 7-style plot shows for one input.

@@ -6,27 +6,24 @@
 //! session.
 //!
 //! [`Simulation::step`] runs one cycle; [`Simulation::record`] is what the cycle produced (for
-//! logs, plots, the visualisation); [`Assessment`] accumulates what `summary.json` reports.
+//! logs, plots, the visualisation); [`crate::assessment::Assessment`] accumulates what
+//! `summary.json` reports.
 
-use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
-use fcc::fcc::{FccConfig, FccOutputs};
-use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
+use fcc::fcc::FccOutputs;
+use fcc::inputs::INPUT_COUNT;
+use ftc_scenario::error::InputError;
+use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::transport::LocalBus;
 use hil_bridge::Frame;
 
-use crate::plant::{
-    AircraftData, EnvironmentConfig, Plant, PlantConfig, PlantState, SensorConfig, Trim,
-    TrimConditions,
-};
-use crate::sim::nodes::{AircraftNode, CockpitInputs, FccNode, AIRCRAFT_FRAMES};
-use ftc_scenario::error::InputError;
-use ftc_scenario::{cycles_of, LoadedScenario, Scenario};
+use crate::aircraft::{Aircraft, CockpitInputs, AIRCRAFT_FRAMES};
+use crate::plant::{Plant, PlantState};
+use crate::sim::nodes::{FccNode, FCC_FRAMES};
 
 /// Frames one direction of the bus holds: more than a cycle's worth either way.
 const BUS_CAPACITY: usize = 32;
 
-const _: () =
-    assert!(AIRCRAFT_FRAMES <= BUS_CAPACITY && crate::sim::nodes::FCC_FRAMES <= BUS_CAPACITY);
+const _: () = assert!(AIRCRAFT_FRAMES <= BUS_CAPACITY && FCC_FRAMES <= BUS_CAPACITY);
 
 /// One cycle's result.
 #[derive(Clone, Copy, Debug)]
@@ -46,15 +43,11 @@ pub struct CycleRecord {
 /// A closed-loop run in progress.
 pub struct Simulation {
     loaded: LoadedScenario,
-    aircraft: AircraftNode,
+    aircraft: Aircraft,
     fcc: FccNode,
     bus: LocalBus<BUS_CAPACITY>,
     cycle: u64,
     cycles: u64,
-    initial_modes: ModeSelection,
-    initial_levers: [f32; 2],
-    override_cockpit: Option<CockpitInputs>,
-    last_cockpit: CockpitInputs,
     // Written field by field in place each cycle (it is a few kilobytes); meaningful once
     // `cycle` > 0.
     record: CycleRecord,
@@ -73,58 +66,22 @@ impl std::fmt::Debug for Simulation {
 impl Simulation {
     /// Trims the aircraft and builds both nodes.
     pub fn new(loaded: &LoadedScenario) -> Result<Simulation, InputError> {
-        let scenario = &loaded.scenario;
-        let origin = &scenario.name;
-        let mut config = plant_config(scenario)?;
-        config.environment = environment_config(scenario);
-        config.actuator_faults = scenario.actuator_fault.clone();
-        config.sensor_faults = scenario.sensor_fault.clone();
-        config.sensors = SensorConfig::default();
-        config.plant_rate_hz = scenario.plant_rate_hz;
-        config.command_period_s = scenario.fcc_period_s();
-        let initial_commands = config.initial.inputs;
-        let trimmed = config.initial;
-        let plant = Plant::new(config).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
-        let mut fcc_config = FccConfig::standard(scenario.fcc_rate_hz);
-        fcc_config.fdd = loaded.fdd.clone();
-        let fcc = FccNode::new(&fcc_config)
-            .map_err(|e| InputError::new(format!("{origin}: FCC configuration: {e:?}")))?;
-        let throttle = initial_commands[fcc::inputs::Input::Throttle1.index()] as f32;
-        // Until the mission says otherwise the autopilot holds the trimmed condition.
-        let initial_modes = ModeSelection {
-            lateral: LateralMode::HeadingHold {
-                heading_rad: scenario
-                    .initial
-                    .heading_deg
-                    .to_radians()
-                    .rem_euclid(std::f64::consts::TAU) as f32,
-            },
-            longitudinal: LongitudinalMode::AltitudeHold {
-                altitude_m: pressure_altitude_m(scenario.initial.altitude_m) as f32,
-            },
-            thrust: ThrustMode::AirspeedHold {
-                airspeed_m_s: trimmed.calibrated_airspeed_mps as f32,
-            },
-        };
-        let cycles = cycles_of(loaded);
+        let aircraft = Aircraft::new(&loaded.scenario)?;
+        let fcc = FccNode::new(&loaded.fcc_config()).map_err(|e| loaded.fcc_refused(e))?;
         let record = CycleRecord {
             t_s: f64::NAN,
-            plant: plant.state(),
+            plant: aircraft.plant().state(),
             fcc: *fcc.outputs(),
             measured_positions: [f32::NAN; INPUT_COUNT],
             cockpit: CockpitInputs::default(),
         };
         Ok(Simulation {
             loaded: loaded.clone(),
-            aircraft: AircraftNode::new(plant, scenario.fcc_period_s(), initial_commands),
+            aircraft,
             fcc,
             bus: LocalBus::new(),
             cycle: 0,
-            cycles,
-            initial_modes,
-            initial_levers: [throttle; 2],
-            override_cockpit: None,
-            last_cockpit: CockpitInputs::default(),
+            cycles: cycles_of(loaded),
             record,
             frames_exchanged: 0,
         })
@@ -150,13 +107,13 @@ impl Simulation {
         self.cycle >= self.cycles
     }
 
-    /// The aircraft node (to inject faults at run time, or read the plant).
-    pub fn aircraft_mut(&mut self) -> &mut AircraftNode {
+    /// The aircraft (to inject faults at run time, fly it by hand, or read the plant).
+    pub fn aircraft_mut(&mut self) -> &mut Aircraft {
         &mut self.aircraft
     }
 
-    /// The aircraft node (its plant, and the FCC's monitoring as the bus brought it).
-    pub fn aircraft(&self) -> &AircraftNode {
+    /// The aircraft (its plant, its cockpit, and the FCC's monitoring as the bus brought it).
+    pub fn aircraft(&self) -> &Aircraft {
         &self.aircraft
     }
 
@@ -175,41 +132,6 @@ impl Simulation {
         self.frames_exchanged
     }
 
-    /// Replaces the scripted pilot and mission by live inputs (manual flying); `None` returns to
-    /// the script.
-    pub fn set_cockpit(&mut self, cockpit: Option<CockpitInputs>) {
-        self.override_cockpit = cockpit;
-    }
-
-    /// The pilot inputs and modes the script gives at time `t_s`.
-    pub fn scripted_cockpit(&self, t_s: f64) -> CockpitInputs {
-        let scenario = &self.loaded.scenario;
-        CockpitInputs {
-            pilot: scenario.pilot_at(t_s, self.initial_levers),
-            modes: scenario.modes_at(t_s, self.initial_modes),
-        }
-    }
-
-    /// The cockpit at `t_s`: the live inputs when there are some, else the script.
-    pub fn cockpit_at(&self, t_s: f64) -> CockpitInputs {
-        self.override_cockpit
-            .unwrap_or_else(|| self.scripted_cockpit(t_s))
-    }
-
-    /// The cockpit the aircraft sent in its last frames.
-    pub fn last_cockpit(&self) -> &CockpitInputs {
-        &self.last_cockpit
-    }
-
-    /// Step 1 of a cycle, the aircraft's: its frames at the plant's present time, the cockpit
-    /// included. A HIL session's aircraft side sends these on the bus; [`Simulation::step`]
-    /// passes them over the in-memory bus.
-    pub fn transmit_aircraft(&mut self) -> [Frame; AIRCRAFT_FRAMES] {
-        let cockpit = self.cockpit_at(self.aircraft.plant().time_s());
-        self.last_cockpit = cockpit;
-        self.aircraft.transmit(&cockpit)
-    }
-
     /// Runs one FCC cycle; returns its record.
     pub fn step(&mut self) -> &CycleRecord {
         use embedded_can::nb::Can;
@@ -217,7 +139,7 @@ impl Simulation {
         // copied once each, straight from the nodes.
         self.record.t_s = self.aircraft.plant().time_s();
         self.record.plant = self.aircraft.plant().state();
-        let frames = self.transmit_aircraft();
+        let frames = self.aircraft.transmit();
         let (mut aircraft_port, mut fcc_port) = self.bus.split();
         let mut exchanged = 0u64;
 
@@ -236,86 +158,22 @@ impl Simulation {
         }
         while let Ok(frame) = aircraft_port.receive() {
             let frame: Frame = frame;
-            let _ = self.aircraft.receive(&frame);
+            let _ = self.aircraft.node_mut().receive(&frame);
             exchanged += 1;
         }
-        self.aircraft.advance();
+        self.aircraft.node_mut().advance();
         self.frames_exchanged += exchanged;
         let received = self.fcc.last_measurements();
         self.record.measured_positions = received
             .map(|m| m.measurements.actuator_positions)
             .unwrap_or([f32::NAN; INPUT_COUNT]);
-        self.record.cockpit = received.map_or(self.last_cockpit, |m| CockpitInputs {
+        self.record.cockpit = received.map_or(*self.aircraft.last_cockpit(), |m| CockpitInputs {
             pilot: m.pilot,
             modes: m.modes,
         });
         self.cycle += 1;
         &self.record
     }
-}
-
-/// The plant's configuration before the run's environment, faults and rates: the aircraft as
-/// the scenario's `[uncertainty]` makes it (nominal without one), trimmed as it truly is. The
-/// FCC is not told: its models stay nominal.
-pub fn plant_config(scenario: &Scenario) -> Result<PlantConfig, InputError> {
-    let origin = &scenario.name;
-    let bad = |e: String| InputError::new(format!("{origin}: initial condition: {e}"));
-    let Some(uncertainty) = scenario.uncertainty else {
-        return PlantConfig::trimmed(&trim_conditions(scenario), scenario.seed)
-            .map_err(|e| bad(e.to_string()));
-    };
-    let nominal = AircraftData::b747().map_err(|e| bad(e.to_string()))?;
-    let aircraft = nominal.with_uncertainty(&uncertainty);
-    let initial =
-        Trim::solve(&aircraft, &trim_conditions(scenario)).map_err(|e| bad(e.to_string()))?;
-    Ok(PlantConfig {
-        aircraft,
-        initial,
-        environment: environment_config(scenario),
-        actuator_faults: Vec::new(),
-        sensor_faults: Vec::new(),
-        sensors: SensorConfig::default(),
-        plant_rate_hz: scenario.plant_rate_hz,
-        command_period_s: scenario.fcc_period_s(),
-        surface_tau_scale: [uncertainty.actuator_tau_scale; SURFACE_COUNT],
-    })
-}
-
-/// The trim conditions of the initial state (at the true mass, under uncertainty).
-pub fn trim_conditions(scenario: &Scenario) -> TrimConditions {
-    let mass_scale = scenario.uncertainty.map_or(1.0, |u| u.mass_scale);
-    TrimConditions {
-        altitude_m: scenario.initial.altitude_m,
-        airspeed_mps: scenario.initial.airspeed_mps,
-        weight_kg: scenario.initial.weight_kg * mass_scale,
-        flaps_deg: scenario.initial.flaps_deg,
-        temperature_offset_k: scenario.environment.temperature_offset_k,
-        latitude_rad: 0.0,
-        longitude_rad: 0.0,
-        heading_rad: scenario.initial.heading_deg.to_radians(),
-    }
-}
-
-/// The plant's environment: the scenario's air, with its seed.
-pub fn environment_config(scenario: &Scenario) -> EnvironmentConfig {
-    EnvironmentConfig {
-        seed: scenario.seed,
-        temperature_offset_k: scenario.environment.temperature_offset_k,
-        wind_ned_mps: scenario.environment.wind_ned_mps,
-        turbulence: scenario.environment.turbulence,
-        gusts: scenario.environment.gusts.clone(),
-    }
-}
-
-/// The pressure altitude the air-data sensor reports at geometric altitude `altitude_m` (the
-/// ISA pressure profile does not depend on the temperature offset).
-fn pressure_altitude_m(altitude_m: f64) -> f64 {
-    use crate::plant::atmosphere::{geopotential_m, Atmosphere};
-    Atmosphere::pressure_altitude_m(
-        Atmosphere::STANDARD
-            .air(geopotential_m(altitude_m))
-            .pressure_pa,
-    )
 }
 
 #[cfg(test)]

@@ -15,13 +15,13 @@ use fcc::control::autopilot::{
 use fcc::control::reconfiguration::Stage;
 use fcc::fdd::{ChannelState as Monitoring, FaultType};
 use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
+use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
 use hil_bridge::wire::{ChannelState, NodeState};
 use hil_bridge::{ChannelMonitor, MonitorTable};
 use serde::Serialize;
 
 use crate::plant::dynamics::MODE_COUNT;
 use crate::plant::PlantState;
-use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
 
 const MPS_TO_KT: f64 = 3600.0 / 1852.0;
 

@@ -12,10 +12,11 @@
 //! - **State hash**: 64-bit FNV-1a over the raw bits of every plant state and the last
 //!   commands, in hex; the same scenario and seed give the same hash.
 
+use fcc::fcc::FccOutputs;
 use ftc_scenario::{ActuatorFault, FalseAlarm, FaultAssessment, FaultSummary, Scenario};
 use serde::{Deserialize, Serialize};
 
-use crate::sim::run::CycleRecord;
+use crate::plant::PlantState;
 
 /// Largest deviations of the faulty flight from the fault-free one.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -84,16 +85,22 @@ impl Assessment {
         self.faults.add_fault(fault);
     }
 
-    /// One cycle of the faulty run, and the same cycle of the fault-free reference (None when
-    /// the scenario has no faults).
-    pub fn observe(&mut self, record: &CycleRecord, reference: Option<&CycleRecord>) {
-        self.faults.observe_fcc(record.t_s, &record.fcc);
-        self.observe_flight(record, reference);
+    /// One cycle of the faulty run at `t_s`: the FCC's outputs and the aircraft, and the
+    /// aircraft of the same cycle of the fault-free reference (None when the scenario has no
+    /// faults).
+    pub fn observe(
+        &mut self,
+        t_s: f64,
+        fcc: &FccOutputs,
+        plant: &PlantState,
+        reference: Option<&PlantState>,
+    ) {
+        self.faults.observe_fcc(t_s, fcc);
+        self.observe_flight(plant, reference);
     }
 
     /// The aircraft's side of one cycle: loss of control, and the deviations from the reference.
-    fn observe_flight(&mut self, record: &CycleRecord, reference: Option<&CycleRecord>) {
-        let p = &record.plant;
+    fn observe_flight(&mut self, p: &PlantState, reference: Option<&PlantState>) {
         let finite = p
             .euler_rad
             .iter()
@@ -112,8 +119,7 @@ impl Assessment {
         {
             self.loss_of_control = true;
         }
-        if let Some(reference) = reference {
-            let r = &reference.plant;
+        if let Some(r) = reference {
             let d = &mut self.deviation;
             d.bank_deg = d
                 .bank_deg
