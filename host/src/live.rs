@@ -77,19 +77,14 @@ impl Live {
                     }
                 }
                 Request::ClearFault(input) => aircraft.node_mut().plant_mut().clear_fault(input),
+                // The first live input takes the cockpit over from the script where it stands.
                 Request::Pilot(pilot) => {
-                    let mut cockpit = self
-                        .cockpit
-                        .unwrap_or_else(|| aircraft.scripted_cockpit(t_s));
-                    cockpit.pilot = pilot;
-                    self.cockpit = Some(cockpit);
+                    let scripted = || aircraft.scripted_cockpit(t_s);
+                    self.cockpit.get_or_insert_with(scripted).pilot = pilot;
                 }
                 Request::Modes(modes) => {
-                    let mut cockpit = self
-                        .cockpit
-                        .unwrap_or_else(|| aircraft.scripted_cockpit(t_s));
-                    cockpit.modes = modes;
-                    self.cockpit = Some(cockpit);
+                    let scripted = || aircraft.scripted_cockpit(t_s);
+                    self.cockpit.get_or_insert_with(scripted).modes = modes;
                 }
                 Request::Pause => self.paused = true,
                 Request::Resume => {
