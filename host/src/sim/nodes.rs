@@ -22,8 +22,9 @@ use fcc::fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 use fcc::time::Instant;
 use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES};
 use hil_bridge::{
-    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError, FccStatus,
-    Frame, MeasurementAssembler, MeasurementCycle, Message, RejectCounters, SequenceCounters,
+    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError, Frame,
+    MeasurementAssembler, MeasurementCycle, Message, RejectCounters, SequenceCounters,
+    StatusReport,
 };
 
 use crate::aircraft::STALE_AFTER_CYCLES;
@@ -73,7 +74,7 @@ impl FccNode {
         let parts = encode_commands(&outputs.commands, counter)
             .into_iter()
             .chain(encode_status(
-                &FccStatus::of(&outputs.status, k as u32),
+                &StatusReport::of(&outputs.status, k as u32),
                 counter,
             ))
             .chain(encode_monitor(&outputs.status, k, counter))
