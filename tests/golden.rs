@@ -13,8 +13,8 @@
 
 use std::path::{Path, PathBuf};
 
-use ftc_host::sim::scenario;
 use ftc_host::sim::{run_scenario, RunOptions};
+use ftc_scenario::scenario;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")

@@ -15,7 +15,7 @@ use fcc::fdd::{ChannelSample, ChannelStatus, FddConfig, FddSystem};
 use fcc::health::HealthState;
 use fcc::time::Instant;
 
-use crate::error::InputError;
+use ftc_scenario::error::InputError;
 
 /// What a replay found, per channel.
 #[derive(Clone, Debug, PartialEq)]

@@ -4,9 +4,9 @@
 //! user's input to fix: it ends with an [`InputError`] naming why (exit code 2).
 
 use clap::Args;
+use ftc_scenario::error::InputError;
+use ftc_scenario::DEFAULT_WEIGHT_KG;
 
-use crate::error::InputError;
-use crate::plant::trim::DEFAULT_WEIGHT_KG;
 use crate::plant::{Plant, Trim, TrimConditions};
 use fcc::inputs::Input;
 

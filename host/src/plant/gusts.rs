@@ -1,5 +1,5 @@
 //! The discrete gusts of a run: when the aircraft enters each, and what they add to the air
-//! over a plant step (the gust's shape is [`DiscreteGust::velocity_mps`]).
+//! over a plant step (the gust's shape is [`GustProfile`]).
 //!
 //! Owns the airspeed each gust was entered with. A gust is then a shape in time, the same at
 //! every plant rate: a distance of the changing airspeed times the time since entry would move
@@ -9,7 +9,7 @@
 //! shape at (t − t_start)·V_entry, whatever the step; [`DiscreteGusts::over_step`] gives the
 //! values at a step's start, end and midpoint that the integrator's wind is built from.
 
-use super::turbulence::DiscreteGust;
+use ftc_scenario::DiscreteGust;
 
 /// The discrete gusts over one plant step (body axes, m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,6 +99,24 @@ impl DiscreteGusts {
     /// The raw bits of the entry airspeeds latched so far, for hashing.
     pub fn push_bits(&self, out: &mut Vec<u64>) {
         out.extend(self.entry_speed_mps.iter().flatten().map(|v| v.to_bits()));
+    }
+}
+
+/// The air velocity of a discrete gust along the flight path.
+pub trait GustProfile {
+    /// The gust's air velocity along the body axes after flying `distance_m` into it.
+    fn velocity_mps(&self, distance_m: f64) -> [f64; 3];
+}
+
+impl GustProfile for DiscreteGust {
+    /// v(x) = (V_m/2)·(1 − cos(π·x/d)) for 0 ≤ x ≤ 2d, zero outside (and for d ≤ 0).
+    fn velocity_mps(&self, distance_m: f64) -> [f64; 3] {
+        if !(0.0..=2.0 * self.half_length_m).contains(&distance_m) || self.half_length_m <= 0.0 {
+            return [0.0; 3];
+        }
+        let shape =
+            0.5 * (1.0 - libm::cos(core::f64::consts::PI * distance_m / self.half_length_m));
+        self.amplitude_mps.map(|a| a * shape)
     }
 }
 

@@ -3,7 +3,9 @@
 //! block, sensors block).
 //!
 //! Owns the whole simulated aircraft between the FCC's commands u and its measurements y:
-//! - [`actuators`]: eq. (7)–(8) with the fault inputs f; [`faults`]: the fault schedule;
+//! - [`actuators`]: eq. (7)–(8) with the fault inputs f of the schedule (the scenario's
+//!   fault vocabulary: `ftc_scenario::faults`); [`uncertainty`]: the aircraft data under a
+//!   scenario's parametric uncertainty;
 //! - [`dynamics`]: rigid body in six degrees of freedom with four elastic modes in mean axes,
 //!   and RK4, over the state of [`state`]; [`kinematics`]: quaternion attitude, latitude,
 //!   longitude and altitude over a spherical earth; [`aero`]: the coefficient tables, surface
@@ -26,7 +28,6 @@ pub mod aircraft;
 pub mod atmosphere;
 pub mod dynamics;
 pub mod engines;
-pub mod faults;
 pub mod gusts;
 pub mod kinematics;
 pub mod modes;
@@ -35,22 +36,19 @@ pub mod sensors;
 pub mod state;
 pub mod trim;
 pub mod turbulence;
+pub mod uncertainty;
 
 pub use aircraft::{AircraftData, AircraftError};
-pub use faults::{
-    ActuatorFault, ActuatorFaultKind, FaultError, OscillationMode, SensorChannel, SensorFault,
-    SensorFaultKind,
-};
 pub use sensors::{SensorConfig, SensorOutputs};
 pub use trim::{Trim, TrimConditions, TrimError};
-pub use turbulence::{DiscreteGust, EnvironmentConfig, TurbulenceSeverity};
+pub use turbulence::EnvironmentConfig;
 
 use actuators::ActuatorBank;
 use aero::{Loads, SurfaceLoads};
 use atmosphere::{calibrated_airspeed_mps, geopotential_m, Atmosphere};
 use dynamics::{Aux, Frozen, Model};
-use faults::CHANNEL_COUNT;
 use fcc::inputs::{Input, INPUT_COUNT, SURFACE_COUNT};
+use ftc_scenario::faults::{self, ActuatorFault, FaultError, SensorFault, CHANNEL_COUNT};
 use gusts::DiscreteGusts;
 use kinematics::euler_from_quaternion;
 use sensors::Sensors;
@@ -620,6 +618,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ftc_scenario::{ActuatorFaultKind, DiscreteGust, OscillationMode, TurbulenceSeverity};
 
     fn cruise(seed: u64, turbulence: TurbulenceSeverity) -> (PlantConfig, [f64; INPUT_COUNT]) {
         let mut config =
