@@ -9,6 +9,8 @@
 //! - [`cycle`]: a whole cycle's encoders and the assemblers that collect a cycle's frames.
 //! - [`transport`]: the receive queue, the in-memory bus, bounded-time sending over any
 //!   `embedded_can::nb::Can`, and (std) UDP and SocketCAN.
+//! - [`node`]: the FCC's node on the bus (the core behind its assembler and encoders), as a
+//!   target firmware, `ftc run` and `fcc-hil` run it.
 //! - [`inject`]: a fault injector around any transport, for tests.
 //! - [`candump`] (std): can-utils' `candump -l` log format.
 //! - [`dbc`] (std): the DBC file generated from the message table.
@@ -25,6 +27,7 @@ pub mod cycle;
 #[cfg(feature = "std")]
 pub mod dbc;
 pub mod inject;
+pub mod node;
 pub mod sequence;
 pub mod transport;
 pub mod wire;
@@ -35,5 +38,6 @@ pub use cycle::{
     CommandAssembler, CommandCycle, FccStatus, MeasurementAssembler, MeasurementCycle, MessageMask,
     MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters,
 };
+pub use node::{FccNode, FCC_FRAMES, STALE_AFTER_CYCLES};
 pub use sequence::{Continuity, SequenceCounters, SequenceError, SequenceTracker};
 pub use wire::{bus_load, BusLoad, Frame, Message, Repr};

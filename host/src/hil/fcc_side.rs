@@ -28,7 +28,7 @@ use fcc::fcc::replay::OutputDigest;
 use fcc::fcc::{FccConfig, FccOutputs};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES};
-use hil_bridge::{encode_heartbeat, Frame, Message, MessageMask, Repr};
+use hil_bridge::{encode_heartbeat, FccNode, Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
 use super::clock::{now_ns, sleep_until_ns, Schedule};
@@ -36,8 +36,6 @@ use super::port::{BusPort, Link};
 use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
 use super::{cycles_of, Mode, SessionOnBus};
 use crate::error::InputError;
-use crate::sim::nodes::FccNode;
-pub use crate::sim::nodes::FCC_FRAMES;
 use crate::sim::run::cycle_time_s;
 use crate::sim::scenario::{LoadedScenario, Scenario};
 use crate::sim::summary::{Assessment, FalseAlarm, FaultSummary};

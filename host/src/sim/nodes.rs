@@ -1,44 +1,34 @@
-//! The two ends of the actuator bus: the aircraft (plant, sensor node, actuator nodes and the
-//! cockpit) and the FCC. They exchange nothing but `hil-bridge` frames, so the same two types
-//! close the loop in one process over the in-memory bus (`ftc run`) and in two processes over
-//! SocketCAN or UDP (`ftc hil` and `fcc-hil`), with the same results in lockstep.
+//! The aircraft's end of the actuator bus (plant, sensor node, actuator nodes and the cockpit),
+//! facing the FCC's end, `hil_bridge::FccNode`. They exchange nothing but `hil-bridge` frames,
+//! so the same two types close the loop in one process over the in-memory bus (`ftc run`) and
+//! in two processes over SocketCAN or UDP (`ftc hil` and `fcc-hil`), with the same results in
+//! lockstep.
 //!
 //! One FCC cycle k, at t_k = k·Ts:
 //! 1. [`AircraftNode::transmit`]: the sensors and actuator positions at t_k, the cockpit's
 //!    controls and modes, and the aircraft nodes' heartbeats, as frames;
-//! 2. [`FccNode::receive`] each frame, then [`FccNode::step`]: the FCC's cycle on what arrived
-//!    (its pilot inputs and modes too come from the bus), and its command, status, monitor and
-//!    heartbeat frames;
+//! 2. [`hil_bridge::FccNode::receive`] each frame, then [`hil_bridge::FccNode::step`]: the
+//!    FCC's cycle on what arrived (its pilot inputs and modes too come from the bus), and its
+//!    command, status, monitor and heartbeat frames;
 //! 3. [`AircraftNode::receive`] each of them, then [`AircraftNode::advance`]: the actuator
 //!    nodes apply the commands, the plant integrates over [t_k, t_{k+1}], and the cockpit's
 //!    displays hold the FCC's monitoring as the bus brought it ([`AircraftNode::monitor`]).
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
-use fcc::fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 use fcc::inputs::INPUT_COUNT;
-use fcc::time::Instant;
 use hil_bridge::cycle::{FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
-use hil_bridge::wire::{
-    Node, NodeState, COCKPIT_FRAMES, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES,
-};
+use hil_bridge::wire::{Node, NodeState, COCKPIT_FRAMES};
 use hil_bridge::{
-    encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
-    encode_status, AcceptError, CommandAssembler, CommandCycle, FccStatus, Frame,
-    MeasurementAssembler, MeasurementCycle, Message, MonitorAssembler, MonitorTable,
-    RejectCounters, SequenceCounters,
+    encode_cockpit, encode_heartbeat, encode_measurements, AcceptError, CommandAssembler,
+    CommandCycle, Frame, Message, MonitorAssembler, MonitorTable, RejectCounters, SequenceCounters,
+    STALE_AFTER_CYCLES,
 };
 
 use crate::plant::{Plant, SensorOutputs};
 
-/// Cycles without a fresh frame before its values count as stale (20 ms at 100 Hz).
-pub const STALE_AFTER_CYCLES: u8 = 2;
-
 /// Frames the aircraft side sends a cycle: positions, sensors, cockpit, and the heartbeats of
 /// every node but the FCC.
 pub const AIRCRAFT_FRAMES: usize = FCC_INPUT_FRAMES + Node::ALL.len() - 1;
-
-/// Frames the FCC sends a cycle: commands, status, monitor, its heartbeat.
-pub const FCC_FRAMES: usize = COMMAND_FRAMES + STATUS_FRAMES + MONITOR_FRAMES + 1;
 
 /// What the pilot and the flight control panel give the FCC this cycle.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -166,80 +156,6 @@ impl AircraftNode {
     /// Frames rejected so far (malformed, unknown identifier, repeated counter, ...).
     pub fn rejected(&self) -> RejectCounters {
         self.commands.rejected().merged(&self.monitor.rejected())
-    }
-}
-
-/// The FCC's side of the bus.
-#[derive(Debug)]
-pub struct FccNode {
-    fcc: FlightControlComputer,
-    assembler: MeasurementAssembler,
-    period_us: u64,
-    last_measurements: Option<MeasurementCycle>,
-}
-
-impl FccNode {
-    /// The FCC configured by `config`.
-    pub fn new(config: &FccConfig) -> Result<Self, FccConfigError> {
-        let fcc = FlightControlComputer::new(config)?;
-        Ok(Self {
-            fcc,
-            assembler: MeasurementAssembler::new(STALE_AFTER_CYCLES),
-            period_us: 1_000_000 / u64::from(config.rate_hz.max(1)),
-            last_measurements: None,
-        })
-    }
-
-    /// Step 2 of a cycle: one frame from the aircraft.
-    pub fn receive(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        self.assembler.accept(frame)
-    }
-
-    /// Step 2 of a cycle, last: the FCC runs cycle `k` (at k·T) on what arrived; returns its
-    /// outputs and the frames to send: commands, status, cycle k's monitor frames, heartbeat.
-    pub fn step(&mut self, k: u64) -> (&FccOutputs, [Frame; FCC_FRAMES]) {
-        let measured = self.last_measurements.insert(self.assembler.finish_cycle());
-        let now = Instant::of_step(k, self.period_us);
-        let outputs = self.fcc.step(now, &measured.inputs());
-        let counter = k as u8;
-        let health = if outputs.status.degraded {
-            NodeState::Degraded
-        } else {
-            NodeState::Operational
-        };
-        let mut frames = [Frame::PLACEHOLDER; FCC_FRAMES];
-        let parts = encode_commands(&outputs.commands, counter)
-            .into_iter()
-            .chain(encode_status(
-                &FccStatus::of(&outputs.status, k as u32),
-                counter,
-            ))
-            .chain(encode_monitor(&outputs.status, k, counter))
-            .chain([encode_heartbeat(Node::Fcc, health, counter)]);
-        for (slot, frame) in frames.iter_mut().zip(parts) {
-            *slot = frame;
-        }
-        (outputs, frames)
-    }
-
-    /// What the last step ran on, as assembled from the bus.
-    pub fn last_measurements(&self) -> Option<&MeasurementCycle> {
-        self.last_measurements.as_ref()
-    }
-
-    /// The last outputs.
-    pub fn outputs(&self) -> &FccOutputs {
-        self.fcc.outputs()
-    }
-
-    /// The sequence counters of a position, sensor or cockpit message; `None` for another.
-    pub fn counters(&self, message: Message) -> Option<SequenceCounters> {
-        self.assembler.counters(message)
-    }
-
-    /// Frames rejected so far.
-    pub fn rejected(&self) -> RejectCounters {
-        self.assembler.rejected()
     }
 }
 

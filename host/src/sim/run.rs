@@ -12,18 +12,17 @@ use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, Thru
 use fcc::fcc::{FccConfig, FccOutputs};
 use fcc::inputs::{INPUT_COUNT, SURFACE_COUNT};
 use hil_bridge::transport::LocalBus;
-use hil_bridge::Frame;
+use hil_bridge::{FccNode, Frame};
 
 use crate::error::InputError;
 use crate::plant::{AircraftData, Plant, PlantConfig, PlantState, SensorConfig, Trim};
-use crate::sim::nodes::{AircraftNode, CockpitInputs, FccNode, AIRCRAFT_FRAMES};
+use crate::sim::nodes::{AircraftNode, CockpitInputs, AIRCRAFT_FRAMES};
 use crate::sim::scenario::{LoadedScenario, Scenario};
 
 /// Frames one direction of the bus holds: more than a cycle's worth either way.
 const BUS_CAPACITY: usize = 32;
 
-const _: () =
-    assert!(AIRCRAFT_FRAMES <= BUS_CAPACITY && crate::sim::nodes::FCC_FRAMES <= BUS_CAPACITY);
+const _: () = assert!(AIRCRAFT_FRAMES <= BUS_CAPACITY && hil_bridge::FCC_FRAMES <= BUS_CAPACITY);
 
 /// One cycle's result.
 #[derive(Clone, Copy, Debug)]
