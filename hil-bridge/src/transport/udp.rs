@@ -2,8 +2,14 @@
 //! [`crate::wire::udp`]'s). std only.
 //!
 //! The socket is non-blocking and connected to its peer, so the kernel drops datagrams from
-//! anyone else. One datagram may carry a whole cycle ([`UdpTransport::send_frames`]);
-//! `embedded_can::nb::Can::transmit` sends one frame a datagram.
+//! anyone else. One datagram may carry a whole cycle ([`UdpTransport::send_frames`], as a CAN
+//! controller's mailbox burst); `embedded_can::nb::Can::transmit` sends one frame a datagram.
+//! A receive thread sleeps in `poll(2)` on [`UdpTransport::socket`] rather than spinning.
+//!
+//! Guarantees: nothing blocks; a malformed datagram or record is counted
+//! ([`UdpCounters`]) and skipped, never an error; a peer not yet listening (Linux reports
+//! `ECONNREFUSED` once, on the next call after the ICMP) reads as a busy transport, not a
+//! failure.
 
 use std::io;
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
@@ -11,6 +17,7 @@ use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
 use embedded_can::nb::Can;
 use heapless::Deque;
 
+use crate::transport::SendReport;
 use crate::wire::udp::{
     decode_datagram, encode_datagram, encode_record, MAX_DATAGRAM_LEN, MAX_FRAMES_PER_DATAGRAM,
 };
@@ -45,6 +52,8 @@ pub struct UdpCounters {
     pub bad_datagrams: u32,
     /// Records refused (flags, identifier, length code).
     pub bad_records: u32,
+    /// Datagrams the socket would not send (their frames count as failed).
+    pub send_errors: u32,
 }
 
 /// Bus frames over a connected, non-blocking UDP socket.
@@ -55,10 +64,12 @@ pub struct UdpTransport {
     counters: UdpCounters,
 }
 
-fn would_block(error: &io::Error) -> bool {
+/// An error that means "try again": a full or interrupted socket, or the one
+/// `ECONNREFUSED` Linux reports after a datagram reached a port nobody had bound yet.
+fn transient(error: &io::Error) -> bool {
     matches!(
         error.kind(),
-        io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted
+        io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted | io::ErrorKind::ConnectionRefused
     )
 }
 
@@ -80,16 +91,31 @@ impl UdpTransport {
         self.socket.local_addr()
     }
 
-    /// Sends `frames` in as few datagrams as the layout allows (32 frames each).
-    pub fn send_frames(&mut self, frames: &[Frame]) -> io::Result<()> {
+    /// The socket, to wait on it (`poll(2)`) for received datagrams.
+    pub fn socket(&self) -> &UdpSocket {
+        &self.socket
+    }
+
+    /// Sends `frames` in as few datagrams as the layout allows (32 frames each). A datagram
+    /// the socket refuses counts its frames as failed, and the rest still go.
+    pub fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
+        let mut report = SendReport::default();
         let mut buffer = [0u8; MAX_DATAGRAM_LEN];
         for chunk in frames.chunks(MAX_FRAMES_PER_DATAGRAM) {
-            let len = encode_datagram(chunk, &mut buffer)
-                .map_err(|e| io::Error::new(io::ErrorKind::InvalidInput, e))?;
-            self.socket.send(buffer.get(..len).unwrap_or(&[]))?;
-            self.counters.datagrams_sent = self.counters.datagrams_sent.saturating_add(1);
+            let count = u32::try_from(chunk.len()).unwrap_or(u32::MAX);
+            let sent = encode_datagram(chunk, &mut buffer)
+                .ok()
+                .and_then(|len| buffer.get(..len))
+                .is_some_and(|datagram| self.socket.send(datagram).is_ok());
+            if sent {
+                report.sent = report.sent.saturating_add(count);
+                self.counters.datagrams_sent = self.counters.datagrams_sent.saturating_add(1);
+            } else {
+                report.failed = report.failed.saturating_add(count);
+                self.counters.send_errors = self.counters.send_errors.saturating_add(1);
+            }
         }
-        Ok(())
+        report
     }
 
     /// What the transport has counted.
@@ -102,11 +128,7 @@ impl UdpTransport {
         loop {
             let len = match self.socket.recv(&mut buffer) {
                 Ok(len) => len,
-                Err(error) if would_block(&error) => return Err(nb::Error::WouldBlock),
-                // A peer not yet listening makes Linux report ECONNREFUSED on the next call.
-                Err(error) if error.kind() == io::ErrorKind::ConnectionRefused => {
-                    return Err(nb::Error::WouldBlock)
-                }
+                Err(error) if transient(&error) => return Err(nb::Error::WouldBlock),
                 Err(error) => return Err(nb::Error::Other(UdpError(error.kind()))),
             };
             self.counters.datagrams_received = self.counters.datagrams_received.saturating_add(1);
@@ -146,7 +168,7 @@ impl Can for UdpTransport {
                 self.counters.datagrams_sent = self.counters.datagrams_sent.saturating_add(1);
                 Ok(None)
             }
-            Err(error) if would_block(&error) => Err(nb::Error::WouldBlock),
+            Err(error) if transient(&error) => Err(nb::Error::WouldBlock),
             Err(error) => Err(nb::Error::Other(UdpError(error.kind()))),
         }
     }
@@ -192,7 +214,7 @@ mod tests {
     fn loopback_carries_a_cycle_in_one_datagram_and_single_frames() {
         let (mut fcc, mut aircraft) = pair();
         let frames = encode_commands(&[0.01; 24], 42);
-        fcc.send_frames(&frames).unwrap();
+        assert_eq!(fcc.send_frames(&frames), SendReport { sent: 8, failed: 0 });
         assert_eq!(fcc.counters().datagrams_sent, 1);
         let got = receive_within(&mut aircraft, 8);
         assert_eq!(got.as_slice(), &frames);
