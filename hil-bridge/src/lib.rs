@@ -12,6 +12,8 @@
 //! - [`node`]: the FCC's node on the bus (the core behind its assembler and encoders), as a
 //!   target firmware, `ftc run` and `fcc-hil` run it.
 //! - [`inject`]: a fault injector around any transport, for tests.
+//! - [`runtime`] (feature `runtime`, std, Linux): the HIL session runtime both processes run:
+//!   clock, receive thread, timing checks, the one session loop.
 //! - [`candump`] (std): can-utils' `candump -l` log format.
 //! - [`dbc`] (std): the DBC file generated from the message table.
 #![no_std]
@@ -28,6 +30,8 @@ pub mod cycle;
 pub mod dbc;
 pub mod inject;
 pub mod node;
+#[cfg(feature = "runtime")]
+pub mod runtime;
 pub mod sequence;
 pub mod transport;
 pub mod wire;

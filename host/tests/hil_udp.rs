@@ -20,13 +20,16 @@ use embedded_can::nb::Can;
 use fcc::fcc::replay::OutputDigest;
 use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
-use ftc_host::hil::port::{BusPort, UdpPort};
-use ftc_host::hil::timing::Budget;
-use ftc_host::hil::{Mode, EXIT_BUDGET_EXCEEDED, WARMUP_CYCLES};
+use ftc_host::hil::EXIT_BUDGET_EXCEEDED;
 use ftc_host::sim::run::Simulation;
 use ftc_host::sim::scenario::{self, LoadedScenario};
 use ftc_host::sim::summary::{fnv1a, Assessment, FaultSummary};
 use hil_bridge::inject::{FaultConfig, FaultInjector};
+use hil_bridge::runtime::link::BusPort;
+use hil_bridge::runtime::report::Budget;
+use hil_bridge::runtime::session::WARMUP_CYCLES;
+use hil_bridge::runtime::Mode;
+use hil_bridge::transport::udp::{UdpError, UdpTransport};
 use hil_bridge::transport::{MemoryBus, MemoryPort};
 use hil_bridge::Frame;
 
@@ -63,13 +66,13 @@ fn free_addresses() -> (String, String) {
 
 /// Two ports bound to each other. The free addresses are found by binding and releasing, so a
 /// test running in parallel can take one in between: try again with fresh ones when it does.
-fn udp_pair() -> (UdpPort, UdpPort) {
+fn udp_pair() -> (UdpTransport, UdpTransport) {
     let mut last_error = None;
     for _ in 0..20 {
         let (a, b) = free_addresses();
         match (
-            UdpPort::bind(a.as_str(), b.as_str()),
-            UdpPort::bind(b.as_str(), a.as_str()),
+            UdpTransport::bind(a.as_str(), b.as_str()),
+            UdpTransport::bind(b.as_str(), a.as_str()),
         ) {
             (Ok(one), Ok(other)) => return (one, other),
             (Err(e), _) | (_, Err(e)) => last_error = Some(e),
@@ -103,7 +106,7 @@ fn lockstep_host() -> HostSessionConfig {
 fn session<P: BusPort>(
     loaded: &LoadedScenario,
     fcc_port: P,
-    host_port: UdpPort,
+    host_port: UdpTransport,
 ) -> (HilSummary, FccReport) {
     // Each side gets a main thread's stack, as in its own process.
     let stack = 16 << 20;
@@ -208,7 +211,7 @@ fn lockstep_over_udp_is_bit_identical_to_the_in_process_run() {
 /// The FCC's port with one actuator node silent: every frame of one feedback message goes
 /// through a `FaultInjector` that drops all it receives.
 struct SilentFeedback {
-    port: UdpPort,
+    port: UdpTransport,
     id: u16,
     loop_in: MemoryPort<'static, 64>,
     injector: FaultInjector<MemoryPort<'static, 64>>,
@@ -216,7 +219,7 @@ struct SilentFeedback {
 }
 
 impl SilentFeedback {
-    fn new(port: UdpPort, id: u16, dropped: Arc<AtomicU32>) -> Self {
+    fn new(port: UdpTransport, id: u16, dropped: Arc<AtomicU32>) -> Self {
         let bus: &'static MemoryBus<64> = Box::leak(Box::new(MemoryBus::new()));
         let (loop_in, loop_out) = bus.split();
         let config = FaultConfig {
@@ -235,7 +238,7 @@ impl SilentFeedback {
 
 impl Can for SilentFeedback {
     type Frame = Frame;
-    type Error = ftc_host::hil::port::UdpPortError;
+    type Error = UdpError;
 
     fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, Self::Error> {
         self.port.transmit(frame)

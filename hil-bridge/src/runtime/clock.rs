@@ -11,6 +11,8 @@
 //! (measured in the vcan guest, where the binaries come over 9p: two such reads in the second
 //! cycle of every session, docs/hil.md).
 
+use std::eprintln;
+
 use nix::errno::Errno;
 use nix::sys::mman::{mlockall, MlockAllFlags};
 use nix::sys::time::TimeSpec;

@@ -1,23 +1,19 @@
 //! The bus as the two HIL processes see it: a [`BusPort`] (any `embedded_can::nb::Can` over
-//! `hil_bridge::Frame` that can also say when frames may be waiting), and a [`Link`]: a receive
-//! thread that drains the port into a fixed-capacity [`RxQueue`] under `critical-section`,
-//! the way a CAN receive interrupt fills a target's queue, while the cycle pops from the queue
-//! and transmits through the same port.
+//! [`Frame`] that can also say when frames may be waiting), and a [`Link`]: a receive thread
+//! that drains the port into a fixed-capacity [`RxQueue`] under `critical-section`, the way a
+//! CAN receive interrupt fills a target's queue, while the cycle pops from the queue and
+//! transmits through the same port.
 //!
-//! - SocketCAN: `hil_bridge::transport::socketcan::SocketCanTransport` (`--can vcan0`).
-//! - UDP: [`UdpPort`] (`--udp LOCAL PEER`), the datagram layout of `hil_bridge::wire::udp`
-//!   on a connected socket. It exists beside `hil_bridge::transport::udp::UdpTransport` only
-//!   because the receive thread must sleep in `poll(2)` on the socket rather than spin, and
-//!   that transport does not expose its socket.
+//! Ports: [`SocketCanTransport`](crate::transport::socketcan::SocketCanTransport) (feature
+//! `socketcan`, `--can vcan0`) and [`UdpTransport`] (`--udp LOCAL PEER`, the datagram layout
+//! of `crate::wire::udp`).
 //!
 //! Guarantees: the receive thread never holds the port while it sleeps (only for one bounded
 //! drain of at most [`DRAIN_BATCH`] frames), so a transmit waits at most one drain; a full
 //! queue drops the frame and counts it ([`Link::overflows`]); nothing here panics on what
 //! arrives.
 
-use std::collections::VecDeque;
 use std::io;
-use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
 use std::os::fd::{AsFd, OwnedFd};
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
@@ -25,12 +21,12 @@ use std::thread::JoinHandle;
 use std::time::Duration;
 
 use embedded_can::nb::Can;
-use hil_bridge::transport::{poll_frames, send_cycle, RxQueue, SendReport};
-use hil_bridge::wire::udp::{decode_datagram, encode_datagram, MAX_DATAGRAM_LEN};
-use hil_bridge::{Frame, Repr};
 use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
 
 use super::clock::now_ns;
+use crate::transport::udp::UdpTransport;
+use crate::transport::{poll_frames, send_cycle, RxQueue, SendReport};
+use crate::wire::{Frame, Repr};
 
 /// Frames the receive queue holds: four cycles of the whole bus (30 frames a cycle) plus
 /// room for injected frames.
@@ -49,7 +45,7 @@ const POLL_SLICE_MS: u16 = 50;
 ///
 /// Implementations MUST ensure that:
 /// - `transmit` and `receive` never block (the `embedded_can::nb::Can` contract of
-///   `hil_bridge::transport`);
+///   [`crate::transport`]);
 /// - the handle from [`BusPort::wait_handle`] becomes readable (`POLLIN`) whenever
 ///   `receive` may have a frame.
 pub trait BusPort: Can<Frame = Frame> + Send + Sized + 'static {
@@ -62,142 +58,21 @@ pub trait BusPort: Can<Frame = Frame> + Send + Sized + 'static {
     }
 }
 
-#[cfg(target_os = "linux")]
-impl BusPort for hil_bridge::transport::socketcan::SocketCanTransport {
+#[cfg(feature = "socketcan")]
+impl BusPort for crate::transport::socketcan::SocketCanTransport {
     fn wait_handle(&self) -> io::Result<OwnedFd> {
         self.socket().as_fd().try_clone_to_owned()
     }
 }
 
-/// What a [`UdpPort`] refused.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct UdpRejects {
-    /// Datagrams whose length is not a whole number of records.
-    pub datagrams: u32,
-    /// Records with bad flags, identifier or length code.
-    pub records: u32,
-}
-
-/// Bus frames over a connected, non-blocking UDP socket (layout: `hil_bridge::wire::udp`).
-#[derive(Debug)]
-pub struct UdpPort {
-    socket: UdpSocket,
-    pending: VecDeque<Frame>,
-    rejects: UdpRejects,
-}
-
-fn transient(error: &io::Error) -> bool {
-    matches!(
-        error.kind(),
-        io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted
-    ) || error.kind() == io::ErrorKind::ConnectionRefused
-}
-
-impl UdpPort {
-    /// Binds `local` and talks to `peer` only.
-    pub fn bind(local: impl ToSocketAddrs, peer: impl ToSocketAddrs) -> io::Result<UdpPort> {
-        let socket = UdpSocket::bind(local)?;
-        socket.connect(peer)?;
-        socket.set_nonblocking(true)?;
-        Ok(UdpPort {
-            socket,
-            pending: VecDeque::new(),
-            rejects: UdpRejects::default(),
-        })
-    }
-
-    /// The local address.
-    pub fn local_addr(&self) -> io::Result<SocketAddr> {
-        self.socket.local_addr()
-    }
-
-    /// What was refused so far.
-    pub const fn rejects(&self) -> UdpRejects {
-        self.rejects
-    }
-
-    fn fill(&mut self) -> nb::Result<(), io::ErrorKind> {
-        let mut buffer = [0u8; MAX_DATAGRAM_LEN + 1];
-        loop {
-            let len = match self.socket.recv(&mut buffer) {
-                Ok(len) => len,
-                // A peer not yet listening makes Linux report ECONNREFUSED once.
-                Err(error) if transient(&error) => return Err(nb::Error::WouldBlock),
-                Err(error) => return Err(nb::Error::Other(error.kind())),
-            };
-            match decode_datagram(buffer.get(..len).unwrap_or(&[])) {
-                Ok(records) => {
-                    for record in records {
-                        match record {
-                            Ok(frame) => self.pending.push_back(frame),
-                            Err(_) => self.rejects.records = self.rejects.records.saturating_add(1),
-                        }
-                    }
-                    if !self.pending.is_empty() {
-                        return Ok(());
-                    }
-                }
-                Err(_) => self.rejects.datagrams = self.rejects.datagrams.saturating_add(1),
-            }
-        }
-    }
-}
-
-/// A UDP transport error: the socket's error kind.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct UdpPortError(pub io::ErrorKind);
-
-impl embedded_can::Error for UdpPortError {
-    fn kind(&self) -> embedded_can::ErrorKind {
-        embedded_can::ErrorKind::Other
-    }
-}
-
-impl Can for UdpPort {
-    type Frame = Frame;
-    type Error = UdpPortError;
-
-    fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, UdpPortError> {
-        let mut buffer = [0u8; MAX_DATAGRAM_LEN];
-        let len = encode_datagram(core::slice::from_ref(frame), &mut buffer)
-            .map_err(|_| nb::Error::Other(UdpPortError(io::ErrorKind::InvalidInput)))?;
-        match self.socket.send(buffer.get(..len).unwrap_or(&[])) {
-            Ok(_) => Ok(None),
-            Err(error) if transient(&error) => Err(nb::Error::WouldBlock),
-            Err(error) => Err(nb::Error::Other(UdpPortError(error.kind()))),
-        }
-    }
-
-    fn receive(&mut self) -> nb::Result<Frame, UdpPortError> {
-        if self.pending.is_empty() {
-            self.fill().map_err(|e| e.map(UdpPortError))?;
-        }
-        self.pending.pop_front().ok_or(nb::Error::WouldBlock)
-    }
-}
-
-impl BusPort for UdpPort {
+impl BusPort for UdpTransport {
     fn wait_handle(&self) -> io::Result<OwnedFd> {
-        self.socket.as_fd().try_clone_to_owned()
+        self.socket().as_fd().try_clone_to_owned()
     }
 
     /// A whole cycle in one datagram (32 frames each), as a CAN controller's mailbox burst.
     fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
-        let mut report = SendReport::default();
-        let mut buffer = [0u8; MAX_DATAGRAM_LEN];
-        for chunk in frames.chunks(hil_bridge::wire::udp::MAX_FRAMES_PER_DATAGRAM) {
-            let count = u32::try_from(chunk.len()).unwrap_or(u32::MAX);
-            let sent = encode_datagram(chunk, &mut buffer)
-                .ok()
-                .and_then(|len| buffer.get(..len))
-                .is_some_and(|datagram| self.socket.send(datagram).is_ok());
-            if sent {
-                report.sent = report.sent.saturating_add(count);
-            } else {
-                report.failed = report.failed.saturating_add(count);
-            }
-        }
-        report
+        UdpTransport::send_frames(self, frames)
     }
 }
 
@@ -232,8 +107,8 @@ pub struct Link<P: BusPort> {
     seen_generation: u64,
 }
 
-impl<P: BusPort> std::fmt::Debug for Link<P> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl<P: BusPort> core::fmt::Debug for Link<P> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Link")
             .field("queued", &self.shared.queue.len())
             .finish()
@@ -255,7 +130,7 @@ impl<P: BusPort> Link<P> {
         });
         let thread_shared = Arc::clone(&shared);
         let thread = std::thread::Builder::new()
-            .name("bus-rx".into())
+            .name(std::string::String::from("bus-rx"))
             .spawn(move || receive_loop(&thread_shared, &handle))?;
         Ok(Link {
             shared,
@@ -366,16 +241,18 @@ fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hil_bridge::encode_commands;
+    use crate::cycle::encode_commands;
+    use std::net::UdpSocket;
+    use std::vec::Vec;
 
-    fn pair() -> (UdpPort, UdpPort) {
+    fn pair() -> (UdpTransport, UdpTransport) {
         let a = UdpSocket::bind("127.0.0.1:0").unwrap();
         let b = UdpSocket::bind("127.0.0.1:0").unwrap();
         let (a_addr, b_addr) = (a.local_addr().unwrap(), b.local_addr().unwrap());
         drop((a, b));
         (
-            UdpPort::bind(a_addr, b_addr).unwrap(),
-            UdpPort::bind(b_addr, a_addr).unwrap(),
+            UdpTransport::bind(a_addr, b_addr).unwrap(),
+            UdpTransport::bind(b_addr, a_addr).unwrap(),
         )
     }
 

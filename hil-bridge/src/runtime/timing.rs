@@ -1,6 +1,6 @@
 //! The timing checks of a HIL session: the deadline monitor, latency statistics, bus load by
-//! message class as measured from the frames that crossed, the frame counters of the
-//! assemblers, and the budget a session is held to.
+//! message class as measured from the frames that crossed, and the frame counters of the
+//! assemblers and the link (lost, stale, rejected, overflowed).
 //!
 //! Everything here takes timestamps as arguments (nanoseconds on one monotonic clock) and reads
 //! no clock itself, so the checks are tested on synthetic time.
@@ -16,11 +16,14 @@
 //! - **sensor-to-command latency** (host side): from sending cycle k's measurement frames to
 //!   holding all eight command frames of cycle k.
 
-use hil_bridge::wire::{worst_case_frame_bits, MessageClass, CLASS_COUNT};
-use hil_bridge::{bus_load, Frame, Message, RejectCounters, SequenceCounters};
+use std::string::{String, ToString};
+use std::vec::Vec;
+
 use serde::{Deserialize, Serialize};
 
-use super::Mode;
+use crate::cycle::RejectCounters;
+use crate::sequence::SequenceCounters;
+use crate::wire::{bus_load, worst_case_frame_bits, Frame, Message, MessageClass, CLASS_COUNT};
 
 /// Bit rate the bus load is compared against (bit/s).
 pub const BUS_BITRATE: u32 = 1_000_000;
@@ -379,160 +382,14 @@ impl FrameCounters {
     }
 }
 
-/// The timing report of one side of a session.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TimingReport {
-    /// `host` (the aircraft, `ftc hil`) or `fcc` (`fcc-hil`).
-    pub side: String,
-    /// Lockstep or real time.
-    pub mode: Mode,
-    /// Cycle rate (Hz).
-    pub rate_hz: u32,
-    /// Cycles run (the session's own; warm-up cycles are not among them).
-    pub cycles: u64,
-    /// Untimed warm-up cycles run before the session on throwaway copies of both nodes
-    /// (`super::warm_up`; real time only): in no figure of this report.
-    #[serde(default)]
-    pub warmup_cycles: u64,
-    /// Wall-clock duration (s).
-    pub wall_time_s: f64,
-    /// Sensor-to-command latency (host side; on the FCC side: from the cycle's last
-    /// measurement frame, or its release, to the commands sent).
-    pub latency_us: Percentiles,
-    /// The loop against its deadlines (real time; in lockstep the loop has none and only the
-    /// execution figures mean anything).
-    pub deadlines: DeadlineReport,
-    /// Cycles whose partner's frames did not all arrive in time (host: commands by the end of
-    /// the command window or the lockstep timeout; FCC: measurements by the lockstep timeout).
-    pub incomplete_cycles: u64,
-    /// Missed deadlines: the loop's own plus incomplete cycles.
-    pub missed_deadlines: u64,
-    /// Frames lost, stale, out of order, repeated, rejected.
-    pub frames: FrameCounters,
-    /// Bus load by message class.
-    pub bus_load: BusLoadReport,
-    /// The budget and what exceeded it.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub budget: Option<BudgetVerdict>,
-}
-
-/// Limits a session is held to; an absent limit is not checked.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, clap::Args)]
-#[serde(deny_unknown_fields)]
-pub struct Budget {
-    /// Largest allowed 99th-percentile sensor-to-command latency (µs).
-    #[arg(long = "budget-latency-p99-us")]
-    pub max_latency_p99_us: Option<f64>,
-    /// Largest allowed sensor-to-command latency (µs).
-    #[arg(long = "budget-latency-max-us")]
-    pub max_latency_us: Option<f64>,
-    /// Largest allowed 99th-percentile jitter (µs).
-    #[arg(long = "budget-jitter-p99-us")]
-    pub max_jitter_p99_us: Option<f64>,
-    /// Largest allowed number of missed deadlines.
-    #[arg(long = "budget-missed-deadlines")]
-    pub max_missed_deadlines: Option<u64>,
-    /// Largest allowed number of lost frames.
-    #[arg(long = "budget-lost-frames")]
-    pub max_lost_frames: Option<u64>,
-    /// Largest allowed number of stale events.
-    #[arg(long = "budget-stale")]
-    pub max_stale: Option<u64>,
-    /// Largest allowed bus load fraction, measured (0.5 = 50 %).
-    #[arg(long = "budget-bus-load")]
-    pub max_bus_load: Option<f64>,
-}
-
-/// A budget file: its `[timing]` table.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BudgetFile {
-    /// The limits.
-    #[serde(default)]
-    pub timing: Budget,
-}
-
-/// A budget and the limits a report exceeded.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct BudgetVerdict {
-    /// The limits.
-    pub limits: Budget,
-    /// One line per exceeded limit.
-    pub exceeded: Vec<String>,
-}
-
-impl Budget {
-    /// True if no limit is set.
-    pub fn is_empty(&self) -> bool {
-        *self == Budget::default()
-    }
-
-    /// `self` with every limit `other` sets replacing this one's.
-    pub fn overridden_by(self, other: &Budget) -> Budget {
-        Budget {
-            max_latency_p99_us: other.max_latency_p99_us.or(self.max_latency_p99_us),
-            max_latency_us: other.max_latency_us.or(self.max_latency_us),
-            max_jitter_p99_us: other.max_jitter_p99_us.or(self.max_jitter_p99_us),
-            max_missed_deadlines: other.max_missed_deadlines.or(self.max_missed_deadlines),
-            max_lost_frames: other.max_lost_frames.or(self.max_lost_frames),
-            max_stale: other.max_stale.or(self.max_stale),
-            max_bus_load: other.max_bus_load.or(self.max_bus_load),
-        }
-    }
-
-    /// The limits `report` exceeds.
-    pub fn check(&self, report: &TimingReport) -> BudgetVerdict {
-        let mut exceeded = Vec::new();
-        let mut over = |name: &str, value: f64, limit: Option<f64>| {
-            if let Some(limit) = limit {
-                if value > limit {
-                    exceeded.push(format!("{name} {value} > {limit}"));
-                }
-            }
-        };
-        over(
-            "latency p99 (us)",
-            report.latency_us.p99_us,
-            self.max_latency_p99_us,
-        );
-        over(
-            "latency max (us)",
-            report.latency_us.max_us,
-            self.max_latency_us,
-        );
-        over(
-            "jitter p99 (us)",
-            report.deadlines.jitter_us.p99_us,
-            self.max_jitter_p99_us,
-        );
-        let count = |v: Option<u64>| v.map(|v| v as f64);
-        over(
-            "missed deadlines",
-            report.missed_deadlines as f64,
-            count(self.max_missed_deadlines),
-        );
-        over(
-            "lost frames",
-            report.frames.lost as f64,
-            count(self.max_lost_frames),
-        );
-        over(
-            "stale events",
-            report.frames.stale as f64,
-            count(self.max_stale),
-        );
-        over("bus load", report.bus_load.fraction, self.max_bus_load);
-        BudgetVerdict {
-            limits: *self,
-            exceeded,
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hil_bridge::{encode_commands, encode_measurements, encode_status, FccStatus};
+    use crate::cycle::{
+        encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
+        encode_status, FccStatus,
+    };
+    use crate::wire::{Node, NodeState};
 
     const MS: u64 = 1_000_000;
 
@@ -605,18 +462,14 @@ mod tests {
             for frame in encode_commands(&[0.0; 24], k)
                 .iter()
                 .chain(&encode_measurements(&fcc::io::Measurements::MISSING, k))
-                .chain(&hil_bridge::encode_cockpit(&cockpit, &modes, k))
+                .chain(&encode_cockpit(&cockpit, &modes, k))
                 .chain(&encode_status(&FccStatus::of(&status, 0), k))
-                .chain(&hil_bridge::encode_monitor(&status, u64::from(k), k))
+                .chain(&encode_monitor(&status, u64::from(k), k))
             {
                 meter.count(frame);
             }
-            for node in hil_bridge::wire::Node::ALL {
-                meter.count(&hil_bridge::encode_heartbeat(
-                    node,
-                    hil_bridge::wire::NodeState::Operational,
-                    k,
-                ));
+            for node in Node::ALL {
+                meter.count(&encode_heartbeat(node, NodeState::Operational, k));
             }
         }
         meter.count(&Frame::new(0x7FF, &[1, 2]).unwrap());
@@ -631,50 +484,5 @@ mod tests {
         // The one stray frame adds its bits spread over the ten cycles.
         let stray = f64::from(worst_case_frame_bits(2)) * 10.0 / 1e6;
         assert!((report.fraction - report.expected_fraction - stray).abs() < 1e-12);
-    }
-
-    #[test]
-    fn budget_names_what_it_exceeds() {
-        let mut monitor = DeadlineMonitor::new(10 * MS);
-        monitor.record(0, 0, 11 * MS);
-        let mut latency = Samples::default();
-        latency.push(900_000);
-        let report = TimingReport {
-            side: "host".into(),
-            mode: Mode::Realtime,
-            rate_hz: 100,
-            cycles: 1,
-            warmup_cycles: 0,
-            wall_time_s: 0.01,
-            latency_us: latency.percentiles(),
-            deadlines: monitor.report(),
-            incomplete_cycles: 0,
-            missed_deadlines: 1,
-            frames: FrameCounters {
-                lost: 3,
-                ..FrameCounters::default()
-            },
-            bus_load: BusLoadReport::default(),
-            budget: None,
-        };
-        let budget = Budget {
-            max_latency_p99_us: Some(500.0),
-            max_missed_deadlines: Some(0),
-            max_lost_frames: Some(3),
-            ..Budget::default()
-        };
-        let verdict = budget.check(&report);
-        assert_eq!(verdict.exceeded.len(), 2, "{:?}", verdict.exceeded);
-        assert!(verdict.exceeded[0].starts_with("latency p99"));
-        assert!(verdict.exceeded[1].starts_with("missed deadlines"));
-        let file: BudgetFile =
-            toml::from_str("[timing]\nmax_missed_deadlines = 5\nmax_latency_us = 1e4\n").unwrap();
-        let merged = file.timing.overridden_by(&Budget {
-            max_missed_deadlines: Some(0),
-            ..Budget::default()
-        });
-        assert_eq!(merged.max_missed_deadlines, Some(0));
-        assert_eq!(merged.max_latency_us, Some(1e4));
-        assert!(toml::from_str::<BudgetFile>("[timing]\nmax_lateness = 1\n").is_err());
     }
 }

@@ -15,12 +15,15 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use ftc_host::cli::hil::{budget_of, timing_text, write_atomically};
 use ftc_host::error::{InputError, EXIT_BAD_INPUT};
 use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
-use ftc_host::hil::timing::Budget;
-use ftc_host::hil::{session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use ftc_host::hil::{
+    budget_of, ns, session_scenario, with_bus, write_atomically, BudgetArgs, BusArgs, ModeArg,
+    EXIT_BUDGET_EXCEEDED,
+};
 use ftc_host::sim::scenario;
+use hil_bridge::runtime::clock::lock_memory_for_realtime;
+use hil_bridge::runtime::Mode;
 
 /// The FCC on the bus.
 #[derive(Debug, Parser)]
@@ -33,8 +36,8 @@ struct Args {
     #[command(flatten)]
     bus: BusArgs,
     /// Lockstep or real time.
-    #[arg(long, value_enum, default_value_t = Mode::Lockstep)]
-    mode: Mode,
+    #[arg(long, value_enum, default_value_t = ModeArg::Lockstep)]
+    mode: ModeArg,
     /// FCC rate (Hz); default: the scenario's.
     #[arg(long)]
     rate_hz: Option<u32>,
@@ -66,22 +69,19 @@ struct Args {
     budget: Option<PathBuf>,
     /// Budget limits (override the file's).
     #[command(flatten)]
-    limits: Budget,
-}
-
-fn ns(seconds: f64) -> u64 {
-    (seconds.max(0.0) * 1e9) as u64
+    limits: BudgetArgs,
 }
 
 fn run(args: &Args) -> anyhow::Result<bool> {
-    if args.mode == Mode::Realtime {
-        ftc_host::hil::clock::lock_memory_for_realtime("fcc-hil");
+    let mode = Mode::from(args.mode);
+    if mode == Mode::Realtime {
+        lock_memory_for_realtime("fcc-hil");
     }
     let loaded = scenario::load(&args.scenario)?;
     let loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, args.fdd.as_ref())?;
     let period_s = loaded.scenario.fcc_period_s();
     let config = FccSessionConfig {
-        mode: args.mode,
+        mode,
         start_timeout_ns: ns(args.start_timeout_s),
         cycle_timeout_ns: ns(args.cycle_timeout_ms / 1e3),
         phase_ns: ns(args.phase_us.map_or(period_s / 4.0, |us| us / 1e6)),
@@ -100,7 +100,7 @@ fn run(args: &Args) -> anyhow::Result<bool> {
         write_atomically(path, &(serde_json::to_string_pretty(&report)? + "\n"))?;
     }
     println!("outputs_digest {}", report.outputs_digest);
-    print!("{}", timing_text(&report.timing));
+    print!("{}", report.timing);
     if report.ended_early {
         eprintln!("fcc-hil: the aircraft went silent; the session ended early");
     }

@@ -19,8 +19,9 @@ use clap::Args;
 use crate::error::InputError;
 use crate::hil::fcc_side::FccReport;
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
-use crate::hil::timing::{Budget, TimingReport};
-use crate::hil::{load_budget, session_scenario, with_bus, BusArgs, Mode, EXIT_BUDGET_EXCEEDED};
+use crate::hil::{
+    budget_of, ns, session_scenario, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED,
+};
 use crate::sim::scenario;
 
 /// Arguments of `ftc hil`.
@@ -32,8 +33,8 @@ pub struct HilArgs {
     #[command(flatten)]
     pub bus: BusArgs,
     /// Lockstep (bit-identical to the in-process run) or real time.
-    #[arg(long, value_enum, default_value_t = Mode::Lockstep)]
-    pub mode: Mode,
+    #[arg(long, value_enum, default_value_t = ModeArg::Lockstep)]
+    pub mode: ModeArg,
     /// FCC rate (Hz); default: the scenario's. fcc-hil must be given the same.
     #[arg(long)]
     pub rate_hz: Option<u32>,
@@ -66,71 +67,10 @@ pub struct HilArgs {
     pub budget: Option<PathBuf>,
     /// Budget limits (override the file's).
     #[command(flatten)]
-    pub limits: Budget,
+    pub limits: BudgetArgs,
     /// The web page (`--viz`); `--realtime` is `ftc run`'s: here the pace is `--mode`'s.
     #[command(flatten)]
     pub live: Box<crate::cli::run::LiveArgs>,
-}
-
-fn ns(seconds: f64) -> u64 {
-    (seconds.max(0.0) * 1e9) as u64
-}
-
-/// The timing figures as a few lines of text.
-pub fn timing_text(t: &TimingReport) -> String {
-    let d = &t.deadlines;
-    let mut out = format!(
-        "{} side, {:?}, {} Hz: {} cycles in {:.2} s\n",
-        t.side, t.mode, t.rate_hz, t.cycles, t.wall_time_s
-    );
-    out += &format!(
-        "  latency (us)   p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
-        t.latency_us.p50_us, t.latency_us.p99_us, t.latency_us.max_us
-    );
-    out += &format!(
-        "  jitter (us)    p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
-        d.jitter_us.p50_us, d.jitter_us.p99_us, d.jitter_us.max_us
-    );
-    out += &format!(
-        "  wake late (us) p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
-        d.wake_lateness_us.p50_us, d.wake_lateness_us.p99_us, d.wake_lateness_us.max_us
-    );
-    out += &format!(
-        "  execution (us) p50 {:9.1}  p99 {:9.1}  max {:9.1}\n",
-        d.execution_us.p50_us, d.execution_us.p99_us, d.execution_us.max_us
-    );
-    out += &format!(
-        "  missed deadlines {} (incomplete cycles {}, skipped {}, overruns {})\n",
-        t.missed_deadlines, t.incomplete_cycles, d.skipped_releases, d.overruns
-    );
-    let f = &t.frames;
-    out += &format!(
-        "  frames: lost {} stale {} out-of-order {} repeated {} unknown-id {} malformed {} queue-overflows {}\n",
-        f.lost, f.stale, f.out_of_order, f.repeated, f.unknown_id, f.malformed, f.queue_overflows
-    );
-    out += &format!(
-        "  bus load {:.1} % of 1 Mbit/s measured, {:.1} % by the message table\n",
-        100.0 * t.bus_load.fraction,
-        100.0 * t.bus_load.expected_fraction
-    );
-    if let Some(verdict) = &t.budget {
-        if verdict.exceeded.is_empty() {
-            out += "  budget: met\n";
-        }
-        for line in &verdict.exceeded {
-            out += &format!("  budget exceeded: {line}\n");
-        }
-    }
-    out
-}
-
-/// The budget from a file and flags.
-pub fn budget_of(file: Option<&PathBuf>, flags: &Budget) -> anyhow::Result<Budget> {
-    let base = match file {
-        Some(path) => load_budget(path)?,
-        None => Budget::default(),
-    };
-    Ok(base.overridden_by(flags))
 }
 
 /// Reads fcc-hil's report, waiting up to `wait_s` for it to appear (it is written by rename,
@@ -149,14 +89,6 @@ pub fn read_fcc_report(path: &std::path::Path, wait_s: f64) -> anyhow::Result<Fc
             Err(e) => anyhow::bail!("{}: fcc-hil's report did not appear: {e}", path.display()),
         }
     }
-}
-
-/// Writes `text` to `path` whole or not at all (a temporary file renamed over it).
-pub fn write_atomically(path: &std::path::Path, text: &str) -> std::io::Result<()> {
-    let mut temporary = path.as_os_str().to_owned();
-    temporary.push(".partial");
-    std::fs::write(&temporary, text)?;
-    std::fs::rename(&temporary, path)
 }
 
 /// Runs the session.
@@ -180,7 +112,7 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         }
     }
     let config = HostSessionConfig {
-        mode: args.mode,
+        mode: args.mode.into(),
         start_timeout_ns: ns(args.start_timeout_s),
         command_timeout_ns: ns(args.command_timeout_ms / 1e3),
         command_window_ns: ns(
@@ -211,7 +143,7 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         Some(hash) => println!("state_hash {hash}"),
         None => println!("plant_state_hash {}", summary.plant_state_hash),
     }
-    print!("{}", timing_text(&summary.timing));
+    print!("{}", summary.timing);
     if summary
         .timing
         .budget

@@ -1,12 +1,14 @@
-//! The FCC core as a Linux target runtime (`fcc-hil`): the in-process run's own `FccNode` (the
-//! unchanged `fcc::fcc::FlightControlComputer` behind a `hil_bridge::MeasurementAssembler`),
-//! fed by a receive thread through a fixed-capacity queue, and sending its commands, status,
-//! monitor frames and heartbeat each cycle.
+//! The FCC core as a Linux target runtime (`fcc-hil`): the in-process run's own
+//! `hil_bridge::FccNode` (the unchanged `fcc::fcc::FlightControlComputer` behind a
+//! `hil_bridge::MeasurementAssembler`), fed by a receive thread through a fixed-capacity queue,
+//! and sending its commands, status, monitor frames and heartbeat each cycle. The loop is
+//! `hil_bridge::runtime::session`'s, as the FCC's role ([`Role::Fcc`]); this side adds its
+//! node's bookkeeping, its handshake (announcing itself until the aircraft's first frame) and
+//! its [`Anchor`].
 //!
 //! - **Lockstep**: cycle k runs once all 17 frames of counter k (positions, sensors, cockpit)
-//!   have arrived, or
-//!   when the cycle timeout passes (then on what it has, as a real FCC would); a message gone
-//!   stale is not waited for until it is heard again. Its time is
+//!   have arrived, or when the cycle timeout passes (then on what it has, as a real FCC
+//!   would); a message gone stale is not waited for until it is heard again. Its time is
 //!   `Instant::of_step(k, T)`, so it computes what the in-process `FccNode` computes.
 //! - **Real time**: release j is `anchor + phase + j·T` and runs cycle `k0 + j` (k0: the
 //!   first measurement frame's cycle) on whatever arrived. The anchor follows the aircraft's
@@ -24,17 +26,25 @@
 //! and the faults its report assesses. No frame can make this side panic: every frame goes
 //! through the assembler, which counts what it rejects.
 
-use fcc::fcc::replay::OutputDigest;
+use fcc::fcc::replay::{OutputDigest, Record, RECORD_BYTES};
 use fcc::fcc::{FccConfig, FccOutputs};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
+use hil_bridge::runtime::clock::{now_ns, Schedule};
+use hil_bridge::runtime::link::{BusPort, Link};
+use hil_bridge::runtime::report::{Budget, TimingReport};
+use hil_bridge::runtime::session::{
+    self, Role, SessionConfig, SessionError, SessionSide, Start, WARMUP_CYCLES,
+};
+use hil_bridge::runtime::timing::{BusLoadMeter, FrameCounters};
+use hil_bridge::runtime::Mode;
 use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES};
-use hil_bridge::{encode_heartbeat, FccNode, Frame, Message, MessageMask, Repr};
+use hil_bridge::{
+    encode_cockpit, encode_heartbeat, encode_measurements, FccNode, Frame, Message, MessageMask,
+    Repr,
+};
 use serde::{Deserialize, Serialize};
 
-use super::clock::{now_ns, sleep_until_ns, Schedule};
-use super::port::{BusPort, Link};
-use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
-use super::{cycles_of, Mode, SessionOnBus};
+use super::{cycles_of, SessionOnBus, WarmUp};
 use crate::error::InputError;
 use crate::sim::run::cycle_time_s;
 use crate::sim::scenario::{LoadedScenario, Scenario};
@@ -259,19 +269,97 @@ impl SessionOnBus for FccSession<'_> {
     }
 }
 
-struct Progress {
-    last_frame_ns: u64,
-    have: MessageMask,
+/// The FCC side as the session loop drives it: its node, its start handshake, its anchor.
+struct OnBus<'a> {
+    side: &'a mut FccSide,
+    anchor: Anchor,
+    start_timeout_ns: u64,
+    phase_ns: u64,
 }
 
-fn take_frames<P: BusPort>(link: &Link<P>, side: &mut FccSide, counter: u8, p: &mut Progress) {
-    while let Some(frame) = link.pop() {
-        p.last_frame_ns = now_ns();
-        if let Some((message, c)) = side.accept(&frame) {
-            if c == counter {
-                p.have = p.have.with(message);
+impl SessionSide for OnBus<'_> {
+    const ROLE: Role = Role::Fcc;
+
+    /// Announces the FCC with its heartbeat every [`ANNOUNCE_PERIOD_NS`] until the aircraft's
+    /// first measurement frame; release 0 follows that frame's arrival by the phase.
+    fn start<P: BusPort>(&mut self, link: &mut Link<P>, mode: Mode) -> Result<Start, SessionError> {
+        let started_ns = now_ns();
+        let give_up_ns = started_ns.saturating_add(self.start_timeout_ns);
+        let mut have = MessageMask::EMPTY;
+        let mut first: Option<u8> = None;
+        let mut next_announce = started_ns;
+        while first.is_none() {
+            let now = now_ns();
+            if now >= give_up_ns {
+                return Err(SessionError::Silent {
+                    awaited: "measurement frame",
+                    partner: "aircraft",
+                    timeout_ns: self.start_timeout_ns,
+                });
+            }
+            if now >= next_announce {
+                link.send(&[encode_heartbeat(Node::Fcc, NodeState::Initialising, 0)]);
+                next_announce = now.saturating_add(ANNOUNCE_PERIOD_NS);
+            }
+            link.wait_until(next_announce.min(give_up_ns));
+            while let Some(frame) = link.pop() {
+                if let Some((message, counter)) = self.side.accept(&frame) {
+                    first.get_or_insert(counter);
+                    if Some(counter) == first {
+                        have = have.with(message);
+                    }
+                }
             }
         }
+        let popped_ns = now_ns();
+        // The schedule starts from the first frame's arrival as the receive thread stamped it:
+        // its pop time, after this thread's wake-up, was later by that wake-up, and the first
+        // two releases (before the anchor's rule 1 sees an arrival) ran that much late. In the
+        // guest the aircraft then waited 6.6-7.1 ms for those cycles' commands against 4 ms
+        // after.
+        let anchor_ns = first
+            .and_then(|counter| link.take_first_arrival(counter))
+            .filter(|&arrival| arrival <= popped_ns)
+            .unwrap_or(popped_ns);
+        Ok(Start {
+            release0_ns: anchor_ns.saturating_add(self.phase_ns),
+            first_cycle: match mode {
+                Mode::Lockstep => 0,
+                Mode::Realtime => u64::from(first.unwrap_or(0)),
+            },
+            origin_ns: anchor_ns,
+            have,
+            last_frame_ns: popped_ns,
+        })
+    }
+
+    fn receive(&mut self, frame: &Frame, k: u64) -> Option<Message> {
+        let (message, counter) = self.side.accept(frame)?;
+        (counter == k as u8).then_some(message)
+    }
+
+    fn awaited(&self) -> MessageMask {
+        self.side.awaited()
+    }
+
+    fn required(&self) -> MessageMask {
+        FCC_INPUTS
+    }
+
+    fn step(&mut self, k: u64) -> Vec<Frame> {
+        self.side.step(k)
+    }
+
+    fn follow(&mut self, schedule: &mut Schedule, j: u64, arrival_ns: u64) {
+        self.anchor.observe(schedule, j, arrival_ns);
+    }
+
+    fn frame_counters(&self) -> FrameCounters {
+        self.side.frame_counters()
+    }
+
+    fn meter(&self) -> &BusLoadMeter {
+        &self.side.meter
     }
 }
 
@@ -283,153 +371,28 @@ pub fn run<P: BusPort>(
     bus: String,
 ) -> anyhow::Result<FccReport> {
     let rate_hz = loaded.scenario.fcc_rate_hz;
-    let period_ns = Schedule::period_ns_at(rate_hz);
-    let cycles = cycles_of(loaded);
     let mut side = FccSide::new(loaded)?;
     let warmup_cycles = match config.mode {
         Mode::Lockstep => 0,
-        Mode::Realtime => super::warm_up(loaded, super::WARMUP_CYCLES)?.cycles,
+        Mode::Realtime => warm_up(loaded, WARMUP_CYCLES)?.cycles,
     };
-    let mut link = Link::start(port)?;
-    let mut monitor = DeadlineMonitor::new(period_ns);
-    let mut latency = Samples::default();
-    let mut incomplete = 0u64;
-    let mut transmit_failed = 0u64;
-
-    // Announce, and wait for the aircraft's first measurement frame.
-    let started_ns = now_ns();
-    let mut progress = Progress {
-        last_frame_ns: started_ns,
-        have: MessageMask::EMPTY,
-    };
-    let mut first: Option<u8> = None;
-    let mut next_announce = started_ns;
-    while first.is_none() {
-        let now = now_ns();
-        if now >= started_ns.saturating_add(config.start_timeout_ns) {
-            anyhow::bail!(
-                "no measurement frame from the aircraft within {} s",
-                config.start_timeout_ns / 1_000_000_000
-            );
-        }
-        if now >= next_announce {
-            link.send(&[encode_heartbeat(Node::Fcc, NodeState::Initialising, 0)]);
-            next_announce = now.saturating_add(ANNOUNCE_PERIOD_NS);
-        }
-        link.wait_until(next_announce.min(started_ns.saturating_add(config.start_timeout_ns)));
-        while let Some(frame) = link.pop() {
-            if let Some((message, counter)) = side.accept(&frame) {
-                first.get_or_insert(counter);
-                if Some(counter) == first {
-                    progress.have = progress.have.with(message);
-                }
-            }
-        }
-    }
-    let popped_ns = now_ns();
-    progress.last_frame_ns = popped_ns;
-    // The schedule starts from the first frame's arrival as the receive thread stamped it:
-    // its pop time, after this thread's wake-up, was later by that wake-up, and the first two
-    // releases (before the anchor's rule 1 sees an arrival) ran that much late. In the guest
-    // the aircraft then waited 6.6-7.1 ms for those cycles' commands against 4 ms after.
-    let anchor_ns = first
-        .and_then(|counter| link.take_first_arrival(counter))
-        .filter(|&arrival| arrival <= popped_ns)
-        .unwrap_or(popped_ns);
-    let k0 = match config.mode {
-        Mode::Lockstep => 0,
-        Mode::Realtime => u64::from(first.unwrap_or(0)),
-    };
-    let mut schedule = Schedule::new(anchor_ns.saturating_add(config.phase_ns), period_ns);
-    let mut anchor = Anchor::new(period_ns, config.phase_ns);
-    let mut ended_early = false;
-    let mut j = 0u64;
-    while k0 + j < cycles {
-        let k = k0 + j;
-        let counter = k as u8;
-        let (release, start) = match config.mode {
-            Mode::Lockstep => {
-                let until = now_ns().saturating_add(config.cycle_timeout_ns);
-                loop {
-                    take_frames(&link, &mut side, counter, &mut progress);
-                    if progress.have.covers(side.awaited()) {
-                        break;
-                    }
-                    if !link.wait_until(until) {
-                        take_frames(&link, &mut side, counter, &mut progress);
-                        break;
-                    }
-                }
-                let now = now_ns();
-                (now, now)
-            }
-            Mode::Realtime => {
-                let release = schedule.release_ns(j);
-                sleep_until_ns(release);
-                let start = now_ns();
-                let due = schedule.index_at(start);
-                if due > j {
-                    monitor.skip(due - j);
-                    j = due;
-                    continue;
-                }
-                take_frames(&link, &mut side, counter, &mut progress);
-                (release, start)
-            }
-        };
-        if !progress.have.covers(FCC_INPUTS) {
-            incomplete += 1;
-        }
-        if start.saturating_sub(progress.last_frame_ns) > config.idle_timeout_ns {
-            ended_early = true;
-            break;
-        }
-        if config.mode == Mode::Realtime {
-            // Half the counter space away from this cycle: no arrival older than that is kept.
-            let _ = link.take_first_arrival(counter.wrapping_add(128));
-            if let Some(arrival) = link.take_first_arrival(counter) {
-                anchor.observe(&mut schedule, j, arrival);
-            }
-        }
-        let frames = side.step(k);
-        let report = link.send(&frames);
-        transmit_failed += u64::from(report.failed);
-        let end = now_ns();
-        match config.mode {
-            Mode::Lockstep => monitor.record_unpaced(start, end),
-            Mode::Realtime => monitor.record(release, start, end),
-        }
-        latency.push(end.saturating_sub(release));
-        progress.have = MessageMask::EMPTY;
-        j += 1;
-    }
-    let wall_ns = now_ns().saturating_sub(anchor_ns);
-    let mut frames = side.frame_counters();
-    frames.queue_overflows = u64::from(link.overflows());
-    frames.receive_errors = u64::from(link.receive_errors());
-    frames.transmit_failed = transmit_failed;
-    let deadlines = monitor.report();
-    let mut timing = TimingReport {
-        side: "fcc".into(),
+    let session = SessionConfig {
         mode: config.mode,
         rate_hz,
-        cycles: side.cycles,
+        cycles: cycles_of(loaded),
+        wait_timeout_ns: config.cycle_timeout_ns,
+        window_ns: 0,
+        idle_timeout_ns: Some(config.idle_timeout_ns),
         warmup_cycles,
-        wall_time_s: wall_ns as f64 / 1e9,
-        latency_us: latency.percentiles(),
-        missed_deadlines: match config.mode {
-            Mode::Lockstep => incomplete,
-            Mode::Realtime => deadlines.missed_deadlines,
-        },
-        deadlines,
-        incomplete_cycles: incomplete,
-        frames,
-        bus_load: side.meter.report(side.cycles, rate_hz),
-        budget: None,
+        budget: config.budget,
     };
-    if !config.budget.is_empty() {
-        timing.budget = Some(config.budget.check(&timing));
-    }
+    let mut on_bus = OnBus {
+        side: &mut side,
+        anchor: Anchor::new(Schedule::period_ns_at(rate_hz), config.phase_ns),
+        start_timeout_ns: config.start_timeout_ns,
+        phase_ns: config.phase_ns,
+    };
+    let outcome = session::run(&mut on_bus, port, &session)?;
     let summary = side.assessment.clone().finish(0);
     Ok(FccReport {
         scenario: loaded.scenario.name.clone(),
@@ -443,14 +406,71 @@ pub fn run<P: BusPort>(
             .collect(),
         faults: summary.faults,
         false_alarms: summary.false_alarms,
-        ended_early,
-        timing,
+        ended_early: outcome.ended_early,
+        timing: outcome.timing,
     })
+}
+
+/// The recorded flight the FCC warms up on: the 4 s of closed-loop inputs at 100 Hz that the
+/// Cortex-M4F build replays (firmware/tests/replay.rs made it).
+const RECORDING: &[u8] = include_bytes!("../../../firmware/mps2/recording.bin");
+
+/// Runs `cycles` untimed cycles of the FCC side's code on a throwaway [`FccSide`] of `loaded`:
+/// each cycle one record of the recorded flight (from its start, again from there if `cycles`
+/// outlasts it) goes through the aircraft's encoders as the cycle's measurement and cockpit
+/// frames, then the FCC's assembler, step, encoders, digest, assessment and bus-load meter.
+/// Frames pass in memory, never through the port, because any frame on the bus would reach
+/// the aircraft's assemblers and counters; the port's receive path is already exercised by the
+/// frames the handshake waits for. No plant is needed, and nothing of the session's own node
+/// is touched, so the session computes what it would without it.
+pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputError> {
+    let mut fcc = FccSide::new(loaded)?;
+    let records = RECORDING
+        .chunks_exact(RECORD_BYTES)
+        .filter_map(Record::decode);
+    let mut complete = 0;
+    for (k, record) in (0..cycles).zip(records.cycle()) {
+        let counter = k as u8;
+        let inputs = &record.inputs;
+        let mut have = MessageMask::EMPTY;
+        let frames = encode_measurements(&inputs.measurements, counter)
+            .into_iter()
+            .chain(encode_cockpit(&inputs.pilot, &inputs.modes, counter));
+        for frame in frames {
+            if let Some((message, _)) = fcc.accept(&frame) {
+                have = have.with(message);
+            }
+        }
+        if have.covers(FCC_INPUTS) {
+            complete += 1;
+        }
+        let _ = fcc.step(k);
+    }
+    Ok(WarmUp { cycles, complete })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_warm_up_runs_the_recorded_flight_through_the_fccs_frames_every_cycle() {
+        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/fig7-stuck-aileron.toml"
+        )))
+        .expect("scenario");
+        assert_eq!(RECORDING.len() % RECORD_BYTES, 0);
+        // Past the recording's 400 cycles it starts again.
+        let warm = warm_up(&loaded, 450).expect("warm-up");
+        assert_eq!(
+            warm,
+            WarmUp {
+                cycles: 450,
+                complete: 450
+            }
+        );
+    }
 
     const T: u64 = 10_000_000;
     const PHASE: u64 = T / 4;

@@ -11,9 +11,11 @@
 //!    handing each to the actuator nodes' assembler, which keeps or rejects it;
 //! 3. the actuator nodes apply the commands and the plant advances one period.
 //!
-//! In lockstep the loop runs as fast as the two processes exchange frames and the result is
-//! the in-process run's to the bit. In real time release k is `start + k·T` and a late cycle
-//! is run at once (the plant cannot skip time), so the schedule never drifts.
+//! The loop is `hil_bridge::runtime::session`'s, as the aircraft's role ([`Role::Aircraft`]);
+//! this side adds its node's bookkeeping, the web page and its handshake (the FCC's
+//! announcement). In lockstep the loop runs as fast as the two processes exchange frames and
+//! the result is the in-process run's to the bit. In real time release k is `start + k·T` and
+//! a late cycle is run at once (the plant cannot skip time), so the schedule never drifts.
 //!
 //! The session watches the FCC's status frames: the fault state of each input as the bus
 //! carries it (`FCC_FAULT_STATES`), with the cycle each change arrived for. With `--viz` it
@@ -23,21 +25,28 @@
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
+use hil_bridge::runtime::clock::{lock_memory_for_realtime, now_ns, Schedule};
+use hil_bridge::runtime::link::{BusPort, Link};
+use hil_bridge::runtime::report::{Budget, TimingReport};
+use hil_bridge::runtime::session::{
+    self, Role, SessionConfig, SessionError, SessionSide, Start, WARMUP_CYCLES,
+};
+use hil_bridge::runtime::timing::{BusLoadMeter, FrameCounters};
+use hil_bridge::runtime::Mode;
 use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
-use super::clock::{now_ns, sleep_until_ns, Schedule};
-use super::port::{BusPort, Link};
-use super::timing::{Budget, BusLoadMeter, DeadlineMonitor, FrameCounters, Samples, TimingReport};
-use super::{cycles_of, Mode, SessionOnBus};
+use super::fcc_side::FccReport;
+use super::{cycles_of, SessionOnBus, WarmUp};
+use crate::error::InputError;
 use crate::sim::run::Simulation;
 use crate::sim::scenario::LoadedScenario;
 use crate::sim::summary::fnv1a;
 use crate::sim::Live;
 
 /// All eight command messages (rows 0..8 of the message table).
-pub(crate) const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
+const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
 
 /// A fault injected from the fault control panel during the session.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -144,7 +153,7 @@ pub struct HostSide {
 
 impl HostSide {
     /// The aircraft of `loaded`.
-    pub fn new(loaded: &LoadedScenario) -> Result<HostSide, crate::error::InputError> {
+    pub fn new(loaded: &LoadedScenario) -> Result<HostSide, InputError> {
         Ok(HostSide {
             simulation: Simulation::new(loaded)?,
             meter: BusLoadMeter::default(),
@@ -265,11 +274,82 @@ fn kind_name(fault: &crate::plant::ActuatorFault) -> String {
 impl HilSummary {
     /// Completes the summary with the FCC's report of the same session: `ftc run`'s state
     /// hash (the plant state here, the FCC's last commands there) and the fault summary.
-    pub fn complete_with(&mut self, fcc: &super::fcc_side::FccReport) {
+    pub fn complete_with(&mut self, fcc: &FccReport) {
         let commands = fcc.last_commands_bits.iter().map(|&bits| u64::from(bits));
         let hash = fnv1a(self.plant_bits.iter().copied().chain(commands));
         self.state_hash = Some(format!("{hash:016x}"));
         self.faults = Some(fcc.faults.clone());
+    }
+}
+
+/// The aircraft side as the session loop drives it: its node, the web page, its handshake.
+struct OnBus<'a> {
+    side: &'a mut HostSide,
+    live: Live,
+    panel_faults: Vec<PanelFault>,
+    start_timeout_ns: u64,
+    period_ns: u64,
+}
+
+impl SessionSide for OnBus<'_> {
+    const ROLE: Role = Role::Aircraft;
+
+    /// Waits for the FCC's announcement (its heartbeat before its first cycle), drops what
+    /// came with it, and releases cycle 0 a period later.
+    fn start<P: BusPort>(&mut self, link: &mut Link<P>, _: Mode) -> Result<Start, SessionError> {
+        let until = now_ns().saturating_add(self.start_timeout_ns);
+        while link.pop().is_none() {
+            if !link.wait_until(until) && link.pop().is_none() {
+                return Err(SessionError::Silent {
+                    awaited: "frame",
+                    partner: "FCC",
+                    timeout_ns: self.start_timeout_ns,
+                });
+            }
+        }
+        while link.pop().is_some() {}
+        let start_ns = now_ns().saturating_add(self.period_ns);
+        Ok(Start {
+            release0_ns: start_ns,
+            first_cycle: 0,
+            origin_ns: start_ns,
+            have: MessageMask::EMPTY,
+            last_frame_ns: start_ns,
+        })
+    }
+
+    /// The panel's requests, then the cycle's measurement, cockpit and heartbeat frames.
+    fn transmit(&mut self) -> Vec<Frame> {
+        for fault in self.live.handle_requests(self.side.simulation()) {
+            self.panel_faults.push(PanelFault {
+                actuator: fault.input.name().to_string(),
+                fault_type: kind_name(&fault),
+                t_on: fault.t_on_s,
+            });
+        }
+        self.side.transmit()
+    }
+
+    fn receive(&mut self, frame: &Frame, _: u64) -> Option<Message> {
+        self.side.receive(frame)
+    }
+
+    fn awaited(&self) -> MessageMask {
+        ALL_COMMANDS
+    }
+
+    fn step(&mut self, _: u64) -> Vec<Frame> {
+        self.side.advance();
+        self.live.publish(&self.side.simulation);
+        Vec::new()
+    }
+
+    fn frame_counters(&self) -> FrameCounters {
+        self.side.frame_counters()
+    }
+
+    fn meter(&self) -> &BusLoadMeter {
+        &self.side.meter
     }
 }
 
@@ -281,128 +361,38 @@ pub fn run<P: BusPort>(
     bus: String,
 ) -> anyhow::Result<HilSummary> {
     if config.mode == Mode::Realtime {
-        super::clock::lock_memory_for_realtime("ftc hil");
+        lock_memory_for_realtime("ftc hil");
     }
     let scenario = &loaded.scenario;
     let rate_hz = scenario.fcc_rate_hz;
-    let period_ns = Schedule::period_ns_at(rate_hz);
     let cycles = cycles_of(loaded);
     let mut side = HostSide::new(loaded)?;
     let warmup_cycles = match config.mode {
         Mode::Lockstep => 0,
-        Mode::Realtime => super::warm_up(loaded, super::WARMUP_CYCLES)?.cycles,
+        Mode::Realtime => warm_up(loaded, WARMUP_CYCLES)?.cycles,
     };
-    let mut live = Live::start(config.viz.as_ref(), false, scenario.fcc_period_s())?;
+    let live = Live::start(config.viz.as_ref(), false, scenario.fcc_period_s())?;
     live.refuse_pause();
-    let mut panel_faults = Vec::new();
-    let mut link = Link::start(port)?;
-
-    // The FCC announces itself with its heartbeat before the first cycle.
-    let until = now_ns().saturating_add(config.start_timeout_ns);
-    while link.pop().is_none() {
-        if !link.wait_until(until) && link.pop().is_none() {
-            anyhow::bail!(
-                "no frame from the FCC within {} s",
-                config.start_timeout_ns / 1_000_000_000
-            );
-        }
-    }
-    while link.pop().is_some() {}
-
-    let start_ns = now_ns().saturating_add(period_ns);
-    let schedule = Schedule::new(start_ns, period_ns);
-    let mut monitor = DeadlineMonitor::new(period_ns);
-    let mut latency = Samples::default();
-    let mut incomplete = 0u64;
-    let mut transmit_failed = 0u64;
-    for k in 0..cycles {
-        let release = match config.mode {
-            Mode::Lockstep => now_ns(),
-            Mode::Realtime => {
-                let release = schedule.release_ns(k);
-                sleep_until_ns(release);
-                release
-            }
-        };
-        let start = now_ns();
-        for fault in live.handle_requests(side.simulation()) {
-            panel_faults.push(PanelFault {
-                actuator: fault.input.name().to_string(),
-                fault_type: kind_name(&fault),
-                t_on: fault.t_on_s,
-            });
-        }
-        let frames = side.transmit();
-        let sent = now_ns();
-        transmit_failed += u64::from(link.send(&frames).failed);
-        let until = match config.mode {
-            Mode::Lockstep => sent.saturating_add(config.command_timeout_ns),
-            Mode::Realtime => release.saturating_add(config.command_window_ns),
-        };
-        let mut have = MessageMask::EMPTY;
-        let mut complete_ns = None;
-        loop {
-            while let Some(frame) = link.pop() {
-                if let Some(message) = side.receive(&frame) {
-                    have = have.with(message);
-                }
-            }
-            if have.covers(ALL_COMMANDS) {
-                complete_ns = Some(now_ns());
-                break;
-            }
-            if !link.wait_until(until) {
-                while let Some(frame) = link.pop() {
-                    if let Some(message) = side.receive(&frame) {
-                        have = have.with(message);
-                    }
-                }
-                if have.covers(ALL_COMMANDS) {
-                    complete_ns = Some(now_ns());
-                }
-                break;
-            }
-        }
-        match complete_ns {
-            Some(t) => latency.push(t.saturating_sub(sent)),
-            None => incomplete += 1,
-        }
-        side.advance();
-        live.publish(&side.simulation);
-        let end = now_ns();
-        match config.mode {
-            Mode::Lockstep => monitor.record_unpaced(start, end),
-            Mode::Realtime => monitor.record(release, start, end),
-        }
-    }
-    let wall_ns = now_ns().saturating_sub(start_ns);
-    let mut frames = side.frame_counters();
-    frames.queue_overflows = u64::from(link.overflows());
-    frames.receive_errors = u64::from(link.receive_errors());
-    frames.transmit_failed = transmit_failed;
-    let deadlines = monitor.report();
-    let mut timing = TimingReport {
-        side: "host".into(),
+    let session = SessionConfig {
         mode: config.mode,
         rate_hz,
         cycles,
+        wait_timeout_ns: config.command_timeout_ns,
+        window_ns: config.command_window_ns,
+        idle_timeout_ns: None,
         warmup_cycles,
-        wall_time_s: wall_ns as f64 / 1e9,
-        latency_us: latency.percentiles(),
-        missed_deadlines: incomplete
-            + match config.mode {
-                Mode::Lockstep => 0,
-                Mode::Realtime => deadlines.missed_deadlines,
-            },
-        deadlines,
-        incomplete_cycles: incomplete,
-        frames,
-        bus_load: side.meter.report(cycles, rate_hz),
-        budget: None,
+        budget: config.budget,
     };
-    if !config.budget.is_empty() {
-        timing.budget = Some(config.budget.check(&timing));
-    }
+    let mut on_bus = OnBus {
+        side: &mut side,
+        live,
+        panel_faults: Vec::new(),
+        start_timeout_ns: config.start_timeout_ns,
+        period_ns: Schedule::period_ns_at(rate_hz),
+    };
+    let outcome = session::run(&mut on_bus, port, &session)?;
+    let panel_faults = std::mem::take(&mut on_bus.panel_faults);
+    drop(on_bus);
     Ok(HilSummary {
         scenario: scenario.name.clone(),
         seed: scenario.seed,
@@ -416,7 +406,58 @@ pub fn run<P: BusPort>(
         faults: None,
         bus_fault_states: side.events().to_vec(),
         panel_faults,
-        timing,
+        timing: outcome.timing,
         plant_bits: side.simulation.plant().state_bits(),
     })
+}
+
+/// Runs `cycles` untimed cycles of the aircraft side's code on a throwaway [`HostSide`] of
+/// `loaded` and the bare FCC node of its simulation: the aircraft's transmit (plant sensors,
+/// frame encoding), the FCC's assembler and step, the aircraft's assembler, actuators and plant
+/// step and the bus-load meter. Frames pass in memory, never through the port, because any
+/// frame on the bus would reach the FCC's assemblers and counters; the port's receive path is
+/// already exercised by the announcement the handshake waits for. Nothing of the session's own
+/// nodes is touched, so the session computes what it would without it.
+pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputError> {
+    let mut aircraft = HostSide::new(loaded)?;
+    let mut complete = 0;
+    for k in 0..cycles {
+        for frame in aircraft.transmit() {
+            let _ = aircraft.simulation.fcc_mut().receive(&frame);
+        }
+        let (_, frames) = aircraft.simulation.fcc_mut().step(k);
+        let mut have = MessageMask::EMPTY;
+        for frame in &frames {
+            if let Some(message) = aircraft.receive(frame) {
+                have = have.with(message);
+            }
+        }
+        if have.covers(ALL_COMMANDS) {
+            complete += 1;
+        }
+        aircraft.advance();
+    }
+    Ok(WarmUp { cycles, complete })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_warm_up_runs_both_nodes_through_their_frames_every_cycle() {
+        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/fig7-stuck-aileron.toml"
+        )))
+        .expect("scenario");
+        let warm = warm_up(&loaded, 5).expect("warm-up");
+        assert_eq!(
+            warm,
+            WarmUp {
+                cycles: 5,
+                complete: 5
+            }
+        );
+    }
 }

@@ -1,96 +1,117 @@
 //! Hardware-in-the-loop sessions: the FCC core and the simulated aircraft in two processes
 //! (`fcc-hil` and `ftc hil`) that meet only through bus frames over SocketCAN or UDP.
 //!
-//! - [`clock`]: `CLOCK_MONOTONIC` and absolute-deadline sleeping.
-//! - [`port`]: the transports and the receive thread that fills a fixed-capacity
-//!   `hil_bridge::transport::RxQueue` under `critical-section`.
-//! - [`timing`]: deadline monitor, latency, bus load, frame counters, budgets.
+//! The mechanism below both sides is `hil_bridge::runtime`: the clock, the link with its
+//! receive thread, the timing checks and the one session loop (`runtime::session::run`), which
+//! each side drives through `runtime::session::SessionSide`.
+//!
 //! - [`fcc_side`]: the FCC core as a Linux target runtime (`fcc-hil`).
 //! - [`host_side`]: the aircraft (plant, actuator and sensor nodes: `AircraftNode`) on the bus
 //!   (`ftc hil`).
+//! - here: what both binaries share: the bus and budget arguments, opening the bus, the
+//!   session's scenario, writing a report.
 //!
-//! Two modes ([`Mode`]):
+//! Two modes (`hil_bridge::runtime::Mode`):
 //! - **lockstep**: simulated time advances a cycle only when the partner's frames of that
 //!   cycle have arrived. The FCC's time is k·T, the same frames reach the same nodes in the
 //!   same order as in `Simulation::step`, so a session is bit-identical to the in-process run;
 //! - **real time**: both loops are paced by the wall clock at absolute deadlines and run on
-//!   whatever has arrived. Each process first runs [`WARMUP_CYCLES`] untimed cycles of both
-//!   nodes on throwaway copies ([`warm_up`]), so that the session's first cycles do not pay
-//!   for code run for the first time (in the emulated vcan guest, translating it: the first
-//!   FCC step took 10–21 ms there and the aircraft's first cycle 22–34 ms, docs/hil.md). The
-//!   session's own nodes start from the scenario's initial state as in lockstep, and the
-//!   warm-up is in no timing figure (the report gives its `warmup_cycles`).
+//!   whatever has arrived. Each process first runs `WARMUP_CYCLES` untimed cycles of its own
+//!   code on throwaway nodes (`fcc_side::warm_up`, `host_side::warm_up`), so that the
+//!   session's first cycles do not pay for code run for the first time (in the emulated vcan
+//!   guest, translating it: the first FCC step took 10–21 ms there and the aircraft's first
+//!   cycle 22–34 ms, docs/hil.md). The session's own nodes start from the scenario's initial
+//!   state as in lockstep, and the warm-up is in no timing figure (the report gives its
+//!   `warmup_cycles`).
+//!
+//! Dependencies run one way: the two sides use this module, never each other but for the
+//! FCC's report, which the aircraft side reads.
 
-pub mod clock;
 pub mod fcc_side;
 pub mod host_side;
-pub mod port;
-pub mod timing;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use fcc::fdd::FddConfig;
-use hil_bridge::MessageMask;
-use serde::{Deserialize, Serialize};
+use hil_bridge::runtime::link::BusPort;
+use hil_bridge::runtime::report::{Budget, BudgetFile};
+use hil_bridge::runtime::Mode;
+use hil_bridge::transport::socketcan::SocketCanTransport;
+use hil_bridge::transport::udp::UdpTransport;
 
 use crate::error::InputError;
 use crate::sim::scenario::LoadedScenario;
 
-/// Untimed warm-up cycles a real-time session runs before its first release (0.5 s of
-/// simulated flight at 100 Hz): the cold first cycles of a traced guest run all fell in its
-/// first ten, and the aircraft took 3–5 cycles to catch up after them.
-pub const WARMUP_CYCLES: u64 = 50;
-
-/// What [`warm_up`] ran.
+/// What a warm-up ran.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct WarmUp {
     /// Cycles run.
     pub cycles: u64,
-    /// Cycles in which the aircraft received all eight command frames of the cycle: the frames
-    /// went through both nodes' encoders and assemblers.
+    /// Cycles whose frames the receiving node took whole: they went through both nodes'
+    /// encoders and assemblers.
     pub complete: u64,
-}
-
-/// Runs `cycles` cycles of the session's code on throwaway copies of both nodes: the
-/// aircraft's transmit (plant sensors, frame encoding), the FCC's assembler and step, the
-/// aircraft's assembler, actuators and plant step, the bus-load meters and the assessment.
-/// Frames pass in memory, never through the port, because any frame on the bus would reach
-/// the partner's assemblers and counters; the port's receive path is already exercised by the
-/// announcements each side waits for. Nothing of the session's own nodes is touched, so the
-/// session computes what it would without it.
-pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputError> {
-    let mut aircraft = host_side::HostSide::new(loaded)?;
-    let mut fcc = fcc_side::FccSide::new(loaded)?;
-    let mut complete = 0;
-    for k in 0..cycles {
-        for frame in aircraft.transmit() {
-            let _ = fcc.accept(&frame);
-        }
-        let mut have = MessageMask::EMPTY;
-        for frame in fcc.step(k) {
-            if let Some(message) = aircraft.receive(&frame) {
-                have = have.with(message);
-            }
-        }
-        if have.covers(host_side::ALL_COMMANDS) {
-            complete += 1;
-        }
-        aircraft.advance();
-    }
-    Ok(WarmUp { cycles, complete })
 }
 
 /// Exit code of a session that exceeded its timing budget (its report is written first).
 pub const EXIT_BUDGET_EXCEEDED: u8 = 3;
 
-/// How the two processes keep time.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum Mode {
+/// `--mode`: how the two processes keep time (`hil_bridge::runtime::Mode`, which does not
+/// depend on the command-line parser).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModeArg {
     /// Simulated time advances when every participant has reported the cycle.
     Lockstep,
     /// Paced by the wall clock.
     Realtime,
+}
+
+impl From<ModeArg> for Mode {
+    fn from(mode: ModeArg) -> Mode {
+        match mode {
+            ModeArg::Lockstep => Mode::Lockstep,
+            ModeArg::Realtime => Mode::Realtime,
+        }
+    }
+}
+
+/// The `--budget-*` flags: `hil_bridge::runtime::report::Budget`'s limits, one flag each.
+#[derive(Clone, Copy, Debug, Default, PartialEq, clap::Args)]
+pub struct BudgetArgs {
+    /// Largest allowed 99th-percentile sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-p99-us")]
+    pub max_latency_p99_us: Option<f64>,
+    /// Largest allowed sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-max-us")]
+    pub max_latency_us: Option<f64>,
+    /// Largest allowed 99th-percentile jitter (µs).
+    #[arg(long = "budget-jitter-p99-us")]
+    pub max_jitter_p99_us: Option<f64>,
+    /// Largest allowed number of missed deadlines.
+    #[arg(long = "budget-missed-deadlines")]
+    pub max_missed_deadlines: Option<u64>,
+    /// Largest allowed number of lost frames.
+    #[arg(long = "budget-lost-frames")]
+    pub max_lost_frames: Option<u64>,
+    /// Largest allowed number of stale events.
+    #[arg(long = "budget-stale")]
+    pub max_stale: Option<u64>,
+    /// Largest allowed bus load fraction, measured (0.5 = 50 %).
+    #[arg(long = "budget-bus-load")]
+    pub max_bus_load: Option<f64>,
+}
+
+impl From<&BudgetArgs> for Budget {
+    fn from(flags: &BudgetArgs) -> Budget {
+        Budget {
+            max_latency_p99_us: flags.max_latency_p99_us,
+            max_latency_us: flags.max_latency_us,
+            max_jitter_p99_us: flags.max_jitter_p99_us,
+            max_missed_deadlines: flags.max_missed_deadlines,
+            max_lost_frames: flags.max_lost_frames,
+            max_stale: flags.max_stale,
+            max_bus_load: flags.max_bus_load,
+        }
+    }
 }
 
 /// Which bus, from the command line: `--can IFACE` or `--udp LOCAL PEER`.
@@ -120,7 +141,7 @@ impl BusArgs {
 pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> anyhow::Result<R> {
     match (&bus.can, &bus.udp) {
         (Some(iface), _) => {
-            let port = hil_bridge::transport::socketcan::SocketCanTransport::open(iface)
+            let port = SocketCanTransport::open(iface)
                 .map_err(|e| anyhow::anyhow!("cannot open SocketCAN interface {iface}: {e}"))?;
             session.run(port)
         }
@@ -128,7 +149,7 @@ pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> any
             let (Some(local), Some(peer)) = (addresses.first(), addresses.get(1)) else {
                 return Err(InputError::new("--udp needs LOCAL and PEER addresses").into());
             };
-            let port = port::UdpPort::bind(local.as_str(), peer.as_str())
+            let port = UdpTransport::bind(local.as_str(), peer.as_str())
                 .map_err(|e| anyhow::anyhow!("cannot bind UDP {local} -> {peer}: {e}"))?;
             session.run(port)
         }
@@ -136,12 +157,12 @@ pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> any
     }
 }
 
-/// A session that can run on any [`port::BusPort`].
+/// A session that can run on any `BusPort`.
 pub trait SessionOnBus {
     /// What the session returns.
     type Output;
     /// Runs on `port`.
-    fn run<P: port::BusPort>(self, port: P) -> anyhow::Result<Self::Output>;
+    fn run<P: BusPort>(self, port: P) -> anyhow::Result<Self::Output>;
 }
 
 /// The scenario as a session runs it: at `rate_hz` if given (the plant rate becomes the
@@ -193,33 +214,34 @@ pub fn cycles_of(loaded: &LoadedScenario) -> u64 {
 }
 
 /// Reads a budget file's `[timing]` table.
-pub fn load_budget(path: &std::path::Path) -> Result<timing::Budget, InputError> {
+pub fn load_budget(path: &Path) -> Result<Budget, InputError> {
     let origin = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
-    let file: timing::BudgetFile =
+    let file: BudgetFile =
         toml::from_str(&text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
     Ok(file.timing)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// The budget from a file and flags (a flag overrides the file's limit).
+pub fn budget_of(file: Option<&PathBuf>, flags: &BudgetArgs) -> Result<Budget, InputError> {
+    let base = match file {
+        Some(path) => load_budget(path)?,
+        None => Budget::default(),
+    };
+    Ok(base.overridden_by(&Budget::from(flags)))
+}
 
-    #[test]
-    fn a_warm_up_runs_both_nodes_through_their_frames_every_cycle() {
-        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../scenarios/fig7-stuck-aileron.toml"
-        )))
-        .expect("scenario");
-        let warm = warm_up(&loaded, 5).expect("warm-up");
-        assert_eq!(
-            warm,
-            WarmUp {
-                cycles: 5,
-                complete: 5
-            }
-        );
-    }
+/// Writes `text` to `path` whole or not at all (a temporary file renamed over it), so that a
+/// partner waiting for the file never reads half of it.
+pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(".partial");
+    std::fs::write(&temporary, text)?;
+    std::fs::rename(&temporary, path)
+}
+
+/// Seconds as nanoseconds (negative: 0).
+pub fn ns(seconds: f64) -> u64 {
+    (seconds.max(0.0) * 1e9) as u64
 }

@@ -156,6 +156,12 @@ impl Simulation {
         &self.aircraft
     }
 
+    /// The FCC's node (a HIL session's aircraft side drives only the aircraft's, and warms up
+    /// on this one).
+    pub fn fcc_mut(&mut self) -> &mut FccNode {
+        &mut self.fcc
+    }
+
     /// The plant.
     pub fn plant(&self) -> &Plant {
         self.aircraft.plant()
