@@ -15,13 +15,12 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use ftc_host::error::{InputError, EXIT_BAD_INPUT};
 use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
 use ftc_host::hil::{
-    budget_of, ns, session_scenario, with_bus, write_atomically, BudgetArgs, BusArgs, ModeArg,
-    EXIT_BUDGET_EXCEEDED,
+    budget_of, ns, with_bus, write_atomically, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED,
 };
-use ftc_host::sim::scenario;
+use ftc_scenario::error::{InputError, EXIT_BAD_INPUT};
+use ftc_scenario::scenario::{self, session_scenario};
 use hil_bridge::runtime::clock::lock_memory_for_realtime;
 use hil_bridge::runtime::Mode;
 

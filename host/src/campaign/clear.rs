@@ -19,12 +19,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+use ftc_scenario::TurbulenceSeverity;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::campaign::spec::{Campaign, ClearanceCase, DrawnFault, BOX_DIMENSIONS};
 use crate::plant::rng::Rng;
-use crate::plant::TurbulenceSeverity;
 use crate::sim::RunOptions;
 
 /// The worst case found for one criterion.

@@ -15,14 +15,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use ftc_scenario::error::InputError;
+use ftc_scenario::scenario::{self, session_scenario};
 
-use crate::error::InputError;
 use crate::hil::fcc_side::FccReport;
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
-use crate::hil::{
-    budget_of, ns, session_scenario, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED,
-};
-use crate::sim::scenario;
+use crate::hil::{budget_of, ns, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED};
 
 /// Arguments of `ftc hil`.
 #[derive(Debug, Args)]

@@ -27,7 +27,10 @@
 //! through the assembler, which counts what it rejects.
 
 use fcc::fcc::replay::{OutputDigest, Record, RECORD_BYTES};
-use fcc::fcc::{FccConfig, FccOutputs};
+use fcc::fcc::FccOutputs;
+use ftc_scenario::error::InputError;
+use ftc_scenario::{cycle_time_s, cycles_of, FalseAlarm, FaultAssessment, FaultSummary};
+use ftc_scenario::{LoadedScenario, Scenario};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::runtime::clock::{now_ns, Schedule};
 use hil_bridge::runtime::link::{BusPort, Link};
@@ -44,11 +47,7 @@ use hil_bridge::{
 };
 use serde::{Deserialize, Serialize};
 
-use super::{cycles_of, SessionOnBus, WarmUp};
-use crate::error::InputError;
-use crate::sim::run::cycle_time_s;
-use crate::sim::scenario::{LoadedScenario, Scenario};
-use crate::sim::summary::{Assessment, FalseAlarm, FaultSummary};
+use super::{SessionOnBus, WarmUp};
 
 /// All 17 messages the FCC reads: positions, sensors, cockpit (rows 8..25 of the table).
 const FCC_INPUTS: MessageMask = MessageMask::rows(COMMAND_FRAMES, FCC_INPUT_FRAMES);
@@ -62,7 +61,7 @@ const ANNOUNCE_PERIOD_NS: u64 = 100_000_000;
 pub struct FccSide {
     node: FccNode,
     scenario: Scenario,
-    assessment: Assessment,
+    assessment: FaultAssessment,
     digest: OutputDigest,
     meter: BusLoadMeter,
     cycles: u64,
@@ -73,14 +72,12 @@ impl FccSide {
     /// The FCC of `loaded` (its rate and FDD bank).
     pub fn new(loaded: &LoadedScenario) -> Result<FccSide, InputError> {
         let scenario = &loaded.scenario;
-        let mut config = FccConfig::standard(scenario.fcc_rate_hz);
-        config.fdd = loaded.fdd.clone();
-        let node = FccNode::new(&config)
+        let node = FccNode::new(&loaded.fcc_config())
             .map_err(|e| InputError::new(format!("FCC configuration: {e:?}")))?;
         Ok(FccSide {
             node,
             scenario: scenario.clone(),
-            assessment: Assessment::new(scenario),
+            assessment: FaultAssessment::new(scenario),
             digest: OutputDigest::default(),
             meter: BusLoadMeter::default(),
             cycles: 0,
@@ -393,7 +390,7 @@ pub fn run<P: BusPort>(
         phase_ns: config.phase_ns,
     };
     let outcome = session::run(&mut on_bus, port, &session)?;
-    let summary = side.assessment.clone().finish(0);
+    let summary = side.assessment.clone().finish();
     Ok(FccReport {
         scenario: loaded.scenario.name.clone(),
         bus,
@@ -455,7 +452,7 @@ mod tests {
 
     #[test]
     fn a_warm_up_runs_the_recorded_flight_through_the_fccs_frames_every_cycle() {
-        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+        let loaded = ftc_scenario::load(std::path::Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../scenarios/fig7-stuck-aileron.toml"
         )))

@@ -25,6 +25,8 @@
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
+use ftc_scenario::error::InputError;
+use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::runtime::clock::{lock_memory_for_realtime, now_ns, Schedule};
 use hil_bridge::runtime::link::{BusPort, Link};
 use hil_bridge::runtime::report::{Budget, TimingReport};
@@ -34,16 +36,14 @@ use hil_bridge::runtime::session::{
 use hil_bridge::runtime::timing::{BusLoadMeter, FrameCounters};
 use hil_bridge::runtime::Mode;
 use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
-use hil_bridge::{Frame, Message, MessageMask, Repr};
+use hil_bridge::{FccNode, Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
 use super::fcc_side::FccReport;
-use super::{cycles_of, SessionOnBus, WarmUp};
-use crate::error::InputError;
-use crate::sim::run::Simulation;
-use crate::sim::scenario::LoadedScenario;
-use crate::sim::summary::fnv1a;
-use crate::sim::Live;
+use super::{SessionOnBus, WarmUp};
+use crate::aircraft::Aircraft;
+use crate::assessment::fnv1a;
+use crate::live::Live;
 
 /// All eight command messages (rows 0..8 of the message table).
 const ALL_COMMANDS: MessageMask = MessageMask::rows(0, COMMAND_FRAMES);
@@ -107,7 +107,7 @@ pub struct HilSummary {
     pub plant_state_hash: String,
     /// The FCC's fault summary, from its report (`--fcc-report`).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub faults: Option<Vec<crate::sim::summary::FaultSummary>>,
+    pub faults: Option<Vec<ftc_scenario::FaultSummary>>,
     /// Fault states as the FCC reported them on the bus.
     pub bus_fault_states: Vec<BusFaultEvent>,
     /// Faults injected from the web page's fault control panel (`--viz`); the FCC's report
@@ -141,9 +141,7 @@ pub struct HostSessionConfig {
 /// The aircraft with its bus bookkeeping.
 #[derive(Debug)]
 pub struct HostSide {
-    // The in-process run's construction of the aircraft node and its cockpit; only the node is
-    // driven here.
-    simulation: Simulation,
+    aircraft: Aircraft,
     meter: BusLoadMeter,
     period_us: u64,
     fault_states: [ChannelState; INPUT_COUNT],
@@ -154,8 +152,13 @@ pub struct HostSide {
 impl HostSide {
     /// The aircraft of `loaded`.
     pub fn new(loaded: &LoadedScenario) -> Result<HostSide, InputError> {
+        let aircraft = Aircraft::new(&loaded.scenario)?;
+        // The FCC's configuration is refused here as `ftc run` refuses it, before the session
+        // waits for an FCC that would refuse it too.
+        fcc::fcc::FlightControlComputer::new(&loaded.fcc_config())
+            .map_err(|e| loaded.fcc_refused(e))?;
         Ok(HostSide {
-            simulation: Simulation::new(loaded)?,
+            aircraft,
             meter: BusLoadMeter::default(),
             period_us: 1_000_000 / u64::from(loaded.scenario.fcc_rate_hz.max(1)),
             fault_states: [ChannelState::Healthy; INPUT_COUNT],
@@ -166,7 +169,7 @@ impl HostSide {
 
     /// Step 1 of cycle k: the frames to send.
     pub fn transmit(&mut self) -> Vec<Frame> {
-        let frames = self.simulation.transmit_aircraft().to_vec();
+        let frames = self.aircraft.transmit().to_vec();
         for frame in &frames {
             self.meter.count(frame);
         }
@@ -190,7 +193,7 @@ impl HostSide {
             }
         }
         // Rejected frames are counted by the assemblers and change nothing.
-        let accepted = self.simulation.aircraft_mut().receive(frame).ok();
+        let accepted = self.aircraft.node_mut().receive(frame).ok();
         let repr = parsed.ok()?;
         accepted?;
         if let Body::ChannelStates(states) = repr.body {
@@ -214,23 +217,23 @@ impl HostSide {
 
     /// Step 3: the actuators apply the commands, the plant advances.
     pub fn advance(&mut self) {
-        self.simulation.aircraft_mut().advance();
+        self.aircraft.node_mut().advance();
         self.cycle += 1;
     }
 
-    /// The simulation whose aircraft node this drives (its plant, the applied commands).
-    pub fn simulation(&mut self) -> &mut Simulation {
-        &mut self.simulation
+    /// The aircraft this drives (its plant, the applied commands, its cockpit).
+    pub fn aircraft(&mut self) -> &mut Aircraft {
+        &mut self.aircraft
     }
 
     /// The hash of the plant's state bits.
     pub fn plant_state_hash(&self) -> String {
-        format!("{:016x}", fnv1a(self.simulation.plant().state_bits()))
+        format!("{:016x}", fnv1a(self.aircraft.plant().state_bits()))
     }
 
     /// Frame counters of the aircraft side: every message it receives from the FCC.
     pub fn frame_counters(&self) -> FrameCounters {
-        let aircraft = self.simulation.aircraft();
+        let aircraft = self.aircraft.node();
         let mut counters = FrameCounters::default();
         for index in 0..hil_bridge::wire::MESSAGE_COUNT {
             if let Some(c) = Message::from_index(index).and_then(|m| aircraft.counters(m)) {
@@ -267,7 +270,7 @@ impl SessionOnBus for HostSession<'_> {
 }
 
 /// The serde `kind` of a fault, as scenario files name it.
-fn kind_name(fault: &crate::plant::ActuatorFault) -> String {
+fn kind_name(fault: &ftc_scenario::ActuatorFault) -> String {
     crate::viz::snapshot::fault_kind_name(&fault.kind).to_string()
 }
 
@@ -320,7 +323,7 @@ impl SessionSide for OnBus<'_> {
 
     /// The panel's requests, then the cycle's measurement, cockpit and heartbeat frames.
     fn transmit(&mut self) -> Vec<Frame> {
-        for fault in self.live.handle_requests(self.side.simulation()) {
+        for fault in self.live.handle_requests(self.side.aircraft()) {
             self.panel_faults.push(PanelFault {
                 actuator: fault.input.name().to_string(),
                 fault_type: kind_name(&fault),
@@ -340,7 +343,7 @@ impl SessionSide for OnBus<'_> {
 
     fn step(&mut self, _: u64) -> Vec<Frame> {
         self.side.advance();
-        self.live.publish(&self.side.simulation);
+        self.live.publish(&self.side.aircraft);
         Vec::new()
     }
 
@@ -407,12 +410,12 @@ pub fn run<P: BusPort>(
         bus_fault_states: side.events().to_vec(),
         panel_faults,
         timing: outcome.timing,
-        plant_bits: side.simulation.plant().state_bits(),
+        plant_bits: side.aircraft.plant().state_bits(),
     })
 }
 
 /// Runs `cycles` untimed cycles of the aircraft side's code on a throwaway [`HostSide`] of
-/// `loaded` and the bare FCC node of its simulation: the aircraft's transmit (plant sensors,
+/// `loaded` and a bare FCC node: the aircraft's transmit (plant sensors,
 /// frame encoding), the FCC's assembler and step, the aircraft's assembler, actuators and plant
 /// step and the bus-load meter. Frames pass in memory, never through the port, because any
 /// frame on the bus would reach the FCC's assemblers and counters; the port's receive path is
@@ -420,12 +423,13 @@ pub fn run<P: BusPort>(
 /// nodes is touched, so the session computes what it would without it.
 pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputError> {
     let mut aircraft = HostSide::new(loaded)?;
+    let mut fcc = FccNode::new(&loaded.fcc_config()).map_err(|e| loaded.fcc_refused(e))?;
     let mut complete = 0;
     for k in 0..cycles {
         for frame in aircraft.transmit() {
-            let _ = aircraft.simulation.fcc_mut().receive(&frame);
+            let _ = fcc.receive(&frame);
         }
-        let (_, frames) = aircraft.simulation.fcc_mut().step(k);
+        let (_, frames) = fcc.step(k);
         let mut have = MessageMask::EMPTY;
         for frame in &frames {
             if let Some(message) = aircraft.receive(frame) {
@@ -446,7 +450,7 @@ mod tests {
 
     #[test]
     fn a_warm_up_runs_both_nodes_through_their_frames_every_cycle() {
-        let loaded = crate::sim::scenario::load(std::path::Path::new(concat!(
+        let loaded = ftc_scenario::load(std::path::Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../scenarios/fig7-stuck-aileron.toml"
         )))

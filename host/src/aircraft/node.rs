@@ -1,15 +1,13 @@
-//! The aircraft's end of the actuator bus (plant, sensor node, actuator nodes and the cockpit),
-//! facing the FCC's end, `hil_bridge::FccNode`. They exchange nothing but `hil-bridge` frames,
-//! so the same two types close the loop in one process over the in-memory bus (`ftc run`) and
-//! in two processes over SocketCAN or UDP (`ftc hil` and `fcc-hil`), with the same results in
-//! lockstep.
+//! The aircraft's end of the actuator bus: the plant with its sensor node (ADIRU), actuator
+//! nodes (ACE1–4) and cockpit, exchanging nothing but `hil-bridge` frames with the FCC. The
+//! same node closes the loop in one process over the in-memory bus (`ftc run`) and across
+//! processes over SocketCAN or UDP (`ftc hil`), with the same results in lockstep.
 //!
-//! One FCC cycle k, at t_k = k·Ts:
+//! One FCC cycle k, at t_k = k·Ts, on this side:
 //! 1. [`AircraftNode::transmit`]: the sensors and actuator positions at t_k, the cockpit's
 //!    controls and modes, and the aircraft nodes' heartbeats, as frames;
-//! 2. [`hil_bridge::FccNode::receive`] each frame, then [`hil_bridge::FccNode::step`]: the
-//!    FCC's cycle on what arrived (its pilot inputs and modes too come from the bus), and its
-//!    command, status, monitor and heartbeat frames;
+//! 2. (the FCC's node, `hil_bridge::FccNode`, receives them, steps, and sends its command,
+//!    status, monitor and heartbeat frames);
 //! 3. [`AircraftNode::receive`] each of them, then [`AircraftNode::advance`]: the actuator
 //!    nodes apply the commands, the plant integrates over [t_k, t_{k+1}], and the cockpit's
 //!    displays hold the FCC's monitoring as the bus brought it ([`AircraftNode::monitor`]).
@@ -159,5 +157,5 @@ impl AircraftNode {
     }
 }
 
-// Both sides' frames of a cycle fit a cycle's worth of the in-memory bus.
+// The aircraft's frames of a cycle are the FCC's inputs: measurements and cockpit.
 const _: () = assert!(MEASUREMENT_FRAMES + COCKPIT_FRAMES == FCC_INPUT_FRAMES);
