@@ -44,7 +44,7 @@ if [ -n "${HIL_VCAN_MAX_P99_US:-}" ]; then
 fi
 
 echo "hil-vcan: building (release)" >&2
-cargo build --release -p ftc-host --bins
+cargo build --release -p ftc-host -p fcc-hil --bins
 vcan_tests=$(cargo test -p hil-bridge --features socketcan --test vcan --no-run --message-format=json 2>/dev/null \
   | sed -n 's/.*"executable":"\([^"]*\)".*/\1/p' | tail -n 1)
 [[ -n "$vcan_tests" ]] || { echo "hil-vcan: building the vcan tests failed" >&2; exit 1; }

@@ -1,1 +1,27 @@
 //! Shared helpers of the end-to-end tests.
+
+use std::path::PathBuf;
+
+/// The path of the workspace's binary `name` (`ftc`, `fcc-hil`), built in this test's profile
+/// into this test's target directory.
+///
+/// The two HIL binaries live in two packages, so no test has both as `CARGO_BIN_EXE_*`; a
+/// test of a session between them finds them beside its own executable
+/// (`target/<profile>/deps/..`). `cargo test --workspace` builds both before any test runs
+/// (each package has integration tests, for which cargo builds its binaries); a test run
+/// alone needs `cargo build --bins` of the same profile first, and says so.
+pub fn binary(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test's own path");
+    let profile_dir = exe
+        .parent()
+        .and_then(|deps| deps.parent())
+        .expect("a test runs from target/<profile>/deps");
+    let path = profile_dir.join(name);
+    assert!(
+        path.is_file(),
+        "{} is not built: run `cargo test --workspace` (or `cargo build --bins` in this \
+         profile) first",
+        path.display()
+    );
+    path
+}

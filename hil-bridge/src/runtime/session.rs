@@ -39,6 +39,16 @@ use crate::wire::{Frame, Message};
 /// up after them.
 pub const WARMUP_CYCLES: u64 = 50;
 
+/// What a warm-up ran.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WarmUp {
+    /// Cycles run.
+    pub cycles: u64,
+    /// Cycles whose frames the receiving node took whole: they went through the encoders and
+    /// the assemblers.
+    pub complete: u64,
+}
+
 /// Which end of the bus a side is: where its wait for the partner sits in its cycle, and what
 /// follows from that.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -18,9 +18,10 @@ use clap::Args;
 use ftc_scenario::error::InputError;
 use ftc_scenario::scenario::{self, session_scenario};
 
-use crate::hil::fcc_side::FccReport;
+use fcc_hil::cli::{budget_of, ns, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED};
+use fcc_hil::FccReport;
+
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
-use crate::hil::{budget_of, ns, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED};
 
 /// Arguments of `ftc hil`.
 #[derive(Debug, Args)]

@@ -25,13 +25,15 @@
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
+use fcc_hil::cli::SessionOnBus;
+use fcc_hil::FccReport;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::runtime::clock::{lock_memory_for_realtime, now_ns, Schedule};
 use hil_bridge::runtime::link::{BusPort, Link};
 use hil_bridge::runtime::report::{Budget, TimingReport};
 use hil_bridge::runtime::session::{
-    self, Role, SessionConfig, SessionError, SessionSide, Start, WARMUP_CYCLES,
+    self, Role, SessionConfig, SessionError, SessionSide, Start, WarmUp, WARMUP_CYCLES,
 };
 use hil_bridge::runtime::timing::{BusLoadMeter, FrameCounters};
 use hil_bridge::runtime::Mode;
@@ -39,8 +41,6 @@ use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{FccNode, Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
-use super::fcc_side::FccReport;
-use super::{SessionOnBus, WarmUp};
 use crate::aircraft::Aircraft;
 use crate::assessment::fnv1a;
 use crate::live::Live;

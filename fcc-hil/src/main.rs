@@ -7,18 +7,18 @@
 //! ```
 //!
 //! The scenario gives the rate, the FDD bank, the duration and the faults the report assesses;
-//! the aircraft, with its cockpit (the pilot's inputs and the modes), is on the bus. At the end it prints its timing and writes its report
-//! (JSON) to `--report`. Exit codes: 0, 1 failure (no aircraft on the bus, I/O), 2 bad input,
-//! 3 timing budget exceeded.
+//! the aircraft, with its cockpit (the pilot's inputs and the modes), is on the bus. At the end
+//! it prints its timing and writes its report (JSON) to `--report`. Exit codes: 0, 1 failure
+//! (no aircraft on the bus, I/O), 2 bad input, 3 timing budget exceeded.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use ftc_host::hil::fcc_side::{FccSession, FccSessionConfig};
-use ftc_host::hil::{
+use fcc_hil::cli::{
     budget_of, ns, with_bus, write_atomically, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED,
 };
+use fcc_hil::{FccSession, FccSessionConfig};
 use ftc_scenario::error::{InputError, EXIT_BAD_INPUT};
 use ftc_scenario::scenario::{self, session_scenario};
 use hil_bridge::runtime::clock::lock_memory_for_realtime;

@@ -18,13 +18,14 @@ use std::sync::Arc;
 
 use embedded_can::nb::Can;
 use fcc::fcc::replay::OutputDigest;
+use fcc_hil::cli::EXIT_BUDGET_EXCEEDED;
+use fcc_hil::{FccReport, FccSessionConfig};
 use ftc_host::assessment::{fnv1a, Assessment};
-use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
-use ftc_host::hil::EXIT_BUDGET_EXCEEDED;
 use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
+use ftc_tests::binary;
 use hil_bridge::inject::{FaultConfig, FaultInjector};
 use hil_bridge::runtime::link::BusPort;
 use hil_bridge::runtime::report::Budget;
@@ -34,7 +35,7 @@ use hil_bridge::transport::udp::{UdpError, UdpTransport};
 use hil_bridge::transport::{MemoryBus, MemoryPort};
 use hil_bridge::Frame;
 
-const SCENARIO: &str = include_str!("../../scenarios/fig7-stuck-aileron.toml");
+const SCENARIO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
 const SECOND: u64 = 1_000_000_000;
 
 fn fig7(duration_s: f64, faults: bool) -> LoadedScenario {
@@ -115,7 +116,7 @@ fn session<P: BusPort>(
         let fcc = std::thread::Builder::new()
             .stack_size(stack)
             .spawn_scoped(scope, || {
-                fcc_side::run(fcc_port, loaded, &lockstep_fcc(), "udp".into()).unwrap()
+                fcc_hil::run(fcc_port, loaded, &lockstep_fcc(), "udp".into()).unwrap()
             })
             .unwrap();
         let host = std::thread::Builder::new()
@@ -331,7 +332,7 @@ fn binaries(name: &str, args: &[&str], fcc_args: &[&str], host_args: &[&str]) ->
     let dir = std::env::temp_dir().join(format!("hil-{name}-{}", std::process::id()));
     let report = dir.join("fcc.json");
     std::fs::create_dir_all(&dir).unwrap();
-    let mut fcc = Command::new(env!("CARGO_BIN_EXE_fcc-hil"))
+    let mut fcc = Command::new(binary("fcc-hil"))
         .args(["--scenario", scenario])
         .args(args)
         .args(fcc_args)
@@ -340,7 +341,7 @@ fn binaries(name: &str, args: &[&str], fcc_args: &[&str], host_args: &[&str]) ->
         .arg(&report)
         .spawn()
         .unwrap();
-    let host = Command::new(env!("CARGO_BIN_EXE_ftc"))
+    let host = Command::new(binary("ftc"))
         .args(["hil", scenario])
         .args(args)
         .args(host_args)
@@ -533,14 +534,14 @@ fn ftc_hil_viz_streams_the_fccs_monitoring_and_takes_faults_and_the_pilot() {
         children: Vec::new(),
     };
     session.children.push(
-        Command::new(env!("CARGO_BIN_EXE_fcc-hil"))
+        Command::new(binary("fcc-hil"))
             .args(["--scenario", scenario, "--mode", "lockstep"])
             .args(["--udp", &fcc_address, &host_address])
             .stdout(std::process::Stdio::null())
             .spawn()
             .unwrap(),
     );
-    let mut host = Command::new(env!("CARGO_BIN_EXE_ftc"))
+    let mut host = Command::new(binary("ftc"))
         .args(["hil", scenario, "--mode", "lockstep"])
         .args(["--udp", &host_address, &fcc_address])
         .args(["--viz", "--viz-bind", "127.0.0.1:0"])

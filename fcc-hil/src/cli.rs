@@ -1,0 +1,159 @@
+//! The command line and the files of a HIL session, shared by both binaries (`fcc-hil` here,
+//! `ftc hil` in the host): the bus, mode and budget arguments mapped onto
+//! `hil_bridge::runtime` (which knows no argument parser), opening the bus the arguments name,
+//! reading a budget file, writing a report whole, the exit code of a budget exceeded.
+
+use std::path::{Path, PathBuf};
+
+use ftc_scenario::error::InputError;
+use hil_bridge::runtime::link::BusPort;
+use hil_bridge::runtime::report::{Budget, BudgetFile};
+use hil_bridge::runtime::Mode;
+use hil_bridge::transport::socketcan::SocketCanTransport;
+use hil_bridge::transport::udp::UdpTransport;
+
+/// Exit code of a session that exceeded its timing budget (its report is written first).
+pub const EXIT_BUDGET_EXCEEDED: u8 = 3;
+
+/// `--mode`: how the two processes keep time (`hil_bridge::runtime::Mode`, which does not
+/// depend on the command-line parser).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModeArg {
+    /// Simulated time advances when every participant has reported the cycle.
+    Lockstep,
+    /// Paced by the wall clock.
+    Realtime,
+}
+
+impl From<ModeArg> for Mode {
+    fn from(mode: ModeArg) -> Mode {
+        match mode {
+            ModeArg::Lockstep => Mode::Lockstep,
+            ModeArg::Realtime => Mode::Realtime,
+        }
+    }
+}
+
+/// The `--budget-*` flags: `hil_bridge::runtime::report::Budget`'s limits, one flag each.
+#[derive(Clone, Copy, Debug, Default, PartialEq, clap::Args)]
+pub struct BudgetArgs {
+    /// Largest allowed 99th-percentile sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-p99-us")]
+    pub max_latency_p99_us: Option<f64>,
+    /// Largest allowed sensor-to-command latency (µs).
+    #[arg(long = "budget-latency-max-us")]
+    pub max_latency_us: Option<f64>,
+    /// Largest allowed 99th-percentile jitter (µs).
+    #[arg(long = "budget-jitter-p99-us")]
+    pub max_jitter_p99_us: Option<f64>,
+    /// Largest allowed number of missed deadlines.
+    #[arg(long = "budget-missed-deadlines")]
+    pub max_missed_deadlines: Option<u64>,
+    /// Largest allowed number of lost frames.
+    #[arg(long = "budget-lost-frames")]
+    pub max_lost_frames: Option<u64>,
+    /// Largest allowed number of stale events.
+    #[arg(long = "budget-stale")]
+    pub max_stale: Option<u64>,
+    /// Largest allowed bus load fraction, measured (0.5 = 50 %).
+    #[arg(long = "budget-bus-load")]
+    pub max_bus_load: Option<f64>,
+}
+
+impl From<&BudgetArgs> for Budget {
+    fn from(flags: &BudgetArgs) -> Budget {
+        Budget {
+            max_latency_p99_us: flags.max_latency_p99_us,
+            max_latency_us: flags.max_latency_us,
+            max_jitter_p99_us: flags.max_jitter_p99_us,
+            max_missed_deadlines: flags.max_missed_deadlines,
+            max_lost_frames: flags.max_lost_frames,
+            max_stale: flags.max_stale,
+            max_bus_load: flags.max_bus_load,
+        }
+    }
+}
+
+/// Which bus, from the command line: `--can IFACE` or `--udp LOCAL PEER`.
+#[derive(Clone, Debug, PartialEq, Eq, clap::Args)]
+#[group(required = true, multiple = false)]
+pub struct BusArgs {
+    /// SocketCAN interface (for example vcan0).
+    #[arg(long, value_name = "IFACE")]
+    pub can: Option<String>,
+    /// UDP: this side's address and the peer's (for example 127.0.0.1:47001 127.0.0.1:47002).
+    #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"])]
+    pub udp: Option<Vec<String>>,
+}
+
+impl BusArgs {
+    /// A name for reports (`can:vcan0`, `udp:LOCAL->PEER`).
+    pub fn describe(&self) -> String {
+        match (&self.can, &self.udp) {
+            (Some(iface), _) => format!("can:{iface}"),
+            (None, Some(addresses)) => format!("udp:{}", addresses.join("->")),
+            (None, None) => "none".into(),
+        }
+    }
+}
+
+/// Runs `session` on the bus the arguments name, generic over the port type.
+pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> anyhow::Result<R> {
+    match (&bus.can, &bus.udp) {
+        (Some(iface), _) => {
+            let port = SocketCanTransport::open(iface)
+                .map_err(|e| anyhow::anyhow!("cannot open SocketCAN interface {iface}: {e}"))?;
+            session.run(port)
+        }
+        (None, Some(addresses)) => {
+            let (Some(local), Some(peer)) = (addresses.first(), addresses.get(1)) else {
+                return Err(InputError::new("--udp needs LOCAL and PEER addresses").into());
+            };
+            let port = UdpTransport::bind(local.as_str(), peer.as_str())
+                .map_err(|e| anyhow::anyhow!("cannot bind UDP {local} -> {peer}: {e}"))?;
+            session.run(port)
+        }
+        (None, None) => Err(InputError::new("give --can IFACE or --udp LOCAL PEER").into()),
+    }
+}
+
+/// A session that can run on any `BusPort`.
+pub trait SessionOnBus {
+    /// What the session returns.
+    type Output;
+    /// Runs on `port`.
+    fn run<P: BusPort>(self, port: P) -> anyhow::Result<Self::Output>;
+}
+
+/// Reads a budget file's `[timing]` table.
+pub fn load_budget(path: &Path) -> Result<Budget, InputError> {
+    let origin = path.display();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
+    let file: BudgetFile =
+        toml::from_str(&text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    Ok(file.timing)
+}
+
+/// The budget from a file and flags (a flag overrides the file's limit).
+pub fn budget_of(file: Option<&PathBuf>, flags: &BudgetArgs) -> Result<Budget, InputError> {
+    let base = match file {
+        Some(path) => load_budget(path)?,
+        None => Budget::default(),
+    };
+    Ok(base.overridden_by(&Budget::from(flags)))
+}
+
+/// Writes `text` to `path` whole or not at all (a temporary file renamed over it), so that a
+/// partner waiting for the file never reads half of it.
+pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(".partial");
+    std::fs::write(&temporary, text)?;
+    std::fs::rename(&temporary, path)
+}
+
+/// Seconds as nanoseconds (negative: 0).
+pub fn ns(seconds: f64) -> u64 {
+    (seconds.max(0.0) * 1e9) as u64
+}
