@@ -37,7 +37,7 @@ scenario=scenarios/fig7-stuck-aileron.toml
 # machine): 326, 129, 41 and 2,043 missed, p99 10.3, 8.6, 7.2 and 13.1 ms, wake lateness up
 # to 39 ms. The misses fall on the host's stalls (cyclictest at SCHED_FIFO 90 on it: up to
 # 6.8 ms on a good day), which the guest cannot hide; a real target's budget is measured
-# natively (docs/hil.md). The budget's exit status itself is tested in host/tests/hil_udp.rs.
+# natively (docs/hil.md). The budget's exit status itself is tested in tests/hil_udp.rs.
 realtime_budget=(--budget-missed-deadlines "${HIL_VCAN_MAX_MISSED:-3000}")
 if [ -n "${HIL_VCAN_MAX_P99_US:-}" ]; then
     realtime_budget+=(--budget-latency-p99-us "$HIL_VCAN_MAX_P99_US")
