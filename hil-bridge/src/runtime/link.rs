@@ -242,19 +242,8 @@ fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
 mod tests {
     use super::*;
     use crate::cycle::encode_commands;
-    use std::net::UdpSocket;
+    use crate::transport::udp::tests::pair;
     use std::vec::Vec;
-
-    fn pair() -> (UdpTransport, UdpTransport) {
-        let a = UdpSocket::bind("127.0.0.1:0").unwrap();
-        let b = UdpSocket::bind("127.0.0.1:0").unwrap();
-        let (a_addr, b_addr) = (a.local_addr().unwrap(), b.local_addr().unwrap());
-        drop((a, b));
-        (
-            UdpTransport::bind(a_addr, b_addr).unwrap(),
-            UdpTransport::bind(b_addr, a_addr).unwrap(),
-        )
-    }
 
     #[test]
     fn a_cycle_crosses_a_link_in_order() {

@@ -182,14 +182,15 @@ impl Can for UdpTransport {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::cycle::{encode_commands, CommandAssembler};
     use crate::transport::poll_frames;
     use std::time::{Duration, Instant};
     use std::vec::Vec;
 
-    fn pair() -> (UdpTransport, UdpTransport) {
+    /// Two transports on 127.0.0.1 bound to each other.
+    pub(crate) fn pair() -> (UdpTransport, UdpTransport) {
         let a = UdpSocket::bind("127.0.0.1:0").unwrap();
         let b = UdpSocket::bind("127.0.0.1:0").unwrap();
         let (a_addr, b_addr) = (a.local_addr().unwrap(), b.local_addr().unwrap());
