@@ -16,8 +16,8 @@ use fcc::fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 use fcc::time::Instant;
 
 use crate::cycle::{
-    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError, FccStatus,
-    MeasurementAssembler, MeasurementCycle, RejectCounters,
+    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError,
+    MeasurementAssembler, MeasurementCycle, RejectCounters, StatusReport,
 };
 use crate::sequence::SequenceCounters;
 use crate::wire::{Frame, Message, Node, NodeState, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES};
@@ -71,7 +71,7 @@ impl FccNode {
         let parts = encode_commands(&outputs.commands, counter)
             .into_iter()
             .chain(encode_status(
-                &FccStatus::of(&outputs.status, k as u32),
+                &StatusReport::of(&outputs.status, k as u32),
                 counter,
             ))
             .chain(encode_monitor(&outputs.status, k, counter))

@@ -387,7 +387,7 @@ mod tests {
     use super::*;
     use crate::cycle::{
         encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
-        encode_status, FccStatus,
+        encode_status, StatusReport,
     };
     use crate::wire::{Node, NodeState};
 
@@ -463,7 +463,7 @@ mod tests {
                 .iter()
                 .chain(&encode_measurements(&fcc::io::Measurements::MISSING, k))
                 .chain(&encode_cockpit(&cockpit, &modes, k))
-                .chain(&encode_status(&FccStatus::of(&status, 0), k))
+                .chain(&encode_status(&StatusReport::of(&status, 0), k))
                 .chain(&encode_monitor(&status, u64::from(k), k))
             {
                 meter.count(frame);

@@ -37,7 +37,7 @@ use hil_bridge::runtime::session::{
 };
 use hil_bridge::runtime::timing::{BusLoadMeter, FrameCounters};
 use hil_bridge::runtime::Mode;
-use hil_bridge::wire::{Body, ChannelState, Node, NodeState, COMMAND_FRAMES};
+use hil_bridge::wire::{Body, ChannelIndication, Node, NodeState, COMMAND_FRAMES};
 use hil_bridge::{FccNode, Frame, Message, MessageMask, Repr};
 use serde::{Deserialize, Serialize};
 
@@ -73,12 +73,12 @@ pub struct BusFaultEvent {
     pub t_s: f64,
 }
 
-fn state_name(state: ChannelState) -> &'static str {
+fn state_name(state: ChannelIndication) -> &'static str {
     match state {
-        ChannelState::Healthy => "healthy",
-        ChannelState::Suspected => "suspected",
-        ChannelState::Failed => "failed",
-        ChannelState::Unmonitored => "unmonitored",
+        ChannelIndication::Healthy => "healthy",
+        ChannelIndication::Suspected => "suspected",
+        ChannelIndication::Failed => "failed",
+        ChannelIndication::Unmonitored => "unmonitored",
     }
 }
 
@@ -144,7 +144,7 @@ pub struct HostSide {
     aircraft: Aircraft,
     meter: BusLoadMeter,
     period_us: u64,
-    fault_states: [ChannelState; INPUT_COUNT],
+    fault_states: [ChannelIndication; INPUT_COUNT],
     events: Vec<BusFaultEvent>,
     cycle: u64,
 }
@@ -161,7 +161,7 @@ impl HostSide {
             aircraft,
             meter: BusLoadMeter::default(),
             period_us: 1_000_000 / u64::from(loaded.scenario.fcc_rate_hz.max(1)),
-            fault_states: [ChannelState::Healthy; INPUT_COUNT],
+            fault_states: [ChannelIndication::Healthy; INPUT_COUNT],
             events: Vec::new(),
             cycle: 0,
         })
