@@ -126,14 +126,11 @@ impl FccSide {
 
     /// The assembler's counters over every message the FCC reads.
     pub fn frame_counters(&self) -> FrameCounters {
-        let mut counters = FrameCounters::default();
-        for index in COMMAND_FRAMES..COMMAND_FRAMES + FCC_INPUT_FRAMES {
-            if let Some(c) = Message::from_index(index).and_then(|m| self.node.counters(m)) {
-                counters.add_sequence(&c);
-            }
-        }
-        counters.add_rejects(&self.node.rejected());
-        counters
+        FrameCounters::of_node(
+            COMMAND_FRAMES..COMMAND_FRAMES + FCC_INPUT_FRAMES,
+            |m| self.node.counters(m),
+            &self.node.rejected(),
+        )
     }
 }
 

@@ -16,6 +16,7 @@
 //! - **sensor-to-command latency** (host side): from sending cycle k's measurement frames to
 //!   holding all eight command frames of cycle k.
 
+use core::ops::Range;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
@@ -365,6 +366,22 @@ pub struct FrameCounters {
 }
 
 impl FrameCounters {
+    /// The counters of a receiving node: the sequences of the messages in `rows` (rows of the
+    /// message table) as `sequence` gives them (`None` for one it does not receive), and its
+    /// assemblers' rejects.
+    pub fn of_node(
+        rows: Range<usize>,
+        sequence: impl Fn(Message) -> Option<SequenceCounters>,
+        rejected: &RejectCounters,
+    ) -> FrameCounters {
+        let mut counters = FrameCounters::default();
+        for c in rows.filter_map(Message::from_index).filter_map(sequence) {
+            counters.add_sequence(&c);
+        }
+        counters.add_rejects(rejected);
+        counters
+    }
+
     /// Adds the sequence counters of one message.
     pub fn add_sequence(&mut self, c: &SequenceCounters) {
         self.lost += u64::from(c.lost);

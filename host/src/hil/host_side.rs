@@ -234,14 +234,11 @@ impl HostSide {
     /// Frame counters of the aircraft side: every message it receives from the FCC.
     pub fn frame_counters(&self) -> FrameCounters {
         let aircraft = self.aircraft.node();
-        let mut counters = FrameCounters::default();
-        for index in 0..hil_bridge::wire::MESSAGE_COUNT {
-            if let Some(c) = Message::from_index(index).and_then(|m| aircraft.counters(m)) {
-                counters.add_sequence(&c);
-            }
-        }
-        counters.add_rejects(&aircraft.rejected());
-        counters
+        FrameCounters::of_node(
+            0..hil_bridge::wire::MESSAGE_COUNT,
+            |m| aircraft.counters(m),
+            &aircraft.rejected(),
+        )
     }
 
     /// Fault-state changes seen on the bus.
