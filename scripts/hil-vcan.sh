@@ -37,14 +37,14 @@ scenario=scenarios/fig7-stuck-aileron.toml
 # machine): 326, 129, 41 and 2,043 missed, p99 10.3, 8.6, 7.2 and 13.1 ms, wake lateness up
 # to 39 ms. The misses fall on the host's stalls (cyclictest at SCHED_FIFO 90 on it: up to
 # 6.8 ms on a good day), which the guest cannot hide; a real target's budget is measured
-# natively (docs/hil.md). The budget's exit status itself is tested in host/tests/hil_udp.rs.
+# natively (docs/hil.md). The budget's exit status itself is tested in tests/hil_udp.rs.
 realtime_budget=(--budget-missed-deadlines "${HIL_VCAN_MAX_MISSED:-3000}")
 if [ -n "${HIL_VCAN_MAX_P99_US:-}" ]; then
     realtime_budget+=(--budget-latency-p99-us "$HIL_VCAN_MAX_P99_US")
 fi
 
 echo "hil-vcan: building (release)" >&2
-cargo build --release -p ftc-host --bins
+cargo build --release -p ftc-host -p fcc-hil --bins
 vcan_tests=$(cargo test -p hil-bridge --features socketcan --test vcan --no-run --message-format=json 2>/dev/null \
   | sed -n 's/.*"executable":"\([^"]*\)".*/\1/p' | tail -n 1)
 [[ -n "$vcan_tests" ]] || { echo "hil-vcan: building the vcan tests failed" >&2; exit 1; }

@@ -9,7 +9,11 @@
 //! - [`cycle`]: a whole cycle's encoders and the assemblers that collect a cycle's frames.
 //! - [`transport`]: the receive queue, the in-memory bus, bounded-time sending over any
 //!   `embedded_can::nb::Can`, and (std) UDP and SocketCAN.
+//! - [`node`]: the FCC's node on the bus (the core behind its assembler and encoders), as a
+//!   target firmware, `ftc run` and `fcc-hil` run it.
 //! - [`inject`]: a fault injector around any transport, for tests.
+//! - [`runtime`] (feature `runtime`, std, Linux): the HIL session runtime both processes run:
+//!   clock, receive thread, timing checks, the one session loop.
 //! - [`candump`] (std): can-utils' `candump -l` log format.
 //! - [`dbc`] (std): the DBC file generated from the message table.
 #![no_std]
@@ -25,6 +29,9 @@ pub mod cycle;
 #[cfg(feature = "std")]
 pub mod dbc;
 pub mod inject;
+pub mod node;
+#[cfg(feature = "runtime")]
+pub mod runtime;
 pub mod sequence;
 pub mod transport;
 pub mod wire;
@@ -35,5 +42,6 @@ pub use cycle::{
     CommandAssembler, CommandCycle, MeasurementAssembler, MeasurementCycle, MessageMask,
     MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters, StatusReport,
 };
+pub use node::{FccNode, FCC_FRAMES, STALE_AFTER_CYCLES};
 pub use sequence::{Continuity, SequenceCounters, SequenceError, SequenceTracker};
 pub use wire::{bus_load, BusLoad, Frame, Message, Repr};

@@ -12,7 +12,7 @@
 
 mod node;
 
-pub use node::{AircraftNode, CockpitInputs, AIRCRAFT_FRAMES, STALE_AFTER_CYCLES};
+pub use node::{AircraftNode, CockpitInputs, AIRCRAFT_FRAMES};
 
 use fcc::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
 use fcc::inputs::SURFACE_COUNT;

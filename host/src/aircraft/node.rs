@@ -6,8 +6,8 @@
 //! One FCC cycle k, at t_k = k·Ts, on this side:
 //! 1. [`AircraftNode::transmit`]: the sensors and actuator positions at t_k, the cockpit's
 //!    controls and modes, and the aircraft nodes' heartbeats, as frames;
-//! 2. (the FCC receives them, steps, and sends its command, status, monitor and heartbeat
-//!    frames);
+//! 2. (the FCC's node, `hil_bridge::FccNode`, receives them, steps, and sends its command,
+//!    status, monitor and heartbeat frames);
 //! 3. [`AircraftNode::receive`] each of them, then [`AircraftNode::advance`]: the actuator
 //!    nodes apply the commands, the plant integrates over [t_k, t_{k+1}], and the cockpit's
 //!    displays hold the FCC's monitoring as the bus brought it ([`AircraftNode::monitor`]).
@@ -19,12 +19,10 @@ use hil_bridge::wire::{Node, NodeState, COCKPIT_FRAMES};
 use hil_bridge::{
     encode_cockpit, encode_heartbeat, encode_measurements, AcceptError, CommandAssembler,
     CommandCycle, Frame, Message, MonitorAssembler, MonitorTable, RejectCounters, SequenceCounters,
+    STALE_AFTER_CYCLES,
 };
 
 use crate::plant::{Plant, SensorOutputs};
-
-/// Cycles without a fresh frame before its values count as stale (20 ms at 100 Hz).
-pub const STALE_AFTER_CYCLES: u8 = 2;
 
 /// Frames the aircraft side sends a cycle: positions, sensors, cockpit, and the heartbeats of
 /// every node but the FCC.

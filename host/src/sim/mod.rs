@@ -1,13 +1,12 @@
 //! The closed loop in one process, and what a run writes: `ftc run`, `ftc demo`, and each run
 //! of a campaign.
 //!
-//! - [`nodes`]: the FCC's node, which meets the aircraft's ([`crate::aircraft`]) only through
-//!   bus frames.
-//! - [`Simulation`]: the in-process loop over the in-memory bus, one FCC cycle at a time.
+//! - [`Simulation`]: the in-process loop over the in-memory bus, one FCC cycle at a time: the
+//!   aircraft ([`crate::aircraft`]) and the FCC's node (`hil_bridge::FccNode`), which meet only
+//!   through bus frames.
 //! - [`run_scenario`]: a whole run with its fault-free reference, its assessment
 //!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]).
 
-pub mod nodes;
 mod output;
 mod run;
 

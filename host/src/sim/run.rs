@@ -14,11 +14,10 @@ use fcc::FccOutputs;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::transport::LocalBus;
-use hil_bridge::Frame;
+use hil_bridge::{FccNode, Frame, FCC_FRAMES};
 
 use crate::aircraft::{Aircraft, CockpitInputs, AIRCRAFT_FRAMES};
 use crate::plant::{Plant, PlantState};
-use crate::sim::nodes::{FccNode, FCC_FRAMES};
 
 /// Frames one direction of the bus holds: more than a cycle's worth either way.
 const BUS_CAPACITY: usize = 32;

@@ -18,20 +18,24 @@ use std::sync::Arc;
 
 use embedded_can::nb::Can;
 use fcc::replay::OutputDigest;
+use fcc_hil::cli::EXIT_BUDGET_EXCEEDED;
+use fcc_hil::{FccReport, FccSessionConfig};
 use ftc_host::assessment::{fnv1a, Assessment};
-use ftc_host::hil::fcc_side::{self, FccReport, FccSessionConfig};
 use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
-use ftc_host::hil::port::{BusPort, UdpPort};
-use ftc_host::hil::timing::Budget;
-use ftc_host::hil::{Mode, EXIT_BUDGET_EXCEEDED, WARMUP_CYCLES};
 use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
+use ftc_tests::binary;
 use hil_bridge::inject::{FaultConfig, FaultInjector};
+use hil_bridge::runtime::link::BusPort;
+use hil_bridge::runtime::report::Budget;
+use hil_bridge::runtime::session::WARMUP_CYCLES;
+use hil_bridge::runtime::Mode;
+use hil_bridge::transport::udp::{UdpError, UdpTransport};
 use hil_bridge::transport::{MemoryBus, MemoryPort};
 use hil_bridge::Frame;
 
-const SCENARIO: &str = include_str!("../../scenarios/fig7-stuck-aileron.toml");
+const SCENARIO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
 const SECOND: u64 = 1_000_000_000;
 
 fn fig7(duration_s: f64, faults: bool) -> LoadedScenario {
@@ -64,13 +68,13 @@ fn free_addresses() -> (String, String) {
 
 /// Two ports bound to each other. The free addresses are found by binding and releasing, so a
 /// test running in parallel can take one in between: try again with fresh ones when it does.
-fn udp_pair() -> (UdpPort, UdpPort) {
+fn udp_pair() -> (UdpTransport, UdpTransport) {
     let mut last_error = None;
     for _ in 0..20 {
         let (a, b) = free_addresses();
         match (
-            UdpPort::bind(a.as_str(), b.as_str()),
-            UdpPort::bind(b.as_str(), a.as_str()),
+            UdpTransport::bind(a.as_str(), b.as_str()),
+            UdpTransport::bind(b.as_str(), a.as_str()),
         ) {
             (Ok(one), Ok(other)) => return (one, other),
             (Err(e), _) | (_, Err(e)) => last_error = Some(e),
@@ -104,7 +108,7 @@ fn lockstep_host() -> HostSessionConfig {
 fn session<P: BusPort>(
     loaded: &LoadedScenario,
     fcc_port: P,
-    host_port: UdpPort,
+    host_port: UdpTransport,
 ) -> (HilSummary, FccReport) {
     // Each side gets a main thread's stack, as in its own process.
     let stack = 16 << 20;
@@ -112,7 +116,7 @@ fn session<P: BusPort>(
         let fcc = std::thread::Builder::new()
             .stack_size(stack)
             .spawn_scoped(scope, || {
-                fcc_side::run(fcc_port, loaded, &lockstep_fcc(), "udp".into()).unwrap()
+                fcc_hil::run(fcc_port, loaded, &lockstep_fcc(), "udp".into()).unwrap()
             })
             .unwrap();
         let host = std::thread::Builder::new()
@@ -209,7 +213,7 @@ fn lockstep_over_udp_is_bit_identical_to_the_in_process_run() {
 /// The FCC's port with one actuator node silent: every frame of one feedback message goes
 /// through a `FaultInjector` that drops all it receives.
 struct SilentFeedback {
-    port: UdpPort,
+    port: UdpTransport,
     id: u16,
     loop_in: MemoryPort<'static, 64>,
     injector: FaultInjector<MemoryPort<'static, 64>>,
@@ -217,7 +221,7 @@ struct SilentFeedback {
 }
 
 impl SilentFeedback {
-    fn new(port: UdpPort, id: u16, dropped: Arc<AtomicU32>) -> Self {
+    fn new(port: UdpTransport, id: u16, dropped: Arc<AtomicU32>) -> Self {
         let bus: &'static MemoryBus<64> = Box::leak(Box::new(MemoryBus::new()));
         let (loop_in, loop_out) = bus.split();
         let config = FaultConfig {
@@ -236,7 +240,7 @@ impl SilentFeedback {
 
 impl Can for SilentFeedback {
     type Frame = Frame;
-    type Error = ftc_host::hil::port::UdpPortError;
+    type Error = UdpError;
 
     fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, Self::Error> {
         self.port.transmit(frame)
@@ -328,7 +332,7 @@ fn binaries(name: &str, args: &[&str], fcc_args: &[&str], host_args: &[&str]) ->
     let dir = std::env::temp_dir().join(format!("hil-{name}-{}", std::process::id()));
     let report = dir.join("fcc.json");
     std::fs::create_dir_all(&dir).unwrap();
-    let mut fcc = Command::new(env!("CARGO_BIN_EXE_fcc-hil"))
+    let mut fcc = Command::new(binary("fcc-hil"))
         .args(["--scenario", scenario])
         .args(args)
         .args(fcc_args)
@@ -337,7 +341,7 @@ fn binaries(name: &str, args: &[&str], fcc_args: &[&str], host_args: &[&str]) ->
         .arg(&report)
         .spawn()
         .unwrap();
-    let host = Command::new(env!("CARGO_BIN_EXE_ftc"))
+    let host = Command::new(binary("ftc"))
         .args(["hil", scenario])
         .args(args)
         .args(host_args)
@@ -530,14 +534,14 @@ fn ftc_hil_viz_streams_the_fccs_monitoring_and_takes_faults_and_the_pilot() {
         children: Vec::new(),
     };
     session.children.push(
-        Command::new(env!("CARGO_BIN_EXE_fcc-hil"))
+        Command::new(binary("fcc-hil"))
             .args(["--scenario", scenario, "--mode", "lockstep"])
             .args(["--udp", &fcc_address, &host_address])
             .stdout(std::process::Stdio::null())
             .spawn()
             .unwrap(),
     );
-    let mut host = Command::new(env!("CARGO_BIN_EXE_ftc"))
+    let mut host = Command::new(binary("ftc"))
         .args(["hil", scenario, "--mode", "lockstep"])
         .args(["--udp", &host_address, &fcc_address])
         .args(["--viz", "--viz-bind", "127.0.0.1:0"])

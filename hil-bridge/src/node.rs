@@ -1,33 +1,30 @@
-//! The FCC's end of the actuator bus, [`FccNode`]: the measurement assembler, the FCC's step
-//! and the encoding of its command, status, monitor and heartbeat frames. It meets the
-//! aircraft's end ([`crate::aircraft::AircraftNode`]) only through bus frames, so the same two
-//! nodes close the loop in one process over the in-memory bus (`ftc run`) and in two processes
-//! over SocketCAN or UDP (`ftc hil` and `fcc-hil`), with the same results in lockstep.
+//! The flight control computer's node on the bus: the FCC core behind a
+//! [`MeasurementAssembler`], and the encoders of what it sends back.
 //!
-//! One FCC cycle k, at t_k = k·Ts:
-//! 1. [`AircraftNode::transmit`]: the sensors and actuator positions at t_k, the cockpit's
-//!    controls and modes, and the aircraft nodes' heartbeats, as frames;
-//! 2. [`FccNode::receive`] each frame, then [`FccNode::step`]: the FCC's cycle on what arrived
-//!    (its pilot inputs and modes too come from the bus), and its command, status, monitor and
-//!    heartbeat frames;
-//! 3. [`AircraftNode::receive`] each of them, then [`AircraftNode::advance`]: the actuator
-//!    nodes apply the commands, the plant integrates over [t_k, t_{k+1}], and the cockpit's
-//!    displays hold the FCC's monitoring as the bus brought it.
+//! This is what a target firmware runs around `fcc::fcc::FlightControlComputer`, and what the
+//! in-process closed loop (`ftc run`) and the Linux runtime (`fcc-hil`) run: frames in, one
+//! step at k·T, frames out. It takes its time as the cycle number and reads no clock, so the
+//! same frames in the same order give the same outputs to the bit wherever it runs. no_std, no
+//! allocation, no panic on any frame (the assembler counts what it rejects).
 //!
-//! [`AircraftNode::transmit`]: crate::aircraft::AircraftNode::transmit
-//! [`AircraftNode::receive`]: crate::aircraft::AircraftNode::receive
-//! [`AircraftNode::advance`]: crate::aircraft::AircraftNode::advance
+//! One cycle k:
+//! 1. [`FccNode::receive`] each frame the aircraft sent (positions, sensors, cockpit);
+//! 2. [`FccNode::step`]: the FCC's cycle on what arrived, and its [`FCC_FRAMES`] frames:
+//!    8 commands, 2 status, cycle k's 2 monitor frames and its heartbeat.
 
 use fcc::time::Instant;
 use fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
-use hil_bridge::wire::{Node, NodeState, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES};
-use hil_bridge::{
-    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError, Frame,
-    MeasurementAssembler, MeasurementCycle, Message, RejectCounters, SequenceCounters,
-    StatusReport,
-};
 
-use crate::aircraft::STALE_AFTER_CYCLES;
+use crate::cycle::{
+    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError,
+    MeasurementAssembler, MeasurementCycle, RejectCounters, StatusReport,
+};
+use crate::sequence::SequenceCounters;
+use crate::wire::{Frame, Message, Node, NodeState, COMMAND_FRAMES, MONITOR_FRAMES, STATUS_FRAMES};
+
+/// Cycles without a fresh frame before its values count as stale (20 ms at 100 Hz), for the
+/// assemblers of both ends.
+pub const STALE_AFTER_CYCLES: u8 = 2;
 
 /// Frames the FCC sends a cycle: commands, status, monitor, its heartbeat.
 pub const FCC_FRAMES: usize = COMMAND_FRAMES + STATUS_FRAMES + MONITOR_FRAMES + 1;
@@ -53,12 +50,12 @@ impl FccNode {
         })
     }
 
-    /// Step 2 of a cycle: one frame from the aircraft.
+    /// Step 1 of a cycle: one frame from the aircraft.
     pub fn receive(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
         self.assembler.accept(frame)
     }
 
-    /// Step 2 of a cycle, last: the FCC runs cycle `k` (at k·T) on what arrived; returns its
+    /// Step 2 of a cycle: the FCC runs cycle `k` (at k·T) on what arrived; returns its
     /// outputs and the frames to send: commands, status, cycle k's monitor frames, heartbeat.
     pub fn step(&mut self, k: u64) -> (&FccOutputs, [Frame; FCC_FRAMES]) {
         let measured = self.last_measurements.insert(self.assembler.finish_cycle());
@@ -103,5 +100,36 @@ impl FccNode {
     /// Frames rejected so far.
     pub fn rejected(&self) -> RejectCounters {
         self.assembler.rejected()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cycle::{encode_cockpit, encode_measurements, CommandAssembler};
+    use fcc::control::autopilot::{ModeSelection, PilotInputs};
+    use fcc::io::Measurements;
+
+    #[test]
+    fn a_cycle_of_measurements_gives_a_cycle_of_commands_with_its_counter() {
+        let mut node = FccNode::new(&FccConfig::standard(100)).unwrap();
+        let frames = encode_measurements(&Measurements::MISSING, 7)
+            .into_iter()
+            .chain(encode_cockpit(
+                &PilotInputs::default(),
+                &ModeSelection::default(),
+                7,
+            ));
+        for frame in frames {
+            assert!(node.receive(&frame).is_ok());
+        }
+        let (_, sent) = node.step(7);
+        let mut commands = CommandAssembler::new(STALE_AFTER_CYCLES);
+        for frame in &sent {
+            let _ = commands.accept(frame);
+        }
+        assert!(commands.finish_cycle().missing.is_empty());
+        assert!(node.last_measurements().is_some());
+        assert_eq!(node.rejected(), RejectCounters::default());
     }
 }
