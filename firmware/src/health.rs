@@ -56,6 +56,11 @@ pub enum FaultType {
     LossOfEfficiency,
     /// The surface oscillates, the oscillatory failure case, OFC (size: the amplitude).
     Oscillatory,
+    /// The engine runs down (flame-out, rollback) whatever its lever says (size: the thrust it
+    /// keeps, as a fraction of the thrust the engine model gives for the lever; 0 for a
+    /// windmilling engine). Only throttle channels have it; a lever that holds while its
+    /// command moves is [`FaultType::Stuck`] at the N1 fraction it holds.
+    EngineFailure,
 }
 
 impl FaultType {
@@ -66,6 +71,7 @@ impl FaultType {
             FaultType::Runaway => "runaway",
             FaultType::LossOfEfficiency => "loss_of_efficiency",
             FaultType::Oscillatory => "oscillatory",
+            FaultType::EngineFailure => "engine_failure",
         }
     }
 }
@@ -91,6 +97,7 @@ mod tests {
             (FaultType::Runaway, "runaway"),
             (FaultType::LossOfEfficiency, "loss_of_efficiency"),
             (FaultType::Oscillatory, "oscillatory"),
+            (FaultType::EngineFailure, "engine_failure"),
         ];
         for (fault_type, name) in types {
             assert_eq!(fault_type.name(), name);

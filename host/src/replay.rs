@@ -167,10 +167,15 @@ pub fn report(outcome: &ReplayOutcome, t_start: f64) -> String {
         let identified = match s.identified {
             None => "-".to_string(),
             Some(f) => {
+                let throttle = s.input.kind() == fcc::inputs::InputKind::Throttle;
                 let size = match f.fault_type {
+                    fcc::health::FaultType::Stuck if throttle => format!("at N1 {:.3}", f.value),
                     fcc::health::FaultType::Stuck => format!("at {:.3} deg", f.value.to_degrees()),
                     fcc::health::FaultType::Runaway => format!("{:.3} deg/s", f.value.to_degrees()),
                     fcc::health::FaultType::LossOfEfficiency => format!("factor {:.3}", f.value),
+                    fcc::health::FaultType::EngineFailure => {
+                        format!("thrust fraction {:.3} left", f.value)
+                    }
                     fcc::health::FaultType::Oscillatory => format!(
                         "{:.3} deg at {:.2} Hz",
                         f.value.to_degrees(),

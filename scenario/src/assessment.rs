@@ -22,10 +22,12 @@ use crate::scenario::Scenario;
 /// The identified fault as the summary reports it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct IdentifiedSummary {
-    /// `stuck`, `runaway`, `loss_of_efficiency` or `oscillatory`.
+    /// `stuck`, `runaway`, `loss_of_efficiency`, `oscillatory` or `engine_failure`.
     #[serde(rename = "type")]
     pub fault_type: String,
-    /// Stuck position (rad), runaway rate (rad/s), efficiency factor, or amplitude (rad).
+    /// Stuck position (rad), runaway rate (rad/s), efficiency factor, or amplitude (rad); for a
+    /// throttle a fraction: the N1 a stuck lever holds, or the thrust fraction a failed engine
+    /// keeps (`fcc::fdd::identification::engine`).
     pub value: f64,
     /// Oscillation frequency (Hz), for oscillatory failures.
     #[serde(skip_serializing_if = "Option::is_none")]

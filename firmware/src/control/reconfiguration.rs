@@ -11,7 +11,11 @@
 //!    is subtracted from the demand so the others cancel it; a runaway surface's moment is
 //!    taken at its measured position; a loss of efficiency k re-admits the device with its
 //!    column scaled by k (blended in over the ramp); an oscillation has no mean moment to
-//!    cancel and stays excluded.
+//!    cancel and stays excluded. A stuck throttle lever is a stuck input: its engine's thrust
+//!    at the N1 it holds is compensated. A failed engine stays excluded: its remaining thrust
+//!    is reported but not counted on (the controller's linear thrust model gives none at the
+//!    idle it is commanded to, as a windmilling engine gives none), so the remaining engines
+//!    take the thrust demand, and the rudder and differential thrust its yaw.
 //! 3. **Awaiting normal** when the monitoring reports the fault cleared: still neutral, until
 //!    t_norm = t_cleared + [`ReconfigurationConfig::normal_delay_s`].
 //! 4. **Re-admitted** at t_norm: its weight and preferred position are blended from 0 to 1 over

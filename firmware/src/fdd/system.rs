@@ -19,7 +19,7 @@ use crate::fdd::residual::ResidualGenerator;
 use crate::fdd::supervision::{samples_in, Supervisor};
 use crate::fdd::MAX_CHANNELS;
 use crate::health::HealthState;
-use crate::inputs::{ActuatorSpec, Input, PerInput};
+use crate::inputs::{ActuatorSpec, Input, InputKind, PerInput};
 use crate::time::Instant;
 
 /// One channel's command and measured position at one sample, for offline replay.
@@ -122,7 +122,11 @@ impl FddSystem {
                     samples_in(c.confirmation_s, ts),
                     samples_in(c.clear_dwell_s, ts),
                 ),
-                identifier: Identifier::new(window, ts, c.noise_sigma, spec.min, spec.max),
+                identifier: if c.input.kind() == InputKind::Throttle {
+                    Identifier::engine(window, ts, c.noise_sigma)
+                } else {
+                    Identifier::new(window, ts, c.noise_sigma, spec.min, spec.max)
+                },
                 timeout_samples: samples_in(config.signal_timeout_s, ts),
                 missing_samples: 0,
             };

@@ -97,7 +97,7 @@ pub const fn stage_of(code: u8) -> Option<Stage> {
 }
 
 /// The three-bit code of an identified fault type (`FDD_IDENTIFICATION`): 0 none, 1 stuck, 2
-/// runaway, 3 loss of efficiency, 4 oscillatory.
+/// runaway, 3 loss of efficiency, 4 oscillatory, 5 engine failure.
 pub(crate) const fn fault_type_code(fault: Option<FaultType>) -> u8 {
     match fault {
         None => 0,
@@ -105,6 +105,7 @@ pub(crate) const fn fault_type_code(fault: Option<FaultType>) -> u8 {
         Some(FaultType::Runaway) => 2,
         Some(FaultType::LossOfEfficiency) => 3,
         Some(FaultType::Oscillatory) => 4,
+        Some(FaultType::EngineFailure) => 5,
     }
 }
 
@@ -116,6 +117,7 @@ pub(crate) const fn fault_type_of(code: u8) -> Option<Option<FaultType>> {
         2 => Some(FaultType::Runaway),
         3 => Some(FaultType::LossOfEfficiency),
         4 => Some(FaultType::Oscillatory),
+        5 => Some(FaultType::EngineFailure),
         _ => return None,
     })
 }
@@ -146,7 +148,7 @@ mod tests {
                 faults += 1;
             }
         }
-        // Five states and "no channel"; five stages; four types and "none".
-        assert_eq!((monitoring, stages, faults), (6, 5, 5));
+        // Five states and "no channel"; five stages; five types and "none".
+        assert_eq!((monitoring, stages, faults), (6, 5, 6));
     }
 }

@@ -4,6 +4,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::Args;
+use fcc::inputs::{Input, InputKind};
 use ftc_scenario::scenario::{self, LoadedScenario};
 
 use crate::assessment::Summary;
@@ -124,11 +125,16 @@ fn time(t: Option<f64>) -> String {
 pub fn table(summary: &Summary) -> String {
     let mut text = String::new();
     for fault in &summary.faults {
+        // A throttle's values are fractions: the N1 a lever holds, the thrust an engine keeps.
+        let throttle = Input::from_name(&fault.actuator)
+            .is_some_and(|input| input.kind() == InputKind::Throttle);
         let identified = fault
             .identified
             .as_ref()
             .map(|i| match i.fault_type.as_str() {
+                "stuck" if throttle => format!("stuck at N1 {:.3}", i.value),
                 "stuck" => format!("stuck at {:.3} deg", i.value.to_degrees()),
+                "engine_failure" => format!("engine failure, thrust fraction {:.3} left", i.value),
                 "runaway" => format!("runaway at {:.3} deg/s", i.value.to_degrees()),
                 "oscillatory" => format!(
                     "oscillatory {:.3} deg at {:.2} Hz",

@@ -39,11 +39,11 @@ pub struct Position {
 /// A fault identified by the FCC's monitoring.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct IdentifiedView {
-    /// `stuck`, `runaway`, `loss_of_efficiency` or `oscillatory`.
+    /// `stuck`, `runaway`, `loss_of_efficiency`, `oscillatory` or `engine_failure`.
     pub kind: &'static str,
     /// The identified value: position (deg) for stuck, rate (deg/s) for runaway, remaining
     /// effectiveness for loss of efficiency, amplitude (deg) for oscillatory; throttles in
-    /// their own fraction.
+    /// their own fraction (the N1 a stuck lever holds, an engine failure's remaining thrust).
     pub value: f32,
     /// Oscillation frequency (Hz), 0 otherwise.
     pub frequency_hz: f32,
@@ -186,15 +186,6 @@ fn display_value(input: Input, rad_or_fraction: f64) -> f32 {
     }
 }
 
-fn fault_type_name(t: FaultType) -> &'static str {
-    match t {
-        FaultType::Stuck => "stuck",
-        FaultType::Runaway => "runaway",
-        FaultType::LossOfEfficiency => "loss_of_efficiency",
-        FaultType::Oscillatory => "oscillatory",
-    }
-}
-
 /// The serde `kind` of an actuator fault (`stuck_at`, `runaway`, ...).
 pub fn fault_kind_name(kind: &ActuatorFaultKind) -> &'static str {
     match kind {
@@ -228,7 +219,7 @@ impl Snapshot {
             let identified = row.identification.and_then(|id| {
                 let kind = id.fault_type?;
                 Some(IdentifiedView {
-                    kind: fault_type_name(kind),
+                    kind: kind.name(),
                     value: match kind {
                         FaultType::LossOfEfficiency => id.value(),
                         _ => display_value(input, f64::from(id.value())),

@@ -17,12 +17,19 @@
 //!    Size: the factor k. A loss of aerodynamic efficiency with a healthy actuator is invisible
 //!    at component level, as the source document's section 2.1 says.
 //!
+//! Throttle channels measure the engine's N1, not a surface, and have their own classes
+//! ([`engine`]): a lever stuck (N1 holds while the command moves; size: the N1 fraction held)
+//! and an engine failure (N1 runs down whatever the lever says; size: the remaining thrust
+//! fraction). A throttle is never a runaway, an oscillation or a loss of efficiency here.
+//!
 //! A result is *confident* once two evaluations on windows [`REEVALUATE_SAMPLES`] apart agree on
 //! type and size. The cost is O(window) every [`REEVALUATE_SAMPLES`] samples, and only while a
 //! channel is being identified.
 
 use crate::health::FaultType;
 use crate::time::Instant;
+
+pub mod engine;
 
 /// Largest identification window, in samples.
 pub const ID_CAPACITY: usize = 256;
@@ -35,8 +42,8 @@ pub const REEVALUATE_SAMPLES: u32 = 8;
 pub struct IdentifiedFault {
     /// The fault's type.
     pub fault_type: FaultType,
-    /// Its size: stuck position (rad), runaway rate (rad/s), efficiency factor, or oscillation
-    /// amplitude (rad).
+    /// Its size: stuck position (rad; N1 fraction for a throttle), runaway rate (rad/s),
+    /// efficiency factor, oscillation amplitude (rad), or an engine's remaining thrust fraction.
     pub value: f32,
     /// The oscillation frequency (Hz) for an oscillatory failure, else zero.
     pub frequency_hz: f32,
@@ -52,9 +59,19 @@ struct Sample {
     predicted: f32,
 }
 
+/// Which classes a channel's faults are tested for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Classes {
+    /// A control surface: stuck, runaway, oscillatory, loss of efficiency.
+    Surface,
+    /// An engine, monitored at its N1: stuck lever, engine failure.
+    Engine,
+}
+
 /// The identification of one channel.
 #[derive(Clone, Debug)]
 pub struct Identifier {
+    classes: Classes,
     ts_s: f32,
     window: usize,
     tolerance: f32,
@@ -130,6 +147,7 @@ impl Identifier {
     /// `min..=max`.
     pub fn new(window: usize, ts_s: f32, noise_sigma: f32, min: f32, max: f32) -> Self {
         Self {
+            classes: Classes::Surface,
             ts_s,
             window: window.clamp(8, ID_CAPACITY),
             // Three standard deviations of noise, and never below f32 rounding of an angle.
@@ -139,6 +157,15 @@ impl Identifier {
             samples: heapless::Deque::new(),
             since_evaluation: 0,
             result: None,
+        }
+    }
+
+    /// An identifier for an engine's throttle channel (N1 fraction, lever travel 0..=1), with
+    /// the engine classes of [`engine`]; otherwise as [`Identifier::new`].
+    pub fn engine(window: usize, ts_s: f32, noise_sigma: f32) -> Self {
+        Self {
+            classes: Classes::Engine,
+            ..Self::new(window, ts_s, noise_sigma, 0.0, 1.0)
         }
     }
 
@@ -198,6 +225,7 @@ impl Identifier {
         let difference = libm::fabsf(a - b);
         match fault_type {
             FaultType::Stuck => difference <= self.tolerance,
+            FaultType::EngineFailure => difference <= engine::FRACTION_AGREEMENT,
             _ => difference <= 0.1 * libm::fabsf(a).max(libm::fabsf(b)),
         }
     }
@@ -212,6 +240,11 @@ impl Identifier {
     }
 
     fn classify(&self) -> Option<(FaultType, f32, f32)> {
+        if self.classes == Classes::Engine {
+            let samples = self.all().map(|s| (s.measured, s.predicted));
+            return engine::classify(samples, self.ts_s, self.tolerance, self.min)
+                .map(|(fault_type, value)| (fault_type, value, 0.0));
+        }
         let tol = self.tolerance;
         let (mean, std) = mean_and_std(self.measured());
         if std <= tol {
