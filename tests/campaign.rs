@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use ftc_host::campaign::{self, spec::Campaign, Plan, Shard};
+use ftc_host::campaign::{self, draw::Campaign, Plan, Shard};
 use ftc_host::sim::{run_scenario, RunOptions};
 use ftc_scenario::error::InputError;
 use ftc_scenario::{from_text, load};

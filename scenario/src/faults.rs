@@ -103,6 +103,22 @@ pub enum SensorChannel {
 /// Number of sensor channels: 16 flight sensors and one position sensor per input.
 pub const CHANNEL_COUNT: usize = 16 + fcc::inputs::INPUT_COUNT;
 
+impl ActuatorFaultKind {
+    /// The kind's `kind` key in a scenario file (`stuck_at`, `runaway`, ...), as serde writes it.
+    pub const fn name(&self) -> &'static str {
+        match self {
+            ActuatorFaultKind::StuckCurrent => "stuck_current",
+            ActuatorFaultKind::StuckAt { .. } => "stuck_at",
+            ActuatorFaultKind::Runaway { .. } => "runaway",
+            ActuatorFaultKind::LossOfEfficiency { .. } => "loss_of_efficiency",
+            ActuatorFaultKind::Oscillatory { .. } => "oscillatory",
+            ActuatorFaultKind::Disconnected => "disconnected",
+            ActuatorFaultKind::FlameOut => "flame_out",
+            ActuatorFaultKind::ThrottleStuck => "throttle_stuck",
+        }
+    }
+}
+
 impl SensorChannel {
     /// The channel's index into the plant's sensor arrays.
     #[inline]
@@ -290,6 +306,31 @@ pub mod input_by_name {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_kind_names_itself_as_serde_tags_it() {
+        let kinds = [
+            ActuatorFaultKind::StuckCurrent,
+            ActuatorFaultKind::StuckAt { position: 0.1 },
+            ActuatorFaultKind::Runaway { rate: 0.01 },
+            ActuatorFaultKind::LossOfEfficiency { factor: 0.5 },
+            ActuatorFaultKind::Oscillatory {
+                mode: OscillationMode::Liquid,
+                amplitude: 0.01,
+                frequency_hz: 1.0,
+            },
+            ActuatorFaultKind::Disconnected,
+            ActuatorFaultKind::FlameOut,
+            ActuatorFaultKind::ThrottleStuck,
+        ];
+        for kind in kinds {
+            let written = toml::to_string(&kind).expect("serialises");
+            assert!(
+                written.starts_with(&format!("kind = \"{}\"", kind.name())),
+                "{written}"
+            );
+        }
+    }
 
     #[derive(Deserialize, Serialize)]
     struct Schedule {

@@ -23,7 +23,8 @@ use ftc_scenario::TurbulenceSeverity;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::campaign::spec::{Campaign, ClearanceCase, DrawnFault, BOX_DIMENSIONS};
+use crate::campaign::draw::{Campaign, DrawnFault, BOX_DIMENSIONS};
+use crate::campaign::spec::ClearanceCase;
 use crate::plant::rng::Rng;
 use crate::sim::RunOptions;
 

@@ -16,6 +16,7 @@
 //! number of threads or shards.
 
 pub mod clear;
+pub mod draw;
 pub mod metrics;
 pub mod record;
 pub mod report;
@@ -32,9 +33,10 @@ use ftc_scenario::{LoadedScenario, Scenario};
 use rayon::prelude::*;
 
 use crate::assessment::fnv1a;
+use crate::campaign::draw::{Campaign, RunCase};
 use crate::campaign::metrics::Metrics;
 use crate::campaign::record::RunRecord;
-use crate::campaign::spec::{Campaign, FaultKind, RunCase};
+use crate::campaign::spec::DrawnKind;
 use crate::sim::RunOptions;
 
 /// One of N deterministic partitions of a campaign: run i belongs to shard i mod N.
@@ -431,7 +433,7 @@ pub fn bench(campaign: &Campaign, runs: usize, threads: usize) -> anyhow::Result
 }
 
 /// The (input, kind) pairs a campaign draws.
-pub fn fault_pairs(campaign: &Campaign) -> Vec<(fcc::inputs::Input, FaultKind)> {
+pub fn fault_pairs(campaign: &Campaign) -> Vec<(fcc::inputs::Input, DrawnKind)> {
     let f = &campaign.file.fault;
     f.inputs
         .iter()

@@ -5,7 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::assessment::Summary;
-use crate::campaign::spec::{FaultKind, RunCase};
+use crate::campaign::draw::RunCase;
+use crate::campaign::spec::DrawnKind;
 
 /// One run's result.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -116,17 +117,17 @@ impl RunRecord {
     }
 
     /// The fault kind, if the run has a fault.
-    pub fn kind(&self) -> Option<FaultKind> {
+    pub fn kind(&self) -> Option<DrawnKind> {
         self.case.fault.map(|f| f.kind)
     }
 
     /// The identification type that is right for the fault kind.
-    pub fn expected_identification(kind: FaultKind) -> &'static str {
+    pub fn expected_identification(kind: DrawnKind) -> &'static str {
         match kind {
-            FaultKind::StuckAt => "stuck",
-            FaultKind::Runaway => "runaway",
-            FaultKind::Oscillatory => "oscillatory",
-            FaultKind::LossOfEfficiency => "loss_of_efficiency",
+            DrawnKind::StuckAt => "stuck",
+            DrawnKind::Runaway => "runaway",
+            DrawnKind::Oscillatory => "oscillatory",
+            DrawnKind::LossOfEfficiency => "loss_of_efficiency",
         }
     }
 }

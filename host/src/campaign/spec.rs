@@ -1,4 +1,5 @@
-//! The campaign file (TOML) and the scenario of each of its runs.
+//! The campaign file (TOML): the flight, fault and uncertainty spaces a campaign draws from
+//! (drawn in [`super::draw`]), checked.
 //!
 //! ```toml
 //! name = "envelope"
@@ -43,15 +44,12 @@
 //! ordinary scenario file ([`ftc_scenario::Scenario`]); the campaign flies the text it
 //! writes to `runs/NNNNN.toml`, so `ftc run` on that file flies the same run.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use fcc::inputs::{Input, InputKind};
 use ftc_scenario::error::InputError;
-use ftc_scenario::{ActuatorFault, ActuatorFaultKind, OscillationMode, TurbulenceSeverity};
-use ftc_scenario::{AeroScale, Environment, Initial, Scenario, Uncertainty};
+use ftc_scenario::{Environment, Initial, Scenario, TurbulenceSeverity};
 use serde::{Deserialize, Serialize};
-
-use crate::plant::rng::Rng;
 
 /// A closed interval `[low, high]`, drawn uniformly.
 pub type Range = [f64; 2];
@@ -92,7 +90,7 @@ fn default_turbulence() -> Vec<TurbulenceSeverity> {
 /// The fault kinds a campaign draws (their size units are those of [`FaultSizes`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum FaultKind {
+pub enum DrawnKind {
     /// Jammed at an offset from the trimmed position.
     StuckAt,
     /// Runaway at a rate.
@@ -103,37 +101,37 @@ pub enum FaultKind {
     LossOfEfficiency,
 }
 
-impl FaultKind {
+impl DrawnKind {
     /// Every kind.
-    pub const ALL: [FaultKind; 4] = [
-        FaultKind::StuckAt,
-        FaultKind::Runaway,
-        FaultKind::Oscillatory,
-        FaultKind::LossOfEfficiency,
+    pub const ALL: [DrawnKind; 4] = [
+        DrawnKind::StuckAt,
+        DrawnKind::Runaway,
+        DrawnKind::Oscillatory,
+        DrawnKind::LossOfEfficiency,
     ];
 
     /// The name in files.
     pub fn name(self) -> &'static str {
         match self {
-            FaultKind::StuckAt => "stuck_at",
-            FaultKind::Runaway => "runaway",
-            FaultKind::Oscillatory => "oscillatory",
-            FaultKind::LossOfEfficiency => "loss_of_efficiency",
+            DrawnKind::StuckAt => "stuck_at",
+            DrawnKind::Runaway => "runaway",
+            DrawnKind::Oscillatory => "oscillatory",
+            DrawnKind::LossOfEfficiency => "loss_of_efficiency",
         }
     }
 
     /// The kind of `name`.
-    pub fn from_name(name: &str) -> Option<FaultKind> {
+    pub fn from_name(name: &str) -> Option<DrawnKind> {
         Self::ALL.into_iter().find(|k| k.name() == name)
     }
 
     /// What the size measures.
     pub fn size_unit(self) -> &'static str {
         match self {
-            FaultKind::StuckAt => "offset (rad)",
-            FaultKind::Runaway => "rate (rad/s)",
-            FaultKind::Oscillatory => "amplitude (rad)",
-            FaultKind::LossOfEfficiency => "lost fraction",
+            DrawnKind::StuckAt => "offset (rad)",
+            DrawnKind::Runaway => "rate (rad/s)",
+            DrawnKind::Oscillatory => "amplitude (rad)",
+            DrawnKind::LossOfEfficiency => "lost fraction",
         }
     }
 }
@@ -165,12 +163,12 @@ fn default_oscillation_hz() -> Range {
 
 impl FaultSizes {
     /// The size range of `kind`.
-    pub fn of(&self, kind: FaultKind) -> Option<Range> {
+    pub fn of(&self, kind: DrawnKind) -> Option<Range> {
         match kind {
-            FaultKind::StuckAt => self.stuck_at,
-            FaultKind::Runaway => self.runaway,
-            FaultKind::Oscillatory => self.oscillatory,
-            FaultKind::LossOfEfficiency => self.loss_of_efficiency,
+            DrawnKind::StuckAt => self.stuck_at,
+            DrawnKind::Runaway => self.runaway,
+            DrawnKind::Oscillatory => self.oscillatory,
+            DrawnKind::LossOfEfficiency => self.loss_of_efficiency,
         }
     }
 }
@@ -183,7 +181,7 @@ pub struct FaultSpace {
     #[serde(default = "default_inputs", with = "inputs_by_name")]
     pub inputs: Vec<Input>,
     /// Fault kinds.
-    pub kinds: Vec<FaultKind>,
+    pub kinds: Vec<DrawnKind>,
     /// Onset time (s).
     pub onset_s: Range,
     /// Surface fault sizes.
@@ -253,7 +251,7 @@ pub struct ClearanceCase {
     #[serde(with = "crate::campaign::spec::input_by_name")]
     pub input: Input,
     /// The fault kind.
-    pub kind: FaultKind,
+    pub kind: DrawnKind,
     /// Its size (units of [`FaultSizes`]).
     pub size: f64,
     /// Onset (s).
@@ -333,265 +331,6 @@ fn default_plant_rate() -> f64 {
 
 fn default_reference() -> bool {
     true
-}
-
-/// The fault a run carries, as drawn (before it becomes a plant fault).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DrawnFault {
-    /// The failing input.
-    #[serde(with = "input_by_name")]
-    pub input: Input,
-    /// Its kind.
-    pub kind: FaultKind,
-    /// Its size (units of [`FaultSizes`]); for a jam, the offset actually applied after the
-    /// position limits.
-    pub size: f64,
-    /// Onset (s).
-    pub onset_s: f64,
-    /// Sign of the jam or runaway (±1).
-    pub sign: f64,
-    /// Oscillation frequency (Hz).
-    pub frequency_hz: f64,
-}
-
-/// A point of the sampled space: what a run is made of, besides its seed.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RunCase {
-    /// The run's index.
-    pub index: usize,
-    /// The run's seed (turbulence and noise).
-    pub seed: u64,
-    /// Initial condition.
-    pub initial: Initial,
-    /// Temperature offset (K).
-    pub temperature_offset_k: f64,
-    /// Turbulence.
-    pub turbulence: TurbulenceSeverity,
-    /// Uncertainty.
-    pub uncertainty: Uncertainty,
-    /// The fault, if any.
-    pub fault: Option<DrawnFault>,
-}
-
-/// The dimensions of the uncertainty and flight box a clearance searches, in the unit cube.
-pub const BOX_DIMENSIONS: usize = 16;
-
-/// A campaign, checked.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Campaign {
-    /// The file as written.
-    pub file: CampaignFile,
-    /// The FDD file's text (to copy beside the runs), if the campaign names one.
-    pub fdd_text: Option<String>,
-}
-
-fn draw(rng: &mut Rng, range: Range) -> f64 {
-    let u = rng.uniform_open();
-    range[0] + (range[1] - range[0]) * u
-}
-
-fn at(range: Range, u: f64) -> f64 {
-    range[0] + (range[1] - range[0]) * u.clamp(0.0, 1.0)
-}
-
-impl Campaign {
-    /// Parses and checks a campaign's text; `origin` names it in errors, `base` is the folder
-    /// its relative paths start from.
-    pub fn parse(text: &str, origin: &str, base: &Path) -> Result<Campaign, InputError> {
-        let mut file: CampaignFile =
-            toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
-        if !ftc_scenario::names_key(text, "plant_rate_hz") {
-            file.plant_rate_hz = ftc_scenario::default_plant_rate_hz(file.fcc_rate_hz);
-        }
-        file.check(origin)?;
-        let fdd_text = match &file.fdd {
-            Some(path) => {
-                let resolved = base.join(path);
-                ftc_scenario::fdd_file::load(&resolved)?;
-                Some(std::fs::read_to_string(&resolved).map_err(|e| {
-                    InputError::new(format!("{}: cannot read: {e}", resolved.display()))
-                })?)
-            }
-            None => None,
-        };
-        Ok(Campaign { file, fdd_text })
-    }
-
-    /// Reads a campaign file.
-    pub fn load(path: &Path) -> Result<Campaign, InputError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
-        Self::parse(&text, &origin, path.parent().unwrap_or(Path::new(".")))
-    }
-
-    /// The case of run `index`: drawn from its own stream.
-    pub fn case(&self, index: usize) -> RunCase {
-        let f = &self.file;
-        let mut rng = Rng::new(f.seed, 0x4341_4d50_0000_0000 ^ index as u64);
-        // TOML integers are signed 64-bit: the seed keeps 63 bits.
-        let seed = rng.next_u64() >> 1;
-        let mut u = [0.0; BOX_DIMENSIONS];
-        for v in &mut u {
-            *v = rng.uniform_open();
-        }
-        let turbulence =
-            f.flight.turbulence[(rng.next_u64() % f.flight.turbulence.len() as u64) as usize];
-        let fault_free = rng.uniform_open() < f.fault_free_fraction;
-        let fault = if fault_free {
-            None
-        } else {
-            let input = f.fault.inputs[(rng.next_u64() % f.fault.inputs.len() as u64) as usize];
-            let kind = f.fault.kinds[(rng.next_u64() % f.fault.kinds.len() as u64) as usize];
-            let sizes = self.sizes_for(input);
-            let size = draw(&mut rng, sizes.of(kind).unwrap_or([0.0; 2]));
-            let onset_s = draw(&mut rng, f.fault.onset_s);
-            let sign = if rng.next_u64() & 1 == 0 { 1.0 } else { -1.0 };
-            let frequency_hz = draw(&mut rng, sizes.oscillation_hz);
-            Some(DrawnFault {
-                input,
-                kind,
-                size,
-                onset_s,
-                sign,
-                frequency_hz,
-            })
-        };
-        self.case_at(index, seed, &u, turbulence, fault)
-    }
-
-    /// The case at the point `u` of the unit box (flight condition and uncertainty).
-    pub fn case_at(
-        &self,
-        index: usize,
-        seed: u64,
-        u: &[f64; BOX_DIMENSIONS],
-        turbulence: TurbulenceSeverity,
-        fault: Option<DrawnFault>,
-    ) -> RunCase {
-        let fl = &self.file.flight;
-        let un = &self.file.uncertainty;
-        let nominal = |r: Option<Range>, v: f64| r.map_or(1.0, |r| at(r, v));
-        let initial = Initial {
-            altitude_m: at(fl.altitude_m, u[0]),
-            airspeed_mps: at(fl.airspeed_mps, u[1]),
-            weight_kg: at(fl.weight_kg, u[2]),
-            heading_deg: at(fl.heading_deg, u[3]),
-            flaps_deg: at(fl.flaps_deg, u[4]),
-        };
-        let uncertainty = Uncertainty {
-            mass_scale: nominal(un.mass_scale, u[6]),
-            cg_shift_m: un.cg_shift_m.map_or(0.0, |r| at(r, u[7])),
-            inertia_scale: [
-                nominal(un.inertia_scale, u[8]),
-                nominal(un.inertia_scale, u[9]),
-                nominal(un.inertia_scale, u[10]),
-            ],
-            aero_scale: AeroScale {
-                cm_alpha: nominal(un.aero_scale, u[11]),
-                cm_q: nominal(un.aero_scale, u[12]),
-                cl_beta: nominal(un.aero_scale, u[13]),
-                cl_p: nominal(un.aero_scale, u[14]),
-                cn_beta: nominal(un.aero_scale, u[15]),
-                cn_r: nominal(un.aero_scale, u[12]),
-                control_effectiveness: nominal(un.aero_scale, u[14]),
-            },
-            actuator_tau_scale: nominal(un.actuator_tau_scale, u[5]),
-        };
-        RunCase {
-            index,
-            seed,
-            initial,
-            temperature_offset_k: at(fl.temperature_offset_k, u[5]),
-            turbulence,
-            uncertainty,
-            fault,
-        }
-    }
-
-    /// The size ranges that apply to `input`.
-    pub fn sizes_for(&self, input: Input) -> &FaultSizes {
-        match (&self.file.fault.throttle_size, input.kind()) {
-            (Some(t), InputKind::Throttle) => t,
-            _ => &self.file.fault.size,
-        }
-    }
-
-    /// Run `index`'s name.
-    pub fn run_name(&self, index: usize) -> String {
-        format!("{}-{index:05}", self.file.name)
-    }
-
-    /// The scenario of `case`, without its fault position resolved: the trim it needs for a
-    /// jam's offset is solved by [`Campaign::scenario`].
-    fn scenario_without_fault(&self, case: &RunCase, fdd: Option<&Path>) -> Scenario {
-        let f = &self.file;
-        Scenario {
-            name: self.run_name(case.index),
-            seed: case.seed,
-            duration_s: f.duration_s,
-            fcc_rate_hz: f.fcc_rate_hz,
-            plant_rate_hz: f.plant_rate_hz,
-            fdd: fdd.map(Path::to_path_buf),
-            initial: case.initial,
-            environment: Environment {
-                turbulence: case.turbulence,
-                temperature_offset_k: case.temperature_offset_k,
-                ..Environment::default()
-            },
-            mission: Vec::new(),
-            pilot: Vec::new(),
-            actuator_fault: Vec::new(),
-            sensor_fault: Vec::new(),
-            uncertainty: Some(case.uncertainty),
-        }
-    }
-
-    /// The scenario of `case`; `fdd` is the FDD file as the scenario file will name it. A jam's
-    /// position is the trimmed position plus the drawn offset, within the position limits (the
-    /// applied offset is written back to the case's size).
-    pub fn scenario(&self, case: &mut RunCase, fdd: Option<&Path>) -> Result<Scenario, InputError> {
-        let mut scenario = self.scenario_without_fault(case, fdd);
-        let Some(fault) = case.fault.as_mut() else {
-            return Ok(scenario);
-        };
-        let input = fault.input;
-        let spec = input.actuator();
-        // Spoilers rest retracted at their lower stop: their faults act upwards.
-        let sign = if input.kind() == InputKind::Spoiler {
-            1.0
-        } else {
-            fault.sign
-        };
-        let kind = match fault.kind {
-            FaultKind::StuckAt => {
-                let config = crate::aircraft::plant_config(&scenario)?;
-                let trimmed = config.initial.inputs[input.index()];
-                let position =
-                    (trimmed + sign * fault.size).clamp(f64::from(spec.min), f64::from(spec.max));
-                fault.size = (position - trimmed).abs();
-                ActuatorFaultKind::StuckAt { position }
-            }
-            FaultKind::Runaway => ActuatorFaultKind::Runaway {
-                rate: sign * fault.size,
-            },
-            FaultKind::Oscillatory => ActuatorFaultKind::Oscillatory {
-                mode: OscillationMode::Liquid,
-                amplitude: fault.size,
-                frequency_hz: fault.frequency_hz,
-            },
-            FaultKind::LossOfEfficiency => ActuatorFaultKind::LossOfEfficiency {
-                factor: 1.0 - fault.size,
-            },
-        };
-        scenario.actuator_fault.push(ActuatorFault {
-            input,
-            kind,
-            t_on_s: fault.onset_s,
-            t_off_s: None,
-        });
-        Ok(scenario)
-    }
 }
 
 impl CampaignFile {
@@ -707,7 +446,7 @@ impl CampaignFile {
                 if r[0] < 0.0 {
                     return bad(format!("{name} must be non-negative"));
                 }
-                if *kind == FaultKind::LossOfEfficiency && r[1] > 1.0 {
+                if *kind == DrawnKind::LossOfEfficiency && r[1] > 1.0 {
                     return bad(format!("{name} is a lost fraction: at most 1"));
                 }
             }

@@ -25,8 +25,9 @@ use parquet::file::writer::SerializedFileWriter;
 use parquet::record::Field;
 use parquet::schema::types::Type;
 
+use crate::campaign::draw::{DrawnFault, RunCase};
 use crate::campaign::record::RunRecord;
-use crate::campaign::spec::{DrawnFault, FaultKind, RunCase};
+use crate::campaign::spec::DrawnKind;
 
 /// One cell.
 #[derive(Clone, Debug, PartialEq)]
@@ -331,7 +332,7 @@ fn from_cells(cells: &std::collections::HashMap<String, Field>) -> Result<RunRec
         Some(DrawnFault {
             input: Input::from_name(&fault_input)
                 .ok_or(format!("unknown input `{fault_input}`"))?,
-            kind: FaultKind::from_name(&str_of("fault_kind")?).ok_or("unknown fault kind")?,
+            kind: DrawnKind::from_name(&str_of("fault_kind")?).ok_or("unknown fault kind")?,
             size: opt_of("fault_size")?.unwrap_or(0.0),
             onset_s: opt_of("fault_onset_s")?.unwrap_or(0.0),
             sign: opt_of("fault_sign")?.unwrap_or(1.0),

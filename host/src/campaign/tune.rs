@@ -45,8 +45,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use rayon::prelude::*;
 
+use crate::campaign::draw::Campaign;
 use crate::campaign::report::{both, Drawn, Plot};
-use crate::campaign::spec::{Campaign, FaultKind};
+use crate::campaign::spec::DrawnKind;
 use crate::plant::rng::Rng;
 use crate::sim::Simulation;
 
@@ -56,7 +57,7 @@ pub struct Recording {
     /// The run.
     pub run: usize,
     /// The fault's input, kind, normalised size (size over the top of its range) and onset.
-    pub fault: Option<(Input, FaultKind, f64, f64)>,
+    pub fault: Option<(Input, DrawnKind, f64, f64)>,
     /// Simulated time (s).
     pub duration_s: f64,
     /// Per cycle: commands u and measured positions u_ac of every input.
@@ -172,7 +173,7 @@ pub fn evaluate(channel: &ChannelConfig, ts_s: f32, recordings: &[Recording]) ->
     let ts = f64::from(ts_s);
     let (mut delay_sum, mut faults) = (0.0, 0usize);
     let (mut alarms, mut exposure_s) = (0usize, 0.0);
-    let mut by_kind: std::collections::BTreeMap<FaultKind, Vec<(f64, bool)>> = Default::default();
+    let mut by_kind: std::collections::BTreeMap<DrawnKind, Vec<(f64, bool)>> = Default::default();
     for rec in recordings {
         let Ok(mut fdd) = FddSystem::new(&config) else {
             // An invalid candidate is as bad as can be.
@@ -230,7 +231,7 @@ pub fn evaluate(channel: &ChannelConfig, ts_s: f32, recordings: &[Recording]) ->
     let mut mdf_sum = 0.0;
     let mut kinds = 0usize;
     for (kind, sizes) in &by_kind {
-        if *kind == FaultKind::LossOfEfficiency {
+        if *kind == DrawnKind::LossOfEfficiency {
             continue;
         }
         let largest_missed = sizes

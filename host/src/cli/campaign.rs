@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 
-use crate::campaign::{self, spec::Campaign, Plan, Shard};
+use crate::campaign::{self, draw::Campaign, Plan, Shard};
 
 /// `ftc campaign CAMPAIGN.toml --out DIR`, or one of its subcommands.
 #[derive(Debug, Args)]

@@ -35,7 +35,7 @@ pub struct Target {
 /// The fault types offered on the command line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 #[value(rename_all = "snake_case")]
-pub enum FaultType {
+pub enum InjectedKind {
     /// Jammed at --position-deg, or where it is if none is given.
     Stuck,
     /// Moving at --rate-deg-s until a stop.
@@ -61,7 +61,7 @@ pub struct InjectArgs {
     pub input: String,
     /// What goes wrong.
     #[arg(long = "type", value_enum)]
-    pub fault_type: FaultType,
+    pub fault_type: InjectedKind,
     /// Stuck position (deg).
     #[arg(long)]
     pub position_deg: Option<f64>,
@@ -108,25 +108,25 @@ fn needed(value: Option<f64>, flag: &str, fault: &str) -> Result<f64, InputError
 pub fn inject_message(args: &InjectArgs) -> Result<serde_json::Value, InputError> {
     let input = input_named(&args.input)?;
     let fault = match args.fault_type {
-        FaultType::Stuck => match args.position_deg {
+        InjectedKind::Stuck => match args.position_deg {
             Some(p) => json!({"kind": "stuck_at", "position": p.to_radians()}),
             None => json!({"kind": "stuck_current"}),
         },
-        FaultType::Runaway => {
+        InjectedKind::Runaway => {
             let rate = needed(args.rate_deg_s, "--rate-deg-s", "runaway")?;
             json!({"kind": "runaway", "rate": rate.to_radians()})
         }
-        FaultType::Oscillatory => {
+        InjectedKind::Oscillatory => {
             let a = needed(args.amplitude_deg, "--amplitude-deg", "oscillatory")?;
             let f = needed(args.frequency_hz, "--frequency-hz", "oscillatory")?;
             json!({"kind": "oscillatory", "mode": "liquid", "amplitude": a.to_radians(), "frequency_hz": f})
         }
-        FaultType::LossOfEfficiency => {
+        InjectedKind::LossOfEfficiency => {
             let factor = needed(args.factor, "--factor", "loss_of_efficiency")?;
             json!({"kind": "loss_of_efficiency", "factor": factor})
         }
-        FaultType::Disconnected => json!({"kind": "disconnected"}),
-        FaultType::FlameOut => json!({"kind": "flame_out"}),
+        InjectedKind::Disconnected => json!({"kind": "disconnected"}),
+        InjectedKind::FlameOut => json!({"kind": "flame_out"}),
     };
     Ok(json!({"type": "inject_fault", "input": input.name(), "fault": fault}))
 }

@@ -267,7 +267,7 @@ impl SessionOnBus for HostSession<'_> {
 
 /// The serde `kind` of a fault, as scenario files name it.
 fn kind_name(fault: &ftc_scenario::ActuatorFault) -> String {
-    crate::viz::snapshot::fault_kind_name(&fault.kind).to_string()
+    fault.kind.name().to_string()
 }
 
 impl HilSummary {

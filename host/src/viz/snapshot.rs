@@ -21,7 +21,7 @@ use serde::Serialize;
 
 use crate::plant::state::MODE_COUNT;
 use crate::plant::PlantState;
-use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
+use ftc_scenario::ActuatorFault;
 
 const MPS_TO_KT: f64 = 3600.0 / 1852.0;
 
@@ -128,10 +128,12 @@ pub struct Snapshot {
     pub calibrated_airspeed_kt: f32,
     /// Mach number.
     pub mach: f32,
-    /// Vertical speed, positive up (m/s).
-    pub vertical_speed_m_s: f32,
-    /// Velocity over the earth, north, east, down (m/s).
-    pub velocity_ned_m_s: [f32; 3],
+    /// Vertical speed, positive up (m/s). The web page reads the key `vertical_speed_m_s`.
+    #[serde(rename = "vertical_speed_m_s")]
+    pub vertical_speed_mps: f32,
+    /// Velocity over the earth, north, east, down (m/s); key `velocity_ned_m_s`.
+    #[serde(rename = "velocity_ned_m_s")]
+    pub velocity_ned_mps: [f32; 3],
     /// Elastic mode coordinates η (wing and tail tip displacement in m, tip twist in rad), in
     /// the plant's mode order: symmetric wing bending, antisymmetric wing bending, wing
     /// torsion, fuselage vertical bending.
@@ -186,29 +188,6 @@ fn display_value(input: Input, rad_or_fraction: f64) -> f32 {
     }
 }
 
-fn fault_type_name(t: FaultType) -> &'static str {
-    match t {
-        FaultType::Stuck => "stuck",
-        FaultType::Runaway => "runaway",
-        FaultType::LossOfEfficiency => "loss_of_efficiency",
-        FaultType::Oscillatory => "oscillatory",
-    }
-}
-
-/// The serde `kind` of an actuator fault (`stuck_at`, `runaway`, ...).
-pub fn fault_kind_name(kind: &ActuatorFaultKind) -> &'static str {
-    match kind {
-        ActuatorFaultKind::StuckCurrent => "stuck_current",
-        ActuatorFaultKind::StuckAt { .. } => "stuck_at",
-        ActuatorFaultKind::Runaway { .. } => "runaway",
-        ActuatorFaultKind::LossOfEfficiency { .. } => "loss_of_efficiency",
-        ActuatorFaultKind::Oscillatory { .. } => "oscillatory",
-        ActuatorFaultKind::Disconnected => "disconnected",
-        ActuatorFaultKind::FlameOut => "flame_out",
-        ActuatorFaultKind::ThrottleStuck => "throttle_stuck",
-    }
-}
-
 impl Snapshot {
     /// The frame at simulated time `t_s` from the plant's true state, the FCC as the bus
     /// brought it, and the cockpit's controls and modes.
@@ -228,7 +207,7 @@ impl Snapshot {
             let identified = row.identification.and_then(|id| {
                 let kind = id.fault_type?;
                 Some(IdentifiedView {
-                    kind: fault_type_name(kind),
+                    kind: kind.name(),
                     value: match kind {
                         FaultType::LossOfEfficiency => id.value(),
                         _ => display_value(input, f64::from(id.value())),
@@ -272,8 +251,8 @@ impl Snapshot {
             true_airspeed_kt: (plant.true_airspeed_mps * MPS_TO_KT) as f32,
             calibrated_airspeed_kt: (plant.calibrated_airspeed_mps * MPS_TO_KT) as f32,
             mach: plant.mach as f32,
-            vertical_speed_m_s: -plant.velocity_ned_mps[2] as f32,
-            velocity_ned_m_s: plant.velocity_ned_mps.map(|v| v as f32),
+            vertical_speed_mps: -plant.velocity_ned_mps[2] as f32,
+            velocity_ned_mps: plant.velocity_ned_mps.map(|v| v as f32),
             eta: plant.eta.map(|v| v as f32),
             inputs,
             n1_pct: plant.n1_pct.map(|v| v as f32),
@@ -315,7 +294,7 @@ impl Snapshot {
     pub fn with_faults(mut self, active: &[ActuatorFault]) -> Snapshot {
         for f in active {
             if let Some(view) = self.inputs.get_mut(f.input.index()) {
-                view.injected = Some(fault_kind_name(&f.kind));
+                view.injected = Some(f.kind.name());
             }
         }
         self
