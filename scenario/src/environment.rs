@@ -25,6 +25,7 @@ pub enum TurbulenceSeverity {
 /// A discrete 1−cosine gust: v(x) = (V_m/2)·(1 − cos(π·x/d)) for 0 ≤ x ≤ 2d, x the distance
 /// flown since `t_start_s` (MIL-F-8785C discrete gust).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DiscreteGust {
     /// Time the aircraft enters the gust (s).
     pub t_start_s: f64,

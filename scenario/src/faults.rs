@@ -59,8 +59,10 @@ pub enum ActuatorFaultKind {
     ThrottleStuck,
 }
 
-/// One scheduled actuator fault.
+/// One scheduled actuator fault. Read through a flat table that refuses unknown keys
+/// (`fault_entry`), since `flatten` would let them through.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "crate::fault_entry::ActuatorFaultTable")]
 pub struct ActuatorFault {
     /// The input whose actuator fails, by its project-wide name in files.
     #[serde(with = "input_by_name")]
@@ -154,8 +156,9 @@ pub enum SensorFaultKind {
     LossOfSignal,
 }
 
-/// One scheduled sensor fault.
+/// One scheduled sensor fault, read as [`ActuatorFault`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "crate::fault_entry::SensorFaultTable")]
 pub struct SensorFault {
     /// The channel that fails.
     pub sensor: SensorChannel,

@@ -15,6 +15,7 @@
 //! - [`assessment`]: what the FCC's outputs say about the scheduled faults (detection,
 //!   isolation, identification, clearing, re-admission, false alarms), the `faults` and
 //!   `false_alarms` of `summary.json`;
+//! - [`limits`]: the ranges of a scenario's values and the bounds on its duration and lists;
 //! - [`error`]: the error for bad input and its exit code.
 //!
 //! Guarantees: a loaded scenario has passed every check a run makes of its values; an error
@@ -23,8 +24,10 @@
 pub mod assessment;
 pub mod environment;
 pub mod error;
+mod fault_entry;
 pub mod faults;
 pub mod fdd_file;
+pub mod limits;
 pub mod scenario;
 pub mod uncertainty;
 

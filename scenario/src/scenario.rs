@@ -73,6 +73,7 @@ use serde::{Deserialize, Serialize};
 use crate::environment::Environment;
 use crate::error::InputError;
 use crate::faults::{ActuatorFault, SensorFault};
+use crate::limits;
 use crate::uncertainty::Uncertainty;
 
 /// The initial, trimmed flight condition.
@@ -150,8 +151,11 @@ pub struct Scenario {
     pub name: String,
     /// Seed of every random process.
     pub seed: u64,
-    /// Simulated time (s).
+    /// Simulated time (s), at most [`limits::MAX_DURATION_S`] unless `max_duration_s` raises it.
     pub duration_s: f64,
+    /// The longest `duration_s` this file accepts (s); absent: [`limits::MAX_DURATION_S`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_duration_s: Option<f64>,
     /// FCC rate (Hz).
     #[serde(default = "default_fcc_rate")]
     pub fcc_rate_hz: u32,
@@ -181,6 +185,10 @@ pub struct Scenario {
     /// Parametric uncertainty of the simulated aircraft; absent: the nominal data.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub uncertainty: Option<Uncertainty>,
+    /// Where the scenario was read from (its file, or the origin given with its text), for
+    /// the errors of what is built from it later; not part of the file.
+    #[serde(skip)]
+    pub origin: String,
 }
 
 fn default_fcc_rate() -> u32 {
@@ -235,7 +243,7 @@ impl LoadedScenario {
     pub fn fcc_refused(&self, error: FccConfigError) -> InputError {
         InputError::new(format!(
             "{}: FCC configuration: {error:?}",
-            self.scenario.name
+            self.scenario.origin()
         ))
     }
 }
@@ -248,6 +256,7 @@ impl Scenario {
         if !names_key(text, "plant_rate_hz") {
             scenario.plant_rate_hz = default_plant_rate_hz(scenario.fcc_rate_hz);
         }
+        scenario.origin = origin.to_string();
         scenario.check(origin)?;
         Ok(scenario)
     }
@@ -258,6 +267,10 @@ impl Scenario {
         if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
             return bad(format!("duration_s = {} must be positive", self.duration_s));
         }
+        let refused = |what: String| InputError::new(format!("{origin}: {what}"));
+        limits::check_sizes(self).map_err(refused)?;
+        limits::check_initial(&self.initial).map_err(refused)?;
+        limits::check_environment(&self.environment).map_err(refused)?;
         if !(fcc::MIN_RATE_HZ..=fcc::MAX_RATE_HZ).contains(&self.fcc_rate_hz) {
             return bad(format!(
                 "fcc_rate_hz = {} must be between {} and {}",
@@ -274,6 +287,7 @@ impl Scenario {
             ));
         }
         for (k, step) in self.mission.iter().enumerate() {
+            limits::check_mission_step(k + 1, step).map_err(refused)?;
             if !(step.t_s.is_finite() && step.t_s >= 0.0) {
                 return bad(format!(
                     "mission {}: t_s = {} must be non-negative",
@@ -331,6 +345,15 @@ impl Scenario {
                 .map_err(|e| InputError::new(format!("{origin}: sensor_fault {}: {e}", k + 1)))?;
         }
         Ok(())
+    }
+
+    /// Where the scenario came from, for errors: its file, or its name if it was built in code.
+    pub fn origin(&self) -> &str {
+        if self.origin.is_empty() {
+            &self.name
+        } else {
+            &self.origin
+        }
     }
 
     /// The FCC period (s).
@@ -431,7 +454,7 @@ pub fn session_scenario(
     fdd: Option<&PathBuf>,
 ) -> Result<LoadedScenario, InputError> {
     let mut out = loaded.clone();
-    let origin = out.scenario.name.clone();
+    let origin = out.scenario.origin().to_string();
     if let Some(rate) = rate_hz.filter(|&r| r != out.scenario.fcc_rate_hz) {
         if out.scenario.fdd.is_some() && fdd.is_none() {
             return Err(InputError::new(format!(

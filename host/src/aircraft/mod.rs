@@ -38,7 +38,7 @@ pub struct Aircraft {
 impl Aircraft {
     /// Trims the aircraft of `scenario` and builds its node.
     pub fn new(scenario: &Scenario) -> Result<Aircraft, InputError> {
-        let origin = &scenario.name;
+        let origin = scenario.origin();
         let mut config = plant_config(scenario)?;
         config.environment = environment_config(scenario);
         config.actuator_faults = scenario.actuator_fault.clone();
@@ -130,7 +130,7 @@ impl Aircraft {
 /// the scenario's `[uncertainty]` makes it (nominal without one), trimmed as it truly is. The
 /// FCC is not told: its models stay nominal.
 pub fn plant_config(scenario: &Scenario) -> Result<PlantConfig, InputError> {
-    let origin = &scenario.name;
+    let origin = scenario.origin();
     let bad = |e: String| InputError::new(format!("{origin}: initial condition: {e}"));
     let Some(uncertainty) = scenario.uncertainty else {
         return PlantConfig::trimmed(&trim_conditions(scenario), scenario.seed)

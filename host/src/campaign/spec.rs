@@ -544,6 +544,8 @@ impl Campaign {
             actuator_fault: Vec::new(),
             sensor_fault: Vec::new(),
             uncertainty: Some(case.uncertainty),
+            max_duration_s: None,
+            origin: String::new(),
         }
     }
 
@@ -747,6 +749,8 @@ impl CampaignFile {
             actuator_fault: Vec::new(),
             sensor_fault: Vec::new(),
             uncertainty: None,
+            max_duration_s: None,
+            origin: origin.to_string(),
         };
         probe.check(origin)
     }

@@ -151,6 +151,14 @@ pub enum TrimError {
         /// Highest (deg).
         max_deg: f64,
     },
+    /// The temperature offset leaves the air at or below absolute zero.
+    #[error("the temperature offset of {temperature_offset_k} K leaves the air at {temperature_k:.2} K: there is no air to fly in")]
+    NoAir {
+        /// Static temperature at the altitude with the offset (K).
+        temperature_k: f64,
+        /// The offset asked for (K).
+        temperature_offset_k: f64,
+    },
     /// Level flight needs more than maximum thrust (above the thrust-limited ceiling).
     #[error("level flight needs {throttle:.2} of maximum thrust: above the thrust-limited ceiling at this weight and speed")]
     InsufficientThrust {
@@ -303,6 +311,14 @@ impl Trim {
             temperature_offset_k: c.temperature_offset_k,
         };
         let air = atmosphere.air(geopotential_m(c.altitude_m));
+        // An offset that cools the air to 0 K or below leaves no air to fly in (and a NaN
+        // speed of sound that the solver would take 0 iterations to fail on).
+        if !(air.temperature_k > 0.0 && air.density_kgpm3.is_finite() && air.density_kgpm3 > 0.0) {
+            return Err(TrimError::NoAir {
+                temperature_k: air.temperature_k,
+                temperature_offset_k: c.temperature_offset_k,
+            });
+        }
         let mach = c.airspeed_mps / air.speed_of_sound_mps;
         if mach > limits.max_operating_mach {
             return Err(TrimError::Overspeed {
@@ -531,6 +547,18 @@ mod tests {
             .map(|e| e.to_string())
             .unwrap_or_default();
         assert!(message.contains("too slow"), "{message}");
+    }
+
+    #[test]
+    fn a_trim_at_absolute_zero_says_there_is_no_air_not_that_it_did_not_converge() {
+        let data = AircraftData::b747().expect("data");
+        let mut conditions = TrimConditions::new(10_000.0, 240.0);
+        conditions.temperature_offset_k = -273.15;
+        let error = Trim::solve(&data, &conditions).expect_err("no air");
+        assert!(matches!(error, TrimError::NoAir { .. }), "{error}");
+        let message = error.to_string();
+        assert!(message.contains("no air to fly in"), "{message}");
+        assert!(!message.contains("converge"), "{message}");
     }
 
     #[test]
