@@ -3,6 +3,7 @@
 //! `hil_bridge::runtime` (which knows no argument parser), opening the bus the arguments name,
 //! reading a budget file, writing a report whole, the exit code of a budget exceeded.
 
+use std::net::ToSocketAddrs;
 use std::path::{Path, PathBuf};
 
 use ftc_scenario::error::InputError;
@@ -109,6 +110,14 @@ pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> any
             let (Some(local), Some(peer)) = (addresses.first(), addresses.get(1)) else {
                 return Err(InputError::new("--udp needs LOCAL and PEER addresses").into());
             };
+            for (which, address) in [("LOCAL", local), ("PEER", peer)] {
+                if address.to_socket_addrs().is_err() {
+                    return Err(InputError::new(format!(
+                        "--udp {which} {address:?} is not an address (HOST:PORT)"
+                    ))
+                    .into());
+                }
+            }
             let port = UdpTransport::bind(local.as_str(), peer.as_str())
                 .map_err(|e| anyhow::anyhow!("cannot bind UDP {local} -> {peer}: {e}"))?;
             session.run(port)

@@ -78,6 +78,9 @@ fn run(args: &Args) -> anyhow::Result<bool> {
     }
     let loaded = scenario::load(&args.scenario)?;
     let loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, args.fdd.as_ref())?;
+    if let Some(path) = &args.report {
+        ftc_scenario::output::prepare_file(path, "--report")?;
+    }
     let period_s = loaded.scenario.fcc_period_s();
     let config = FccSessionConfig {
         mode,
@@ -96,7 +99,8 @@ fn run(args: &Args) -> anyhow::Result<bool> {
         },
     )?;
     if let Some(path) = &args.report {
-        write_atomically(path, &(serde_json::to_string_pretty(&report)? + "\n"))?;
+        write_atomically(path, &(serde_json::to_string_pretty(&report)? + "\n"))
+            .map_err(|e| anyhow::anyhow!("--report {}: cannot write: {e}", path.display()))?;
     }
     println!("outputs_digest {}", report.outputs_digest);
     print!("{}", report.timing);

@@ -48,3 +48,48 @@ fn with_no_aircraft_on_the_bus_it_gives_up_after_the_start_timeout() {
         "{stderr}"
     );
 }
+
+#[test]
+fn a_bad_udp_address_is_bad_input_naming_the_flag() {
+    for (local, peer) in [
+        ("127.0.0.1:0", "not-an-address"),
+        ("999.1.1.1:5", "127.0.0.1:9"),
+    ] {
+        let out = fcc_hil()
+            .args(["--scenario", SCENARIO, "--udp", local, peer])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains("--udp"), "{stderr}");
+    }
+}
+
+#[test]
+fn an_unwritable_report_is_refused_before_the_session_with_its_path() {
+    let dir = std::env::temp_dir().join(format!("fcc-hil-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("plain");
+    std::fs::write(&file, b"x").unwrap();
+    let report = file.join("report.json");
+    let started = std::time::Instant::now();
+    // A start timeout of a minute: were the report checked only after the session, this
+    // would wait for it.
+    let out = fcc_hil()
+        .args(["--scenario", SCENARIO, "--start-timeout-s", "60"])
+        .args(["--udp", "127.0.0.1:0", "127.0.0.1:9"])
+        .args(["--report", report.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--report") && stderr.contains(&file.display().to_string()),
+        "{stderr}"
+    );
+    assert!(
+        started.elapsed().as_secs() < 30,
+        "checked before the session"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -6,6 +6,7 @@
 //! shows is the plant and the FCC as the aircraft has it from the bus, so the in-process run
 //! and a HIL session show the same thing the same way.
 
+use ftc_scenario::error::InputError;
 use ftc_scenario::ActuatorFault;
 
 use crate::aircraft::{Aircraft, CockpitInputs};
@@ -33,7 +34,16 @@ impl Live {
     ) -> anyhow::Result<Live> {
         let server = match viz {
             Some(config) => {
-                let server = crate::viz::VizServer::start(config.clone())?;
+                let server = crate::viz::VizServer::start(config.clone()).map_err(|e| {
+                    use crate::viz::VizError;
+                    // A bad origin or a missing token is the command line's to fix.
+                    match e {
+                        VizError::TokenRequired(_) | VizError::BadOrigin(_) => {
+                            anyhow::Error::from(InputError::new(format!("--viz: {e}")))
+                        }
+                        VizError::Io { .. } => e.into(),
+                    }
+                })?;
                 eprintln!("visualisation on http://{}", server.local_addr());
                 Some(server)
             }

@@ -96,3 +96,114 @@ fn an_untrimmable_initial_condition_exits_2() {
     assert_eq!(code, Some(2));
     assert!(stderr.contains("initial condition"), "{stderr}");
 }
+
+fn run_with(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String) {
+    let path = scratch(name, text);
+    let out = path.with_extension("out");
+    let output = Command::new(env!("CARGO_BIN_EXE_ftc"))
+        .args([
+            "run",
+            path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(extra)
+        .output()
+        .unwrap();
+    (
+        output.status.code(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_typo_inside_an_actuator_fault_table_is_refused() {
+    let (code, stderr) = run("typo.toml", &GOOD.replace("t_off_s", "t_of_s"));
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("typo.toml") && stderr.contains("t_of_s") && stderr.contains("line 11"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_nan_wind_is_refused_naming_the_file_and_the_field() {
+    let (code, stderr) = run(
+        "nan-wind.toml",
+        &GOOD.replace(
+            "[[actuator_fault]]",
+            "[environment]\nwind_ned_mps = [nan, 0.0, 0.0]\n[[actuator_fault]]",
+        ),
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("nan-wind.toml") && stderr.contains("environment.wind_ned_mps"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn an_initial_condition_error_names_the_file_not_the_scenario_name() {
+    let (code, stderr) = run(
+        "too-slow.toml",
+        &GOOD.replace("airspeed_mps = 240.0", "airspeed_mps = 40.0"),
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("too-slow.toml: initial condition"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn an_unwritable_out_is_refused_with_its_path() {
+    let file = scratch("plain-file", "x");
+    let out = file.join("out");
+    let path = scratch("unwritable.toml", GOOD);
+    let output = Command::new(env!("CARGO_BIN_EXE_ftc"))
+        .args([
+            "run",
+            path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--out") && stderr.contains(&out.display().to_string()),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_bad_viz_origin_exits_2() {
+    let (code, stderr) = run_with(
+        "origin.toml",
+        GOOD,
+        &["--viz", "--viz-bind", "127.0.0.1:0", "--viz-origin", "evil"],
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("evil"), "{stderr}");
+}
+
+#[test]
+fn a_viz_token_file_that_cannot_be_read_exits_2_naming_it() {
+    let (code, stderr) = run_with(
+        "token.toml",
+        GOOD,
+        &[
+            "--viz",
+            "--viz-bind",
+            "127.0.0.1:0",
+            "--viz-token-file",
+            "/nonexistent/token",
+        ],
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--viz-token-file /nonexistent/token"),
+        "{stderr}"
+    );
+}

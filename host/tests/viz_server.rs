@@ -207,6 +207,39 @@ fn malformed_json_gets_an_error_and_changes_nothing() {
 }
 
 #[test]
+fn a_websocket_message_over_16_kib_gets_a_reply_not_a_silent_close() {
+    let server = loopback(None);
+    let mut ws = ws_connect(server.local_addr(), "", None).unwrap();
+    let long = format!(
+        r#"{{"type":"pause","pad":"{}"}}"#,
+        "x".repeat(ftc_host::viz::request::MAX_MESSAGE_BYTES)
+    );
+    ws.send(tungstenite::Message::text(long)).unwrap();
+    let deadline = Instant::now() + Duration::from_secs(2);
+    let reply = loop {
+        let v = read_json(&mut ws, deadline).expect("a reply before the deadline");
+        if v["type"] == "reply" {
+            break v;
+        }
+    };
+    assert_eq!(reply["ok"], false);
+    assert!(
+        reply["error"].as_str().unwrap().contains("too long"),
+        "{reply}"
+    );
+    // The connection is still open: a good request after it is answered.
+    ws.send(tungstenite::Message::text("{not json")).unwrap();
+    let again = loop {
+        let v = read_json(&mut ws, deadline).expect("still connected");
+        if v["type"] == "reply" {
+            break v;
+        }
+    };
+    assert_eq!(again["ok"], false);
+    assert!(server.drain_requests().is_empty(), "no state changed");
+}
+
+#[test]
 fn a_wrong_origin_or_token_is_rejected() {
     let open = loopback(None);
     let addr = open.local_addr();

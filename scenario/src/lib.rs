@@ -16,6 +16,7 @@
 //!   isolation, identification, clearing, re-admission, false alarms), the `faults` and
 //!   `false_alarms` of `summary.json`;
 //! - [`limits`]: the ranges of a scenario's values and the bounds on its duration and lists;
+//! - [`output`]: output directories and files, checked before a command's work starts;
 //! - [`error`]: the error for bad input and its exit code.
 //!
 //! Guarantees: a loaded scenario has passed every check a run makes of its values; an error
@@ -28,6 +29,7 @@ mod fault_entry;
 pub mod faults;
 pub mod fdd_file;
 pub mod limits;
+pub mod output;
 pub mod scenario;
 pub mod uncertainty;
 

@@ -190,7 +190,7 @@ pub fn clear(
 ) -> anyhow::Result<Vec<CaseResult>> {
     crate::campaign::prepare(campaign, out)?;
     let worst_dir = out.join("worst");
-    std::fs::create_dir_all(&worst_dir)?;
+    ftc_scenario::output::prepare_dir(&worst_dir, "--out")?;
     let remaining = campaign.file.duration_s;
     let cases = cases(campaign);
     let results: Vec<anyhow::Result<CaseResult>> = crate::campaign::pool(threads)?.install(|| {
@@ -213,7 +213,7 @@ pub fn clear(
                     // The run files live one folder down, as the fdd path expects.
                     let name = format!("{stem}-{criterion}.toml");
                     let path = worst_dir.join(&name);
-                    std::fs::write(&path, &e.text)?;
+                    ftc_scenario::output::write(&path, &e.text)?;
                     Ok(WorstCase {
                         value,
                         delay_s: e.delay_s,
@@ -232,8 +232,8 @@ pub fn clear(
             .collect()
     });
     let results: Vec<CaseResult> = results.into_iter().collect::<anyhow::Result<_>>()?;
-    std::fs::write(
-        out.join("clearance.json"),
+    ftc_scenario::output::write(
+        &out.join("clearance.json"),
         serde_json::to_string_pretty(&results)?,
     )?;
     let mut md = format!(
@@ -263,6 +263,6 @@ pub fn clear(
             r.worst_deviation.scenario,
         );
     }
-    std::fs::write(out.join("clearance.md"), md)?;
+    ftc_scenario::output::write(&out.join("clearance.md"), md)?;
     Ok(results)
 }

@@ -149,8 +149,7 @@ fn write_atomically(path: &Path, contents: &[u8]) -> anyhow::Result<()> {
 /// Creates the campaign directory, or checks that it holds the same campaign.
 pub fn prepare(campaign: &Campaign, dir: &Path) -> anyhow::Result<()> {
     for sub in ["runs", "results"] {
-        std::fs::create_dir_all(dir.join(sub))
-            .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", dir.join(sub).display()))?;
+        ftc_scenario::output::prepare_dir(&dir.join(sub), "--out")?;
     }
     let text = toml::to_string(&campaign.file)?;
     let path = dir.join("campaign.toml");
@@ -248,8 +247,18 @@ fn finished(dir: &Path, index: usize) -> Option<RunRecord> {
         .filter(|r| r.run == index as u64)
 }
 
-/// A rayon pool of `threads` workers (0: one per core).
+/// Most worker threads a campaign, tuning or clearance asks for: far above any machine's
+/// cores, far below what exhausts the process's memory for stacks.
+pub const MAX_THREADS: usize = 1024;
+
+/// A rayon pool of `threads` workers (0: one per core; at most [`MAX_THREADS`]).
 pub fn pool(threads: usize) -> anyhow::Result<rayon::ThreadPool> {
+    if threads > MAX_THREADS {
+        return Err(InputError::new(format!(
+            "--threads {threads}: at most {MAX_THREADS} worker threads"
+        ))
+        .into());
+    }
     Ok(rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?)

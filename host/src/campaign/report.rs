@@ -118,8 +118,7 @@ pub fn markdown(metrics: &Metrics) -> String {
 
 /// Writes the report and its plots to `dir`.
 pub fn write(dir: &Path, metrics: &Metrics, records: &[RunRecord]) -> anyhow::Result<()> {
-    std::fs::write(dir.join("report.md"), markdown(metrics))
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?;
+    ftc_scenario::output::write(&dir.join("report.md"), markdown(metrics))?;
     let delays: Vec<f64> = records
         .iter()
         .filter_map(|r| Some(r.t_detect? - r.case.fault?.onset_s))

@@ -532,8 +532,7 @@ pub fn tune(
     threads: usize,
     search: &Search,
 ) -> anyhow::Result<TuneOutcome> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", out.display()))?;
+    ftc_scenario::output::prepare_dir(out, "--out")?;
     let total = runs.unwrap_or(campaign.file.runs).min(campaign.file.runs);
     let pool = crate::campaign::pool(threads)?;
     let start = std::time::Instant::now();
@@ -582,12 +581,12 @@ pub fn tune(
         search.seed,
         toml::to_string(&file)?
     );
-    std::fs::write(out.join("fdd-tuned.toml"), text)?;
+    ftc_scenario::output::write(&out.join("fdd-tuned.toml"), text)?;
     let mut image = vec![0u8; fcc::fdd::config::MAX_IMAGE_BYTES];
     let len = config
         .write_image(&mut image)
         .map_err(|e| anyhow::anyhow!("tuned configuration image: {e}"))?;
-    std::fs::write(out.join("fdd-tuned.img"), &image[..len])?;
+    ftc_scenario::output::write(&out.join("fdd-tuned.img"), &image[..len])?;
     let mut csv = String::from(
         "input,chosen,log10_threshold_ratio,alpha,memory,confirmation_s,threshold,delay_s,false_alarms_per_h,min_detectable\n",
     );
@@ -609,7 +608,7 @@ pub fn tune(
             );
         }
     }
-    std::fs::write(out.join("pareto.csv"), csv)?;
+    ftc_scenario::output::write(&out.join("pareto.csv"), csv)?;
     both(out, "pareto", &ParetoPlot(&fronts))?;
     Ok(TuneOutcome {
         config,

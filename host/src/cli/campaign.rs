@@ -152,15 +152,29 @@ fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
         (Some(metrics), _) => {
             print_metrics(metrics);
             println!("report: {}", out.join("report.md").display());
+            every_run_failed(metrics.failed_runs, metrics.runs)?;
         }
-        (None, Some(_)) => println!(
-            "shard complete: {}; merge the shards with `ftc campaign merge`",
-            out.join(shard.file_name()).display()
-        ),
+        (None, Some(records)) => {
+            println!(
+                "shard complete: {}; merge the shards with `ftc campaign merge`",
+                out.join(shard.file_name()).display()
+            );
+            let failed = records.iter().filter(|r| !r.error.is_empty()).count();
+            every_run_failed(failed, records.len())?;
+        }
         (None, None) => println!(
             "{finished} of {} runs finished; run the same command again to resume",
             outcome.shard_runs
         ),
+    }
+    Ok(())
+}
+
+/// A campaign none of whose runs flew measured nothing: it ends with an error (exit code 1),
+/// its results written, so that a script or a job array sees it failed.
+fn every_run_failed(failed: usize, runs: usize) -> anyhow::Result<()> {
+    if runs > 0 && failed == runs {
+        anyhow::bail!("every one of the {runs} runs failed (their errors are in the results)");
     }
     Ok(())
 }

@@ -100,16 +100,10 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         )
         .into());
     }
-    let viz = args.live.viz_config();
-    if let Some(config) = &viz {
-        if !config.bind.ip().is_loopback() && config.token.as_deref().unwrap_or("").is_empty() {
-            return Err(InputError::new(format!(
-                "--viz-bind {} is not a loopback address: give --viz-token",
-                config.bind
-            ))
-            .into());
-        }
+    if let Some(dir) = &args.out {
+        ftc_scenario::output::prepare_dir(dir, "--out")?;
     }
+    let viz = args.live.viz_config()?;
     let config = HostSessionConfig {
         mode: args.mode.into(),
         start_timeout_ns: ns(args.start_timeout_s),
@@ -132,11 +126,9 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         summary.complete_with(&read_fcc_report(path, args.fcc_report_wait_s)?);
     }
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir)?;
-        std::fs::write(
-            dir.join("summary.json"),
-            serde_json::to_string_pretty(&summary)? + "\n",
-        )?;
+        let path = dir.join("summary.json");
+        std::fs::write(&path, serde_json::to_string_pretty(&summary)? + "\n")
+            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
     }
     match &summary.state_hash {
         Some(hash) => println!("state_hash {hash}"),

@@ -4,6 +4,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::Args;
+use ftc_scenario::error::InputError;
 use ftc_scenario::scenario::{self, LoadedScenario};
 
 use crate::assessment::Summary;
@@ -37,9 +38,13 @@ pub struct LiveArgs {
     /// Address the visualisation listens on (off loopback it needs --viz-token).
     #[arg(long, default_value = "127.0.0.1:8080")]
     pub viz_bind: std::net::SocketAddr,
-    /// Token clients must present (required for a non-loopback --viz-bind).
-    #[arg(long)]
+    /// Token clients must present (required for a non-loopback --viz-bind). Visible to
+    /// every user in `ps`: prefer --viz-token-file or the environment variable FTC_VIZ_TOKEN.
+    #[arg(long, conflicts_with = "viz_token_file")]
     pub viz_token: Option<String>,
+    /// A file whose first line is the token.
+    #[arg(long, value_name = "PATH")]
+    pub viz_token_file: Option<PathBuf>,
     /// Origins allowed besides the server's own (for a panel served elsewhere).
     #[arg(long)]
     pub viz_origin: Vec<String>,
@@ -51,15 +56,49 @@ pub struct LiveArgs {
     pub realtime: bool,
 }
 
+/// The environment variable a token can be given in, out of sight of `ps`.
+pub const VIZ_TOKEN_VARIABLE: &str = "FTC_VIZ_TOKEN";
+
 impl LiveArgs {
-    /// The visualisation configuration, if a live view was asked for.
-    pub fn viz_config(&self) -> Option<crate::viz::VizConfig> {
-        (self.viz || self.fgfs.is_some()).then(|| crate::viz::VizConfig {
+    /// The visualisation configuration, if a live view was asked for, with its token from
+    /// `--viz-token`, `--viz-token-file` or [`VIZ_TOKEN_VARIABLE`] (in that order); off
+    /// loopback, a token is required.
+    pub fn viz_config(&self) -> Result<Option<crate::viz::VizConfig>, InputError> {
+        if !(self.viz || self.fgfs.is_some()) {
+            return Ok(None);
+        }
+        let token = self.viz_token(|name| std::env::var(name).ok())?;
+        if !self.viz_bind.ip().is_loopback() && token.is_none() {
+            return Err(InputError::new(format!(
+                "--viz-bind {} is not a loopback address: give --viz-token-file, \
+                 {VIZ_TOKEN_VARIABLE} or --viz-token",
+                self.viz_bind
+            )));
+        }
+        Ok(Some(crate::viz::VizConfig {
             bind: self.viz_bind,
-            token: self.viz_token.clone(),
+            token,
             allowed_origins: self.viz_origin.clone(),
             fgfs: self.fgfs,
-        })
+        }))
+    }
+
+    /// The token, if one is given (`env` reads an environment variable); empty is none.
+    fn viz_token(
+        &self,
+        env: impl Fn(&str) -> Option<String>,
+    ) -> Result<Option<String>, InputError> {
+        let token = match (&self.viz_token, &self.viz_token_file) {
+            (Some(token), _) => Some(token.clone()),
+            (None, Some(path)) => {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    InputError::new(format!("--viz-token-file {}: {e}", path.display()))
+                })?;
+                Some(text.lines().next().unwrap_or("").trim().to_string())
+            }
+            (None, None) => env(VIZ_TOKEN_VARIABLE),
+        };
+        Ok(token.filter(|t| !t.is_empty()))
     }
 }
 
@@ -79,18 +118,9 @@ fn fly(
 ) -> anyhow::Result<Summary> {
     let started = std::time::Instant::now();
     let realtime = live.is_some_and(|l| l.realtime);
-    let viz = match live.map(LiveArgs::viz_config) {
-        Some(Some(config)) => {
-            if !config.bind.ip().is_loopback() && config.token.as_deref().unwrap_or("").is_empty() {
-                return Err(ftc_scenario::error::InputError::new(format!(
-                    "--viz-bind {} is not a loopback address: give --viz-token",
-                    config.bind
-                ))
-                .into());
-            }
-            Some(config)
-        }
-        _ => None,
+    let viz = match live {
+        Some(live) => live.viz_config()?,
+        None => None,
     };
     let outcome = run_scenario(
         loaded,
@@ -183,4 +213,37 @@ pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
         args.out.join("fdd_aileron_inner_left.png").display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn live(token: Option<&str>, file: Option<PathBuf>) -> LiveArgs {
+        LiveArgs {
+            viz: true,
+            viz_bind: "0.0.0.0:8080".parse().expect("address"),
+            viz_token: token.map(String::from),
+            viz_token_file: file,
+            viz_origin: Vec::new(),
+            fgfs: None,
+            realtime: false,
+        }
+    }
+
+    #[test]
+    fn a_viz_token_can_come_from_a_file_or_the_environment() {
+        let path = std::env::temp_dir().join(format!("ftc-token-{}", std::process::id()));
+        std::fs::write(&path, "from-file\nignored\n").expect("token file");
+        let from_file = live(None, Some(path.clone())).viz_token(|_| Some("env".into()));
+        assert_eq!(from_file, Ok(Some("from-file".into())));
+        let from_env = live(None, None)
+            .viz_token(|name| (name == VIZ_TOKEN_VARIABLE).then(|| "from-env".to_string()));
+        assert_eq!(from_env, Ok(Some("from-env".into())));
+        let from_argv = live(Some("argv"), None).viz_token(|_| Some("env".into()));
+        assert_eq!(from_argv, Ok(Some("argv".into())));
+        let empty = live(None, None).viz_token(|_| Some(String::new()));
+        assert_eq!(empty, Ok(None));
+        let _ = std::fs::remove_file(&path);
+    }
 }

@@ -127,8 +127,7 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
     let mut assessment = Assessment::new(scenario);
     let mut log = match &options.out {
         Some(dir) => {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", dir.display()))?;
+            ftc_scenario::output::prepare_dir(dir, "--out")?;
             Some(Log::create(dir, options.log_format)?)
         }
         None => None,

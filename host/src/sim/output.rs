@@ -170,7 +170,7 @@ impl std::fmt::Debug for CsvLog {
 impl CsvLog {
     /// Creates `path` and writes the header.
     pub fn create(path: &Path) -> std::io::Result<CsvLog> {
-        let file = File::create(path)?;
+        let file = ftc_scenario::output::create(path)?;
         let mut writer = csv::Writer::from_writer(BufWriter::new(file));
         let header = log_columns();
         writer.write_record(&header)?;
@@ -247,7 +247,7 @@ impl ParquetLog {
             .map_err(parquet_error)?;
         let properties = parquet::file::properties::WriterProperties::builder().build();
         let writer = parquet::file::writer::SerializedFileWriter::new(
-            File::create(path)?,
+            ftc_scenario::output::create(path)?,
             Arc::new(schema),
             Arc::new(properties),
         )
@@ -305,7 +305,7 @@ impl ParquetLog {
 
 /// Writes `summary.json`.
 pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
-    let mut file = BufWriter::new(File::create(path)?);
+    let mut file = BufWriter::new(ftc_scenario::output::create(path)?);
     serde_json::to_writer_pretty(&mut file, summary)?;
     file.write_all(b"\n")?;
     file.flush()

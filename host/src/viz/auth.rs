@@ -6,7 +6,9 @@
 //! not depend on how much of it is right; without one, the `Host` must be a loopback name of
 //! this server; a request with an `Origin` must come from the page itself or an allowed origin.
 //! A refused request gets a JSON error reply (401 for the token, 403 for Host or Origin), is
-//! logged on stderr as `viz: WHAT from PEER refused: REASON`, and reaches no handler.
+//! logged on stderr as `viz: WHAT from PEER refused: REASON` (at most
+//! [`REFUSAL_LINES_PER_S`] lines a second, the rest counted in the next line), and reaches no
+//! handler. The `Bearer` scheme is matched case-insensitively.
 //!
 //! Why an extractor, not a layer over the router: a layer answers before the router and the
 //! handler's other extractors, so a refused request to a known path by the wrong method (405)
@@ -45,6 +47,8 @@ pub(crate) struct Settings {
     allowed_origins: Vec<String>,
     /// `Host` values that name this server on loopback.
     loopback_hosts: Vec<String>,
+    /// The log lines of refused requests, rate-limited.
+    refusals: RefusalLog,
 }
 
 /// Why a request was refused before it was read.
@@ -71,12 +75,71 @@ impl Refusal {
         }
     }
 
-    /// The reply to the refused request `what` from `peer`, logged.
-    fn response(&self, what: &str, peer: SocketAddr) -> Response {
+    /// The reply to the refused request `what` from `peer`, logged unless `log` has had its
+    /// share of lines this second.
+    fn response(&self, what: &str, peer: SocketAddr, log: &RefusalLog) -> Response {
         let reason = self.reason();
-        eprintln!("viz: {what} from {peer} refused: {reason}");
+        match log.admit(std::time::Instant::now()) {
+            Admit::Line { suppressed: 0 } => eprintln!("viz: {what} from {peer} refused: {reason}"),
+            Admit::Line { suppressed } => eprintln!(
+                "viz: {what} from {peer} refused: {reason} ({suppressed} more refusals not logged)"
+            ),
+            Admit::Quiet => {}
+        }
         let body = reply_json(None, Err(&RequestError::Invalid(reason)));
         json_response(self.status(), body)
+    }
+}
+
+/// Most refusal lines the log gets in a second: a client that floods the server with bad
+/// requests must not flood stderr (or the disk behind it) too.
+pub(crate) const REFUSAL_LINES_PER_S: u32 = 10;
+
+/// Whether a refusal gets its log line.
+#[derive(Debug, PartialEq, Eq)]
+enum Admit {
+    /// Logged, with the count of refusals not logged since the last line.
+    Line { suppressed: u64 },
+    /// Not logged (counted for the next line).
+    Quiet,
+}
+
+/// The refusals' log budget: [`REFUSAL_LINES_PER_S`] lines in each second from the first.
+#[derive(Default)]
+struct RefusalLog {
+    window: std::sync::Mutex<Option<RefusalWindow>>,
+}
+
+struct RefusalWindow {
+    start: std::time::Instant,
+    lines: u32,
+    suppressed: u64,
+}
+
+impl RefusalLog {
+    fn admit(&self, now: std::time::Instant) -> Admit {
+        let mut guard = self
+            .window
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let window = guard.get_or_insert(RefusalWindow {
+            start: now,
+            lines: 0,
+            suppressed: 0,
+        });
+        if now.duration_since(window.start) >= std::time::Duration::from_secs(1) {
+            window.start = now;
+            window.lines = 0;
+        }
+        if window.lines < REFUSAL_LINES_PER_S {
+            window.lines += 1;
+            Admit::Line {
+                suppressed: std::mem::take(&mut window.suppressed),
+            }
+        } else {
+            window.suppressed += 1;
+            Admit::Quiet
+        }
     }
 }
 
@@ -89,6 +152,15 @@ fn same_secret(a: &str, b: &str) -> bool {
         .zip(b.iter())
         .fold(a.len() ^ b.len(), |acc, (x, y)| acc | usize::from(x ^ y));
     diff == 0
+}
+
+/// The token of an `Authorization: Bearer TOKEN` header; the scheme's name is
+/// case-insensitive (RFC 9110, 11.1), so `bearer` and `BEARER` are the same scheme.
+fn bearer_token(value: &str) -> Option<&str> {
+    let (scheme, token) = value.split_once(' ')?;
+    scheme
+        .eq_ignore_ascii_case("bearer")
+        .then(|| token.trim_start_matches(' '))
 }
 
 fn query_token(query: Option<&str>) -> Option<&str> {
@@ -116,6 +188,7 @@ impl Settings {
                 .map(|o| o.to_ascii_lowercase())
                 .collect(),
             loopback_hosts,
+            refusals: RefusalLog::default(),
         }
     }
 
@@ -136,7 +209,7 @@ impl Settings {
                 let bearer = headers
                     .get(header::AUTHORIZATION)
                     .and_then(|h| h.to_str().ok())
-                    .and_then(|h| h.strip_prefix("Bearer "));
+                    .and_then(bearer_token);
                 let presented = bearer.or_else(|| query_token(query)).unwrap_or("");
                 if !same_secret(presented, token) {
                     return Err(Refusal::Token);
@@ -194,7 +267,7 @@ where
                 peer,
                 gate: PhantomData,
             }),
-            Err(refusal) => Err(refusal.response(G::WHAT, peer)),
+            Err(refusal) => Err(refusal.response(G::WHAT, peer, &settings.refusals)),
         }
     }
 }
@@ -222,6 +295,40 @@ mod tests {
             h.insert(k, HeaderValue::from_str(v).unwrap());
         }
         h
+    }
+
+    #[test]
+    fn a_bearer_scheme_in_another_case_is_accepted() {
+        let s = settings(Some("s3cret"), &[]);
+        for value in [
+            "Bearer s3cret",
+            "bearer s3cret",
+            "BEARER s3cret",
+            "bEaReR  s3cret",
+        ] {
+            let h = headers(&[
+                (header::HOST, "127.0.0.1:8080"),
+                (header::AUTHORIZATION, value),
+            ]);
+            assert_eq!(s.authorise(&h, None, true), Ok(()), "{value}");
+        }
+        let h = headers(&[(header::AUTHORIZATION, "Basic s3cret")]);
+        assert_eq!(s.authorise(&h, None, true), Err(Refusal::Token));
+    }
+
+    #[test]
+    fn refused_requests_log_at_most_ten_lines_a_second() {
+        let log = RefusalLog::default();
+        let start = std::time::Instant::now();
+        for _ in 0..REFUSAL_LINES_PER_S {
+            assert_eq!(log.admit(start), Admit::Line { suppressed: 0 });
+        }
+        for _ in 0..500 {
+            assert_eq!(log.admit(start), Admit::Quiet);
+        }
+        let later = start + std::time::Duration::from_millis(1001);
+        assert_eq!(log.admit(later), Admit::Line { suppressed: 500 });
+        assert_eq!(log.admit(later), Admit::Line { suppressed: 0 });
     }
 
     #[test]

@@ -148,9 +148,15 @@ async fn get_ws(
     authorised: Authorised<WebSocketRoute>,
 ) -> Response {
     let peer = authorised.peer;
-    ws.max_message_size(MAX_MESSAGE_BYTES)
+    ws.max_message_size(WS_TRANSPORT_LIMIT_BYTES)
+        .max_frame_size(WS_TRANSPORT_LIMIT_BYTES)
         .on_upgrade(move |socket| client(socket, app, peer))
 }
+
+/// The largest WebSocket message the connection reads. Above [`MAX_MESSAGE_BYTES`] a request
+/// is refused with a reply (`request too long`); only past this bound, which caps a client's
+/// buffer, is the connection closed, and then with a log line.
+const WS_TRANSPORT_LIMIT_BYTES: usize = 64 * MAX_MESSAGE_BYTES;
 
 async fn client(mut socket: WebSocket, app: App, peer: SocketAddr) {
     if socket
@@ -184,7 +190,11 @@ async fn client(mut socket: WebSocket, app: App, peer: SocketAddr) {
                         reply_json(None, Err(&e))
                     }
                     Some(Ok(Message::Ping(_) | Message::Pong(_))) => continue,
-                    Some(Ok(Message::Close(_)) | Err(_)) | None => break,
+                    Some(Err(e)) => {
+                        eprintln!("viz: WebSocket from {peer} closed: {e}");
+                        break;
+                    }
+                    Some(Ok(Message::Close(_))) | None => break,
                 };
                 if socket.send(Message::Text(reply.into())).await.is_err() {
                     break;
