@@ -176,7 +176,7 @@ pub struct SensorFault {
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum FaultError {
     /// `t_on_s` is not finite and non-negative, or `t_off_s` is not after it.
-    #[error("fault {index}: activation and deactivation times must satisfy 0 <= t_on < t_off")]
+    #[error("fault {index}: activation and deactivation times must satisfy 0 <= t_on_s < t_off_s")]
     Times {
         /// Position in the schedule.
         index: usize,
@@ -191,10 +191,12 @@ pub enum FaultError {
     },
     /// A parameter is out of its range (non-finite, negative amplitude or factor, frequency
     /// at or above half the plant rate).
-    #[error("fault {index}: parameter out of range")]
+    #[error("fault {index}: {field} out of range")]
     Parameter {
         /// Position in the schedule.
         index: usize,
+        /// The parameter's key.
+        field: &'static str,
     },
 }
 
@@ -225,29 +227,30 @@ impl ActuatorFault {
                 input: self.input.name(),
             });
         }
-        let ok = match self.kind {
-            ActuatorFaultKind::StuckAt { position } => position.is_finite(),
-            ActuatorFaultKind::Runaway { rate } => rate.is_finite() && rate != 0.0,
-            ActuatorFaultKind::LossOfEfficiency { factor } => {
-                factor.is_finite() && (0.0..=1.0).contains(&factor)
+        let refused = |field| Err(FaultError::Parameter { index, field });
+        match self.kind {
+            ActuatorFaultKind::StuckAt { position } if !position.is_finite() => refused("position"),
+            ActuatorFaultKind::Runaway { rate } if !(rate.is_finite() && rate != 0.0) => {
+                refused("rate")
             }
-            ActuatorFaultKind::Oscillatory {
-                amplitude,
-                frequency_hz,
-                ..
-            } => {
-                amplitude.is_finite()
-                    && amplitude >= 0.0
-                    && frequency_hz.is_finite()
+            ActuatorFaultKind::LossOfEfficiency { factor }
+                if !(factor.is_finite() && (0.0..=1.0).contains(&factor)) =>
+            {
+                refused("factor")
+            }
+            ActuatorFaultKind::Oscillatory { amplitude, .. }
+                if !(amplitude.is_finite() && amplitude >= 0.0) =>
+            {
+                refused("amplitude")
+            }
+            ActuatorFaultKind::Oscillatory { frequency_hz, .. }
+                if !(frequency_hz.is_finite()
                     && frequency_hz > 0.0
-                    && frequency_hz < 0.5 * plant_rate_hz
+                    && frequency_hz < 0.5 * plant_rate_hz) =>
+            {
+                refused("frequency_hz")
             }
-            _ => true,
-        };
-        if ok {
-            Ok(())
-        } else {
-            Err(FaultError::Parameter { index })
+            _ => Ok(()),
         }
     }
 }
@@ -258,16 +261,14 @@ impl SensorFault {
         if !times_ok(self.t_on_s, self.t_off_s) {
             return Err(FaultError::Times { index });
         }
-        let ok = match self.kind {
-            SensorFaultKind::Bias { bias } => bias.is_finite(),
-            SensorFaultKind::Drift { rate } => rate.is_finite(),
-            SensorFaultKind::NoiseIncrease { factor } => factor.is_finite() && factor >= 0.0,
-            SensorFaultKind::Stuck | SensorFaultKind::LossOfSignal => true,
-        };
-        if ok {
-            Ok(())
-        } else {
-            Err(FaultError::Parameter { index })
+        let refused = |field| Err(FaultError::Parameter { index, field });
+        match self.kind {
+            SensorFaultKind::Bias { bias } if !bias.is_finite() => refused("bias"),
+            SensorFaultKind::Drift { rate } if !rate.is_finite() => refused("rate"),
+            SensorFaultKind::NoiseIncrease { factor } if !(factor.is_finite() && factor >= 0.0) => {
+                refused("factor")
+            }
+            _ => Ok(()),
         }
     }
 }
