@@ -133,11 +133,7 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
         None => None,
     };
     // The plotted inputs: the faulty ones, or the inner left aileron of the paper's Fig. 7.
-    let mut plotted: Vec<Input> = scenario.actuator_fault.iter().map(|f| f.input).collect();
-    plotted.dedup();
-    if plotted.is_empty() {
-        plotted.push(Input::AileronInnerLeft);
-    }
+    let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
     let mut flight = FlightTrace::default();
     let bar = if options.progress {
@@ -239,4 +235,47 @@ pub fn events_of(summary: &Summary, input: Input) -> Vec<Event> {
         add("t_norm", fault.t_reintegrated);
     }
     events
+}
+
+/// The inputs a run plots: each faulty one once, in the order of their first fault (a
+/// schedule of 1,000 faults alternating over two inputs plots two, not 1,000), or the inner
+/// left aileron of the paper's Fig. 7 when there is none.
+fn plotted_inputs(faults: &[ftc_scenario::ActuatorFault]) -> Vec<Input> {
+    let mut plotted: Vec<Input> = Vec::new();
+    for input in faults.iter().map(|f| f.input) {
+        if !plotted.contains(&input) {
+            plotted.push(input);
+        }
+    }
+    if plotted.is_empty() {
+        plotted.push(Input::AileronInnerLeft);
+    }
+    plotted
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ftc_scenario::{ActuatorFault, ActuatorFaultKind};
+
+    #[test]
+    fn a_thousand_interleaved_faults_plot_each_input_once() {
+        let faults: Vec<ActuatorFault> = (0..1000)
+            .map(|k| ActuatorFault {
+                input: if k % 2 == 0 {
+                    Input::Rudder
+                } else {
+                    Input::AileronInnerLeft
+                },
+                kind: ActuatorFaultKind::StuckCurrent,
+                t_on_s: k as f64,
+                t_off_s: Some(k as f64 + 0.5),
+            })
+            .collect();
+        assert_eq!(
+            plotted_inputs(&faults),
+            vec![Input::Rudder, Input::AileronInnerLeft]
+        );
+        assert_eq!(plotted_inputs(&[]), vec![Input::AileronInnerLeft]);
+    }
 }
