@@ -61,3 +61,25 @@ fn eight_thousand_threads_are_refused_as_bad_input() {
     assert_eq!(output.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("--threads 8000"), "{stderr}");
 }
+
+#[test]
+fn a_flight_range_whose_high_end_no_scenario_accepts_is_refused() {
+    let dir = scratch("high-end");
+    let file = dir.join("campaign.toml");
+    let text = UNTRIMMABLE.replace(
+        "altitude_m = [3000.0, 3000.0]",
+        "altitude_m = [3000.0, 1e6]",
+    );
+    std::fs::write(&file, text).unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_ftc"))
+        .args(["campaign", file.to_str().unwrap()])
+        .args(["--out", dir.join("out").to_str().unwrap(), "--quiet"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("[flight] at its high end") && stderr.contains("altitude_m"),
+        "{stderr}"
+    );
+}

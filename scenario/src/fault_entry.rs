@@ -64,10 +64,10 @@ pub(crate) struct ActuatorFaultTable {
 }
 
 /// A parameter key of a fault table, present or not.
-type Parameter<'a> = (&'static str, bool);
+type Parameter = (&'static str, bool);
 
 /// Refuses a parameter the kind does not take; `takes` lists the ones it does.
-fn only(kind: &str, present: &[Parameter<'_>], takes: &[&str]) -> Result<(), String> {
+fn only(kind: &str, present: &[Parameter], takes: &[&str]) -> Result<(), String> {
     match present
         .iter()
         .find(|(key, given)| *given && !takes.contains(key))

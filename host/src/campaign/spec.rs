@@ -728,30 +728,44 @@ impl CampaignFile {
                 ));
             }
         }
-        // Every drawn scenario must itself be a valid scenario file.
-        let probe = Scenario {
-            name: self.name.clone(),
-            seed: 0,
-            duration_s: self.duration_s,
-            fcc_rate_hz: self.fcc_rate_hz,
-            plant_rate_hz: self.plant_rate_hz,
-            fdd: None,
-            initial: Initial {
-                altitude_m: fl.altitude_m[0],
-                airspeed_mps: fl.airspeed_mps[0],
-                weight_kg: fl.weight_kg[0],
-                heading_deg: 0.0,
-                flaps_deg: fl.flaps_deg[0],
-            },
-            environment: Environment::default(),
-            mission: Vec::new(),
-            pilot: Vec::new(),
-            actuator_fault: Vec::new(),
-            sensor_fault: Vec::new(),
-            uncertainty: None,
-            max_duration_s: None,
-            origin: origin.to_string(),
-        };
-        probe.check(origin)
+        let longest = ftc_scenario::limits::MAX_DURATION_S;
+        if self.duration_s > longest {
+            return bad(format!(
+                "duration_s = {} is above the limit of {longest} s for a campaign's runs",
+                self.duration_s
+            ));
+        }
+        // Every drawn scenario must itself be a valid scenario file: the flight space's both
+        // corners are checked as scenarios are.
+        for (end, at) in [(0, "low"), (1, "high")] {
+            let probe = Scenario {
+                name: self.name.clone(),
+                seed: 0,
+                duration_s: self.duration_s,
+                fcc_rate_hz: self.fcc_rate_hz,
+                plant_rate_hz: self.plant_rate_hz,
+                fdd: None,
+                initial: Initial {
+                    altitude_m: fl.altitude_m[end],
+                    airspeed_mps: fl.airspeed_mps[end],
+                    weight_kg: fl.weight_kg[end],
+                    heading_deg: fl.heading_deg[end],
+                    flaps_deg: fl.flaps_deg[end],
+                },
+                environment: Environment {
+                    temperature_offset_k: fl.temperature_offset_k[end],
+                    ..Environment::default()
+                },
+                mission: Vec::new(),
+                pilot: Vec::new(),
+                actuator_fault: Vec::new(),
+                sensor_fault: Vec::new(),
+                uncertainty: None,
+                max_duration_s: None,
+                origin: origin.to_string(),
+            };
+            probe.check(&format!("{origin}: [flight] at its {at} end"))?;
+        }
+        Ok(())
     }
 }
