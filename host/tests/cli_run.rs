@@ -16,21 +16,7 @@ fn scratch(name: &str, text: &str) -> PathBuf {
 }
 
 fn run(name: &str, text: &str) -> (Option<i32>, String) {
-    let path = scratch(name, text);
-    let out = path.with_extension("out");
-    let output = Command::new(env!("CARGO_BIN_EXE_ftc"))
-        .args([
-            "run",
-            path.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    (
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    run_with(name, text, &[])
 }
 
 #[test]
