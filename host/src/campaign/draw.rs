@@ -224,6 +224,8 @@ impl Campaign {
             actuator_fault: Vec::new(),
             sensor_fault: Vec::new(),
             uncertainty: Some(case.uncertainty),
+            max_duration_s: None,
+            origin: String::new(),
         }
     }
 
