@@ -193,3 +193,85 @@ fn a_viz_token_file_that_cannot_be_read_exits_2_naming_it() {
         "{stderr}"
     );
 }
+
+/// The commands of log.csv, a row a cycle: the cycle's time and its 24 `.u` columns.
+fn logged_commands(log: &std::path::Path) -> Vec<(f64, Vec<f64>)> {
+    let mut reader = csv::Reader::from_path(log).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let columns: Vec<usize> = fcc::inputs::Input::ALL
+        .iter()
+        .map(|input| {
+            let name = format!("{}.u", input.name());
+            header.iter().position(|h| h == name).unwrap()
+        })
+        .collect();
+    reader
+        .records()
+        .map(|row| {
+            let row = row.unwrap();
+            let value = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+            (value(0), columns.iter().map(|&i| value(i)).collect())
+        })
+        .collect()
+}
+
+#[test]
+fn candump_holds_every_frame_at_its_cycle_time_and_the_logged_commands() {
+    use hil_bridge::candump::{read_log, LogRecord};
+    let path = scratch("candump.toml", GOOD);
+    let out = path.with_extension("out");
+    let dump = out.join("bus.log");
+    let (code, stderr) = run_with("candump.toml", GOOD, &["--candump", dump.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let rows = logged_commands(&out.join("log.csv"));
+    let text = std::fs::File::open(&dump).unwrap();
+    let records: Vec<LogRecord> = read_log(std::io::BufReader::new(text))
+        .map(|r| r.unwrap().unwrap())
+        .collect();
+    let per_cycle = ftc_host::aircraft::AIRCRAFT_FRAMES + hil_bridge::FCC_FRAMES;
+    assert_eq!(rows.len(), 200, "2 s at the default 100 Hz");
+    assert_eq!(records.len(), per_cycle * rows.len());
+    assert!(records
+        .iter()
+        .all(|r| r.interface == ftc_host::sim::IN_PROCESS_INTERFACE));
+    assert!(records
+        .windows(2)
+        .all(|w| w[0].timestamp_us <= w[1].timestamp_us));
+    for (cycle, ((t, commands), frames)) in rows.iter().zip(records.chunks(per_cycle)).enumerate() {
+        let t_us = (t * 1e6).round() as u64;
+        assert!(
+            frames.iter().all(|r| r.timestamp_us == t_us),
+            "cycle {cycle}"
+        );
+        let mut assembler = hil_bridge::CommandAssembler::new(hil_bridge::STALE_AFTER_CYCLES);
+        for record in frames {
+            let _ = assembler.accept(&record.frame);
+        }
+        let decoded = assembler.finish_cycle();
+        assert!(decoded.missing.is_empty(), "cycle {cycle}");
+        for (input, (wire, logged)) in decoded.commands.iter().zip(commands).enumerate() {
+            // Half the coarsest step of the wire's scaling (throttles, 5e-5).
+            let close = (f64::from(*wire) - logged).abs() <= 2.6e-5;
+            assert!(
+                close || (wire.is_nan() && logged.is_nan()),
+                "cycle {cycle} input {input}: {wire} vs {logged}"
+            );
+        }
+    }
+}
+
+#[test]
+fn an_unwritable_candump_is_refused_before_the_run() {
+    let file = scratch("plain-file-candump", "x");
+    let dump = file.join("bus.log");
+    let (code, stderr) = run_with(
+        "candump-bad.toml",
+        GOOD,
+        &["--candump", dump.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--candump") && stderr.contains(&file.display().to_string()),
+        "{stderr}"
+    );
+}

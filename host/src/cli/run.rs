@@ -25,6 +25,10 @@ pub struct RunArgs {
     /// The time-series log's format (parquet for long runs).
     #[arg(long, value_enum, default_value = "csv")]
     pub log: LogFormat,
+    /// Also write every bus frame of the run, both directions, in candump `-l` format
+    /// (interface `ftc0`, simulated time), for canplayer, SavvyCAN or cantools.
+    #[arg(long, value_name = "FILE")]
+    pub candump: Option<PathBuf>,
     /// The live view and controls.
     #[command(flatten)]
     pub live: LiveArgs,
@@ -115,6 +119,7 @@ fn fly(
     loaded: &LoadedScenario,
     out: PathBuf,
     log_format: LogFormat,
+    candump: Option<PathBuf>,
     live: Option<&LiveArgs>,
 ) -> anyhow::Result<Summary> {
     let started = std::time::Instant::now();
@@ -132,6 +137,7 @@ fn fly(
             viz,
             realtime,
             log_format,
+            candump,
         },
     )?;
     let wall = started.elapsed().as_secs_f64();
@@ -204,7 +210,13 @@ pub fn table(summary: &Summary) -> String {
 /// Runs `ftc run`.
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let loaded = scenario::load(&args.scenario)?;
-    let summary = fly(&loaded, args.out.clone(), args.log, Some(&args.live))?;
+    let summary = fly(
+        &loaded,
+        args.out.clone(),
+        args.log,
+        args.candump.clone(),
+        Some(&args.live),
+    )?;
     print!("{}", table(&summary));
     Ok(())
 }
@@ -212,7 +224,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
 /// Runs `ftc demo`.
 pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
     let loaded = scenario::from_text(DEMO_SCENARIO, "fig7-stuck-aileron (built in)")?;
-    let summary = fly(&loaded, args.out.clone(), LogFormat::Csv, None)?;
+    let summary = fly(&loaded, args.out.clone(), LogFormat::Csv, None, None)?;
     print!("{}", table(&summary));
     println!(
         "plot: {}",

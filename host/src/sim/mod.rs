@@ -10,7 +10,7 @@
 mod output;
 mod run;
 
-pub use run::{CycleRecord, Simulation};
+pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
 
 use std::path::PathBuf;
 
@@ -38,6 +38,9 @@ pub struct RunOptions {
     pub realtime: bool,
     /// The time-series log's format.
     pub log_format: LogFormat,
+    /// Where to write every frame of the run in candump `-l` format (interface
+    /// [`IN_PROCESS_INTERFACE`], simulated time); checked before the run starts.
+    pub candump: Option<PathBuf>,
 }
 
 /// The format of the time-series log.
@@ -114,10 +117,28 @@ pub fn state_hash(sim: &Simulation) -> u64 {
 }
 
 /// Flies `loaded` in closed loop (and its fault-free reference, when it has faults), writing
-/// the log, the summary and the plots to `options.out`.
+/// the log, the summary and the plots to `options.out` and the frames to `options.candump`.
 pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Result<RunOutcome> {
-    let scenario = &loaded.scenario;
     let mut sim = Simulation::new(loaded)?;
+    let flown = fly(&mut sim, loaded, options);
+    // The frame log is closed whole whether the run ended or failed.
+    let closed = sim.finish_frame_log();
+    let outcome = flown?;
+    if let Some(path) = &options.candump {
+        closed.map_err(|source| ftc_scenario::output::WriteError {
+            path: path.clone(),
+            source,
+        })?;
+    }
+    Ok(outcome)
+}
+
+fn fly(
+    sim: &mut Simulation,
+    loaded: &LoadedScenario,
+    options: &RunOptions,
+) -> anyhow::Result<RunOutcome> {
+    let scenario = &loaded.scenario;
     let has_faults = !scenario.actuator_fault.is_empty() || !scenario.sensor_fault.is_empty();
     let mut reference = if has_faults && !options.skip_reference {
         Some(Simulation::new(&fault_free(loaded))?)
@@ -132,6 +153,10 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
         }
         None => None,
     };
+    if let Some(path) = &options.candump {
+        ftc_scenario::output::prepare_file(path, "--candump")?;
+        sim.log_frames(ftc_scenario::output::create(path)?);
+    }
     // The plotted inputs: the faulty ones, or the inner left aileron of the paper's Fig. 7.
     let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
@@ -191,7 +216,7 @@ pub fn run_scenario(loaded: &LoadedScenario, options: &RunOptions) -> anyhow::Re
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let summary = assessment.finish(state_hash(&sim));
+    let summary = assessment.finish(state_hash(sim));
     if let Some(dir) = &options.out {
         if let Some(log) = log.take() {
             log.finish()?;

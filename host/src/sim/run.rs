@@ -8,11 +8,16 @@
 //! [`Simulation::step`] runs one cycle; [`Simulation::record`] is what the cycle produced (for
 //! logs, plots, the visualisation); [`crate::assessment::Assessment`] accumulates what
 //! `summary.json` reports.
+//!
+//! With a frame log ([`Simulation::log_frames`]) every frame of both directions is written in
+//! candump `-l` format as it crosses the bus, stamped with the cycle's simulated time; without
+//! one the loop does nothing more than before.
 
 use fcc::inputs::INPUT_COUNT;
 use fcc::FccOutputs;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{cycles_of, LoadedScenario};
+use hil_bridge::candump::CandumpWriter;
 use hil_bridge::transport::LocalBus;
 use hil_bridge::{FccNode, Frame, FCC_FRAMES};
 
@@ -51,6 +56,25 @@ pub struct Simulation {
     // `cycle` > 0.
     record: CycleRecord,
     frames_exchanged: u64,
+    frame_log: Option<FrameLog>,
+}
+
+/// The interface name of an in-process run's candump log: no CAN interface is involved.
+pub const IN_PROCESS_INTERFACE: &str = "ftc0";
+
+/// A candump log of the run's frames, and the first error writing it (kept to the end of the
+/// run, so that a cycle's record never waits on the disk's verdict).
+struct FrameLog {
+    writer: CandumpWriter<std::io::BufWriter<std::fs::File>>,
+    error: Option<std::io::Error>,
+}
+
+impl FrameLog {
+    fn write(&mut self, timestamp_us: u64, frame: &Frame) {
+        if self.error.is_none() {
+            self.error = self.writer.write(timestamp_us, frame).err();
+        }
+    }
 }
 
 impl std::fmt::Debug for Simulation {
@@ -83,7 +107,26 @@ impl Simulation {
             cycles: cycles_of(loaded),
             record,
             frames_exchanged: 0,
+            frame_log: None,
         })
+    }
+
+    /// Logs every frame from now on to `file` in candump `-l` format, as interface
+    /// [`IN_PROCESS_INTERFACE`], at the simulated time of its cycle.
+    pub fn log_frames(&mut self, file: std::fs::File) {
+        self.frame_log = Some(FrameLog {
+            writer: CandumpWriter::new(std::io::BufWriter::new(file), IN_PROCESS_INTERFACE),
+            error: None,
+        });
+    }
+
+    /// Flushes and closes the frame log, if there is one: the first error writing it, if any.
+    pub fn finish_frame_log(&mut self) -> std::io::Result<()> {
+        match self.frame_log.take() {
+            Some(FrameLog { error: Some(e), .. }) => Err(e),
+            Some(log) => log.writer.finish().map(drop),
+            None => Ok(()),
+        }
     }
 
     /// The scenario being run.
@@ -141,12 +184,18 @@ impl Simulation {
         let frames = self.aircraft.transmit();
         let (mut aircraft_port, mut fcc_port) = self.bus.split();
         let mut exchanged = 0u64;
+        // Simulated microseconds: the cycle times are whole microseconds at the usual rates.
+        let timestamp_us = (self.record.t_s * 1e6).round() as u64;
 
         for frame in &frames {
             // The bus holds more than a cycle: a full queue would be a bug, not a bus fault.
             let _ = aircraft_port.transmit(frame);
         }
         while let Ok(frame) = fcc_port.receive() {
+            let frame: Frame = frame;
+            if let Some(log) = self.frame_log.as_mut() {
+                log.write(timestamp_us, &frame);
+            }
             let _ = self.fcc.receive(&frame);
             exchanged += 1;
         }
@@ -157,6 +206,9 @@ impl Simulation {
         }
         while let Ok(frame) = aircraft_port.receive() {
             let frame: Frame = frame;
+            if let Some(log) = self.frame_log.as_mut() {
+                log.write(timestamp_us, &frame);
+            }
             let _ = self.aircraft.node_mut().receive(&frame);
             exchanged += 1;
         }
