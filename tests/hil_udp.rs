@@ -116,13 +116,13 @@ fn session<P: BusPort>(
         let fcc = std::thread::Builder::new()
             .stack_size(stack)
             .spawn_scoped(scope, || {
-                fcc_hil::run(fcc_port, loaded, &lockstep_fcc(), "udp".into()).unwrap()
+                fcc_hil::run(fcc_port, loaded, &lockstep_fcc(), "udp".into(), None).unwrap()
             })
             .unwrap();
         let host = std::thread::Builder::new()
             .stack_size(stack)
             .spawn_scoped(scope, || {
-                host_side::run(host_port, loaded, &lockstep_host(), "udp".into()).unwrap()
+                host_side::run(host_port, loaded, &lockstep_host(), "udp".into(), None).unwrap()
             })
             .unwrap();
         (host.join().unwrap(), fcc.join().unwrap())
@@ -667,4 +667,83 @@ fn ftc_hil_viz_streams_the_fccs_monitoring_and_takes_faults_and_the_pilot() {
     });
     let value = f(&identified["inputs"][2]["identified"]["value"]);
     assert!((value - 0.15f64.to_degrees()).abs() < 0.2, "{value}");
+}
+
+/// A candump log's records with their lines, without the FCC's start announcements: one may
+/// cross the aircraft's start and be taken in cycle 0, and neither the FCC's log (they belong
+/// to no cycle) nor an in-process run holds them.
+fn logged_lines(path: &std::path::Path) -> Vec<String> {
+    use hil_bridge::wire::{Node, NodeState};
+    let announcement = hil_bridge::encode_heartbeat(Node::Fcc, NodeState::Initialising, 0);
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines: Vec<String> = text
+        .lines()
+        .filter(|line| {
+            let record = hil_bridge::candump::parse_record(line).unwrap();
+            record.frame != announcement
+        })
+        .map(|line| line.to_string())
+        .collect();
+    lines.sort();
+    lines
+}
+
+#[test]
+fn lockstep_candump_logs_of_both_binaries_hold_the_in_process_runs_frames_and_times() {
+    let _turn = ports_in_turn();
+    let dir = std::env::temp_dir().join(format!("hil-candump-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("short.toml");
+    std::fs::write(
+        &scenario,
+        SCENARIO.replace("duration_s = 70.0", "duration_s = 1.0"),
+    )
+    .unwrap();
+    let (host_log, fcc_log, run_log) = (
+        dir.join("host.log"),
+        dir.join("fcc.log"),
+        dir.join("run.log"),
+    );
+    let run = Command::new(binary("ftc"))
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(dir.join("run"))
+        .arg("--candump")
+        .arg(&run_log)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let session = binaries(
+        "candump",
+        &["--mode", "lockstep", "--duration-s", "1"],
+        &["--candump", fcc_log.to_str().unwrap()],
+        &["--candump", host_log.to_str().unwrap()],
+    );
+    assert!(
+        session.host.status.success(),
+        "{}",
+        String::from_utf8_lossy(&session.host.stderr)
+    );
+    assert!(session.fcc.success());
+    let (host, fcc, run) = (
+        logged_lines(&host_log),
+        logged_lines(&fcc_log),
+        logged_lines(&run_log),
+    );
+    let per_cycle = ftc_host::aircraft::AIRCRAFT_FRAMES + hil_bridge::FCC_FRAMES;
+    assert_eq!(run.len(), 100 * per_cycle, "1 s at 100 Hz");
+    // Every line names its cycle's time and the interface: the same text is the same frame,
+    // both directions, at the same time.
+    assert_eq!(host, run, "the aircraft's log is the in-process run's");
+    assert_eq!(
+        fcc, host,
+        "the FCC received what the aircraft sent, and the reverse"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&session.dir);
 }

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use ftc_scenario::error::InputError;
 use hil_bridge::runtime::link::BusPort;
+use hil_bridge::runtime::recorded::{LogTarget, UDP_INTERFACE};
 use hil_bridge::runtime::report::{Budget, BudgetFile};
 use hil_bridge::runtime::Mode;
 use hil_bridge::transport::socketcan::SocketCanTransport;
@@ -94,6 +95,15 @@ impl BusArgs {
             (Some(iface), _) => format!("can:{iface}"),
             (None, Some(addresses)) => format!("udp:{}", addresses.join("->")),
             (None, None) => "none".into(),
+        }
+    }
+
+    /// The frame log's target for `path`: lines name the `--can` interface, or
+    /// [`UDP_INTERFACE`] over UDP.
+    pub fn log_target(&self, path: &Path) -> LogTarget {
+        LogTarget {
+            path: path.to_path_buf(),
+            interface: self.can.as_deref().unwrap_or(UDP_INTERFACE).to_string(),
         }
     }
 }

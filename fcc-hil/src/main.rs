@@ -49,6 +49,11 @@ struct Args {
     /// Where to write the report (JSON).
     #[arg(long)]
     report: Option<PathBuf>,
+    /// Also write every bus frame of the session, both directions, in candump `-l` format
+    /// (lockstep: at the cycle's simulated time; real time: at the monotonic send or receive
+    /// time).
+    #[arg(long, value_name = "FILE")]
+    candump: Option<PathBuf>,
     /// Seconds to wait for the aircraft's first frame.
     #[arg(long, default_value_t = 30.0)]
     start_timeout_s: f64,
@@ -81,6 +86,9 @@ fn run(args: &Args) -> anyhow::Result<bool> {
     if let Some(path) = &args.report {
         ftc_scenario::output::prepare_file(path, "--report")?;
     }
+    if let Some(path) = &args.candump {
+        ftc_scenario::output::prepare_file(path, "--candump")?;
+    }
     let period_s = loaded.scenario.fcc_period_s();
     let config = FccSessionConfig {
         mode,
@@ -96,6 +104,10 @@ fn run(args: &Args) -> anyhow::Result<bool> {
             loaded: &loaded,
             config,
             bus: args.bus.describe(),
+            candump: args
+                .candump
+                .as_deref()
+                .map(|path| args.bus.log_target(path)),
         },
     )?;
     if let Some(path) = &args.report {

@@ -35,6 +35,7 @@ use ftc_scenario::{LoadedScenario, Scenario};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::runtime::clock::{now_ns, Schedule};
 use hil_bridge::runtime::link::{BusPort, Link};
+use hil_bridge::runtime::recorded::{FrameLog, LogTarget, Recorded};
 use hil_bridge::runtime::report::{Budget, TimingReport};
 use hil_bridge::runtime::session::{
     self, Role, SessionConfig, SessionError, SessionSide, Start, WarmUp, WARMUP_CYCLES,
@@ -182,13 +183,21 @@ pub struct FccSession<'a> {
     pub config: FccSessionConfig,
     /// The bus, for the report.
     pub bus: String,
+    /// Where every frame of the session goes in candump `-l` format, if anywhere.
+    pub candump: Option<LogTarget>,
 }
 
 impl SessionOnBus for FccSession<'_> {
     type Output = FccReport;
 
     fn run<P: BusPort>(self, port: P) -> anyhow::Result<FccReport> {
-        run(port, self.loaded, &self.config, self.bus)
+        run(
+            port,
+            self.loaded,
+            &self.config,
+            self.bus,
+            self.candump.as_ref(),
+        )
     }
 }
 
@@ -198,6 +207,8 @@ struct OnBus<'a> {
     anchor: Anchor,
     start_timeout_ns: u64,
     phase_ns: u64,
+    /// The frames the handshake handed to the node, for a frame log.
+    handshake: Vec<Frame>,
 }
 
 impl SessionSide for OnBus<'_> {
@@ -226,7 +237,9 @@ impl SessionSide for OnBus<'_> {
             }
             link.wait_until(next_announce.min(give_up_ns));
             while let Some(frame) = link.pop() {
-                if let Some((message, counter)) = self.side.accept(&frame) {
+                let accepted = self.side.accept(&frame);
+                self.handshake.push(frame);
+                if let Some((message, counter)) = accepted {
                     first.get_or_insert(counter);
                     if Some(counter) == first {
                         have = have.with(message);
@@ -277,6 +290,10 @@ impl SessionSide for OnBus<'_> {
         self.anchor.observe(schedule, j, arrival_ns);
     }
 
+    fn handshake_frames(&mut self) -> Vec<Frame> {
+        std::mem::take(&mut self.handshake)
+    }
+
     fn frame_counters(&self) -> FrameCounters {
         self.side.frame_counters()
     }
@@ -292,6 +309,7 @@ pub fn run<P: BusPort>(
     loaded: &LoadedScenario,
     config: &FccSessionConfig,
     bus: String,
+    candump: Option<&LogTarget>,
 ) -> anyhow::Result<FccReport> {
     let rate_hz = loaded.scenario.fcc_rate_hz;
     let mut side = FccSide::new(loaded)?;
@@ -314,8 +332,20 @@ pub fn run<P: BusPort>(
         anchor: Anchor::new(Schedule::period_ns_at(rate_hz), config.phase_ns),
         start_timeout_ns: config.start_timeout_ns,
         phase_ns: config.phase_ns,
+        handshake: Vec::new(),
     };
-    let outcome = session::run(&mut on_bus, port, &session)?;
+    let log = candump
+        .map(|target| {
+            FrameLog::create(target, config.mode, rate_hz).map_err(|e| {
+                anyhow::anyhow!("--candump {}: cannot create: {e}", target.path.display())
+            })
+        })
+        .transpose()?;
+    let mut recorded = Recorded::new(&mut on_bus, log);
+    let outcome = session::run(&mut recorded, port, &session);
+    let logged = recorded.finish();
+    let outcome = outcome?;
+    logged.map_err(|e| anyhow::anyhow!("--candump: cannot write: {e}"))?;
     let summary = side.assessment.clone().finish();
     Ok(FccReport {
         scenario: loaded.scenario.name.clone(),

@@ -13,14 +13,16 @@
 //! - [`session`]: the one session loop, parameterised by the side
 //!   ([`session::SessionSide`]): pacing (lockstep or real time), the wait for the partner's
 //!   frames, the deadline checks and the report.
+//! - [`recorded`]: a session side with a candump frame log of everything it sends and takes.
 //!
 //! Dependencies run one way: [`Mode`] here, below [`clock`] and [`timing`], below [`link`] and
-//! [`report`], below [`session`].
+//! [`report`], below [`session`], below [`recorded`].
 
 use serde::{Deserialize, Serialize};
 
 pub mod clock;
 pub mod link;
+pub mod recorded;
 pub mod report;
 pub mod session;
 pub mod timing;

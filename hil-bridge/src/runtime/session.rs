@@ -199,6 +199,12 @@ pub trait SessionSide {
     /// `arrival_ns`; the side may move `schedule` to follow the partner's.
     fn follow(&mut self, _schedule: &mut Schedule, _j: u64, _arrival_ns: u64) {}
 
+    /// The partner's frames the start handshake handed to the side's node (the first cycle's,
+    /// which the loop never sees), taken once, for a frame log; none by default.
+    fn handshake_frames(&mut self) -> Vec<Frame> {
+        Vec::new()
+    }
+
     /// The assemblers' frame counters.
     fn frame_counters(&self) -> FrameCounters;
 

@@ -43,6 +43,11 @@ pub struct HilArgs {
     /// Directory for summary.json.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Also write every bus frame of the session, both directions, in candump `-l` format
+    /// (lockstep: at the cycle's simulated time, as `ftc run --candump`; real time: at the
+    /// monotonic send or receive time).
+    #[arg(long, value_name = "FILE")]
+    pub candump: Option<PathBuf>,
     /// Seconds to wait for the FCC's first frame.
     #[arg(long, default_value_t = 30.0)]
     pub start_timeout_s: f64,
@@ -103,6 +108,9 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
     if let Some(dir) = &args.out {
         ftc_scenario::output::prepare_dir(dir, "--out")?;
     }
+    if let Some(path) = &args.candump {
+        ftc_scenario::output::prepare_file(path, "--candump")?;
+    }
     let viz = args.live.viz_config()?;
     let config = HostSessionConfig {
         mode: args.mode.into(),
@@ -120,6 +128,10 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
             loaded: &loaded,
             config,
             bus: args.bus.describe(),
+            candump: args
+                .candump
+                .as_deref()
+                .map(|path| args.bus.log_target(path)),
         },
     )?;
     if let Some(path) = &args.fcc_report {

@@ -31,6 +31,7 @@ use ftc_scenario::error::InputError;
 use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::runtime::clock::{lock_memory_for_realtime, now_ns, Schedule};
 use hil_bridge::runtime::link::{BusPort, Link};
+use hil_bridge::runtime::recorded::{FrameLog, LogTarget, Recorded};
 use hil_bridge::runtime::report::{Budget, TimingReport};
 use hil_bridge::runtime::session::{
     self, Role, SessionConfig, SessionError, SessionSide, Start, WarmUp, WARMUP_CYCLES,
@@ -255,13 +256,21 @@ pub struct HostSession<'a> {
     pub config: HostSessionConfig,
     /// The bus, for the summary.
     pub bus: String,
+    /// Where every frame of the session goes in candump `-l` format, if anywhere.
+    pub candump: Option<LogTarget>,
 }
 
 impl SessionOnBus for HostSession<'_> {
     type Output = HilSummary;
 
     fn run<P: BusPort>(self, port: P) -> anyhow::Result<HilSummary> {
-        run(port, self.loaded, &self.config, self.bus)
+        run(
+            port,
+            self.loaded,
+            &self.config,
+            self.bus,
+            self.candump.as_ref(),
+        )
     }
 }
 
@@ -358,6 +367,7 @@ pub fn run<P: BusPort>(
     loaded: &LoadedScenario,
     config: &HostSessionConfig,
     bus: String,
+    candump: Option<&LogTarget>,
 ) -> anyhow::Result<HilSummary> {
     if config.mode == Mode::Realtime {
         lock_memory_for_realtime("ftc hil");
@@ -389,7 +399,18 @@ pub fn run<P: BusPort>(
         start_timeout_ns: config.start_timeout_ns,
         period_ns: Schedule::period_ns_at(rate_hz),
     };
-    let outcome = session::run(&mut on_bus, port, &session)?;
+    let log = candump
+        .map(|target| {
+            FrameLog::create(target, config.mode, rate_hz).map_err(|e| {
+                anyhow::anyhow!("--candump {}: cannot create: {e}", target.path.display())
+            })
+        })
+        .transpose()?;
+    let mut recorded = Recorded::new(&mut on_bus, log);
+    let outcome = session::run(&mut recorded, port, &session);
+    let logged = recorded.finish();
+    let outcome = outcome?;
+    logged.map_err(|e| anyhow::anyhow!("--candump: cannot write: {e}"))?;
     let panel_faults = std::mem::take(&mut on_bus.panel_faults);
     drop(on_bus);
     Ok(HilSummary {
