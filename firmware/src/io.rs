@@ -10,6 +10,8 @@ use crate::control::autopilot::{ModeSelection, PilotInputs};
 use crate::control::reconfiguration::{ChannelReconfiguration, Stage};
 use crate::control::VirtualCommands;
 use crate::fdd;
+use crate::fdd::sensors::relations::RELATION_COUNT;
+use crate::fdd::sensors::{SensorStatus, SENSOR_COUNT};
 use crate::inputs::PerInput;
 use crate::time::Instant;
 
@@ -94,6 +96,9 @@ pub struct InputQuality {
     pub positions_missing: u8,
     /// Pilot inputs or modes were not finite and were read as neutral / kept.
     pub pilot_rejected: bool,
+    /// Bit k set: flight sensor k ([`crate::fdd::sensors::FlightSensor::ALL`]) is flown on
+    /// its analytical estimate this cycle.
+    pub synthetic: u16,
 }
 
 /// What the FCC is doing, for the cockpit's fault monitoring display.
@@ -120,6 +125,18 @@ pub struct FccStatus {
     pub saturated: PerInput<bool>,
     /// Input data quality.
     pub quality: InputQuality,
+    /// Per flight sensor, in [`crate::fdd::sensors::FlightSensor::ALL`] order: the
+    /// system-wide monitoring's verdict.
+    pub sensors: [SensorStatus; SENSOR_COUNT],
+    /// The flight-sensor relations that indicate, confirmed (bits of
+    /// [`crate::fdd::sensors::relations::Relation::bit`]).
+    pub sensor_decision: u8,
+    /// The indicating relations match no sensor's signature or several: every sensor they
+    /// read is suspected and flown as measured.
+    pub sensor_unexplained: bool,
+    /// Each flight-sensor relation's residual and threshold this cycle, in
+    /// [`crate::fdd::sensors::relations::Relation::ALL`] order (units in that module's table).
+    pub sensor_relations: [(f32, f32); RELATION_COUNT],
     /// True when commands are held: data stale past the limit, no valid data yet, or a
     /// failed solve.
     pub degraded: bool,

@@ -29,6 +29,7 @@
 use std::path::Path;
 
 use fcc::fdd::config::{ActuatorModelConfig, IsolationConfig, SignatureFault};
+use fcc::fdd::sensors::{FlightSensor, RelationConfig, SensorMonitorConfig};
 use fcc::fdd::{ChannelConfig, EvaluatorConfig, FddConfig};
 use fcc::inputs::Input;
 use serde::{Deserialize, Serialize};
@@ -212,6 +213,100 @@ pub struct FddFile {
     /// The isolation scheme.
     #[serde(default)]
     pub isolation: IsolationFile,
+    /// The system-wide monitoring of the flight sensors (absent: the standard one).
+    #[serde(default)]
+    pub flight_sensors: Option<FlightSensorsFile>,
+}
+
+/// `[flight_sensors]`: the flight-sensor monitoring, each key optional over
+/// [`SensorMonitorConfig::standard`].
+///
+/// ```toml
+/// [flight_sensors]
+/// enabled = true
+/// relations = { gyro_bias_rad_s = 0.002, flight_path_rad = 0.06 }
+///
+/// [[flight_sensors.sensor]]
+/// name = "alpha"
+/// noise_sigma = 0.003
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightSensorsFile {
+    /// False: readings are flown as they come, nothing isolated or replaced.
+    #[serde(default = "enabled_by_default")]
+    pub enabled: bool,
+    /// The relations' thresholds and filters.
+    #[serde(default)]
+    pub relations: RelationConfig,
+    /// Per-sensor signal checks that differ from the standard.
+    #[serde(default)]
+    pub sensor: Vec<SensorSignalFile>,
+}
+
+fn enabled_by_default() -> bool {
+    true
+}
+
+/// `[[flight_sensors.sensor]]`: one sensor's signal checks.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorSignalFile {
+    /// The sensor, by its scenario name (`pitch_rate`, `alpha`, ...).
+    pub name: String,
+    /// Its nominal noise standard deviation (0 disables the frozen and noise checks).
+    #[serde(default)]
+    pub noise_sigma: Option<f32>,
+    /// How long an unchanged reading takes to be stuck (s).
+    #[serde(default)]
+    pub frozen_s: Option<f32>,
+    /// The noise factor that is a noise increase.
+    #[serde(default)]
+    pub noise_factor: Option<f32>,
+}
+
+impl FlightSensorsFile {
+    fn resolve(&self) -> Result<SensorMonitorConfig, String> {
+        let mut config = SensorMonitorConfig::standard();
+        config.enabled = self.enabled;
+        config.relations = self.relations;
+        for entry in &self.sensor {
+            let sensor = FlightSensor::ALL
+                .into_iter()
+                .find(|s| s.name() == entry.name)
+                .ok_or_else(|| {
+                    let names: Vec<&str> = FlightSensor::ALL.iter().map(|s| s.name()).collect();
+                    format!(
+                        "flight_sensors: unknown sensor `{}` (one of {})",
+                        entry.name,
+                        names.join(", ")
+                    )
+                })?;
+            let signal = &mut config.signals[sensor.index()];
+            signal.noise_sigma = entry.noise_sigma.unwrap_or(signal.noise_sigma);
+            signal.frozen_s = entry.frozen_s.unwrap_or(signal.frozen_s);
+            signal.noise_factor = entry.noise_factor.unwrap_or(signal.noise_factor);
+        }
+        Ok(config)
+    }
+
+    /// The section that declares `config` in full.
+    fn of(config: &SensorMonitorConfig) -> FlightSensorsFile {
+        FlightSensorsFile {
+            enabled: config.enabled,
+            relations: config.relations,
+            sensor: FlightSensor::ALL
+                .iter()
+                .zip(config.signals.iter())
+                .map(|(s, c)| SensorSignalFile {
+                    name: s.name().to_owned(),
+                    noise_sigma: Some(c.noise_sigma),
+                    frozen_s: Some(c.frozen_s),
+                    noise_factor: Some(c.noise_factor),
+                })
+                .collect(),
+        }
+    }
 }
 
 fn default_signal_timeout() -> f32 {
@@ -274,11 +369,16 @@ impl FddFile {
                 IsolationConfig::Weak { faults }
             }
         };
+        let sensors = match &self.flight_sensors {
+            Some(section) => section.resolve().map_err(invalid)?,
+            None => SensorMonitorConfig::standard(),
+        };
         let config = FddConfig {
             ts_s: self.ts_s,
             channels,
             isolation,
             signal_timeout_s: self.signal_timeout_s,
+            sensors,
         };
         config.validate().map_err(|e| invalid(e.to_string()))?;
         Ok(config)
@@ -327,6 +427,7 @@ impl FddFile {
             defaults: ChannelValues::default(),
             channel,
             isolation,
+            flight_sensors: Some(FlightSensorsFile::of(&config.sensors)),
         }
     }
 }

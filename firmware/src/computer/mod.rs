@@ -1,10 +1,11 @@
 //! The fixed-step flight control computer: one [`FlightControlComputer::step`] per cycle runs
 //! the whole chain of the source document's Fig. 1 and section 3.1.2:
 //!
-//! 1. input validation (`validation.rs`): every measurement group (rates, attitude, air data,
-//!    actuator positions) is checked for NaN and range; a bad group holds its last good value,
-//!    and after [`FccConfig::max_stale_cycles`] the computer degrades (holds its commands) and
-//!    says so in [`crate::io::FccStatus`];
+//! 1. the flight-sensor monitoring ([`crate::fdd::sensors`]) and input validation
+//!    (`validation.rs`): each flight sensor is checked, by its own signal and by analytical
+//!    redundancy, and a lost or isolated one replaced by its estimate; a quantity with no
+//!    source left is held, and after [`FccConfig::max_stale_cycles`] the computer degrades
+//!    (holds its commands) and says so in [`crate::io::FccStatus`];
 //! 2. fault monitoring ([`crate::fdd::FddSystem::observe`]) on the measured positions, with
 //!    the rudder's stops where the ratio changer has them at the measured airspeed;
 //! 3. reconfiguration ([`crate::control::reconfiguration`]) from the channels' verdicts;
@@ -26,6 +27,7 @@ use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition}
 use crate::control::ndi::RateController;
 use crate::control::reconfiguration::{self, ChannelHealth, FaultEstimate, Reconfiguration, Stage};
 use crate::control::VirtualCommands;
+use crate::fdd::sensors::FlightSensorMonitor;
 use crate::fdd::{self, FddSystem};
 use crate::inputs::{mean_over, Input, PerInput};
 use crate::io::{FccInputs, FccOutputs, FccStatus, InputQuality};
@@ -45,6 +47,7 @@ pub struct FlightControlComputer {
     ts_s: f32,
     max_stale_cycles: u32,
     fdd: FddSystem,
+    sensors: FlightSensorMonitor,
     ndi: RateController,
     distribution: ControlDistribution,
     reconfiguration: Reconfiguration,
@@ -87,6 +90,8 @@ impl FlightControlComputer {
             return Err(FccConfigError::FddSampleTime);
         }
         let fdd = FddSystem::new(&config.fdd).map_err(FccConfigError::Fdd)?;
+        let sensors = FlightSensorMonitor::new(&config.fdd.sensors, ts_s)
+            .map_err(|e| FccConfigError::Fdd(fdd::ConfigError::Sensors(e)))?;
         let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
         let neutral = PerInput::from_fn(reconfiguration::neutral);
         let distribution = ControlDistribution::new(
@@ -110,12 +115,17 @@ impl FlightControlComputer {
             passes: 0,
             saturated: PerInput::splat(false),
             quality: InputQuality::default(),
+            sensors: *sensors.statuses(),
+            sensor_decision: 0,
+            sensor_unexplained: false,
+            sensor_relations: sensors.relations(),
             degraded: true,
         };
         Ok(FlightControlComputer {
             ts_s,
             max_stale_cycles: config.max_stale_cycles,
             fdd,
+            sensors,
             ndi,
             distribution,
             reconfiguration,
@@ -142,7 +152,8 @@ impl FlightControlComputer {
 
     /// Runs one cycle at `now`.
     pub fn step(&mut self, now: Instant, inputs: &FccInputs) -> &FccOutputs {
-        self.inputs.update(inputs);
+        let readings = *self.sensors.update(now, &inputs.measurements);
+        self.inputs.update(inputs, &readings);
         self.narrow_travel();
         self.monitor(now, &inputs.measurements.actuator_positions);
         let control = self.control(now, &inputs.pilot);
@@ -327,6 +338,10 @@ impl FlightControlComputer {
             passes: status_passes,
             saturated: status_saturated,
             quality,
+            sensors,
+            sensor_decision,
+            sensor_unexplained,
+            sensor_relations,
             degraded: status_degraded,
         } = &mut self.output.status;
         *status_now = now;
@@ -338,6 +353,10 @@ impl FlightControlComputer {
         *status_passes = passes;
         *status_saturated = saturated;
         *quality = self.inputs.quality;
+        *sensors = *self.sensors.statuses();
+        *sensor_decision = self.sensors.decision();
+        *sensor_unexplained = self.sensors.unexplained();
+        *sensor_relations = self.sensors.relations();
         *status_degraded = degraded;
         &self.output
     }
@@ -410,9 +429,19 @@ mod tests {
         for _ in 0..50 {
             assert!(!step(&mut fcc, &good).status.degraded);
         }
-        // Rates lost: held for max_stale_cycles (20 at 100 Hz), then degraded.
+        // Rates lost: flown on their estimate from the attitude, never degraded.
         let mut lost = good;
         lost.measurements.body_rates_rad_s = [f32::NAN; 3];
+        for _ in 1..=25_u32 {
+            let out = step(&mut fcc, &lost);
+            assert_eq!(out.status.quality.rates.stale_cycles, 0);
+            assert_eq!(out.status.quality.synthetic, 0b111);
+            assert!(!out.status.degraded);
+        }
+        assert!(!step(&mut fcc, &good).status.degraded);
+        // Rates and attitude lost: no source of either is left; held for max_stale_cycles (20
+        // at 100 Hz), then degraded.
+        lost.measurements.attitude_rad = [f32::NAN; 3];
         for n in 1..=25_u32 {
             let out = step(&mut fcc, &lost);
             assert_eq!(out.status.quality.rates.stale_cycles, n);

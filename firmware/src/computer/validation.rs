@@ -1,13 +1,15 @@
-//! Input validation, the first step of every cycle: each measurement group (rates, attitude,
-//! air data, actuator positions) is checked for NaN and range, and the pilot's inputs and
-//! modes for NaN. A bad group holds its last good value and counts how long it has been bad
-//! ([`Freshness`]), so that the computer can degrade once one is stale past its limit; a bad
-//! mode selection keeps the last good one. Nothing here can fail or panic: whatever bits
-//! arrive, the values the rest of the cycle reads are finite or the documented initial NaN of
-//! air data never received.
+//! Input validation, the first step of every cycle: the flight sensors' values come from the
+//! flight-sensor monitor ([`crate::fdd::sensors`]), which checks each sensor for NaN and range
+//! and replaces a lost or isolated one by its analytical estimate, or holds it where no source
+//! is left; each group (rates, attitude, air data) counts how long its stalest sensor has been
+//! held ([`Freshness`]), so that the computer degrades only once a group has had no source
+//! past its limit. The actuator positions are checked for NaN and range here, the pilot's
+//! inputs and modes for NaN; a bad mode selection keeps the last good one. Nothing here can
+//! fail or panic: whatever bits arrive, the values the rest of the cycle reads are finite or
+//! the documented initial NaN of air data never received.
 
 use crate::control::autopilot::{LateralMode, LongitudinalMode, ModeSelection, ThrustMode};
-use crate::control::effectiveness::FlightCondition;
+use crate::fdd::sensors::{FlightSensor, FlightSensor as S, SensorReadings};
 use crate::inputs::{PerInput, ACTUATORS};
 use crate::io::{FccInputs, Freshness, InputQuality, Measurements};
 
@@ -55,15 +57,6 @@ pub(super) struct InputValidation {
 }
 
 impl Freshness {
-    fn update(&mut self, good: bool) {
-        if good {
-            self.stale_cycles = 0;
-            self.ever_valid = true;
-        } else {
-            self.stale_cycles = self.stale_cycles.saturating_add(1);
-        }
-    }
-
     /// True if the group never had a good value, or has had none for over `limit` cycles.
     pub(super) fn stale(self, limit: u32) -> bool {
         !self.ever_valid || self.stale_cycles > limit
@@ -98,9 +91,9 @@ impl InputValidation {
         }
     }
 
-    /// Validates one cycle's inputs.
-    pub(super) fn update(&mut self, inputs: &FccInputs) {
-        self.measurements(&inputs.measurements);
+    /// Validates one cycle's inputs, the flight sensors as the monitor gives them.
+    pub(super) fn update(&mut self, inputs: &FccInputs, readings: &SensorReadings) {
+        self.measurements(&inputs.measurements, readings);
         let mut pilot_rejected = false;
         if modes_finite(&inputs.modes) {
             self.modes = inputs.modes;
@@ -125,51 +118,36 @@ impl InputValidation {
         q.rates.stale(limit) || q.attitude.stale(limit) || q.air_data.stale(limit)
     }
 
-    /// Checks each measurement group, keeping the good ones.
-    fn measurements(&mut self, m: &Measurements) {
-        let rates_ok =
-            all_finite(&m.body_rates_rad_s) && m.body_rates_rad_s.iter().all(|r| r.abs() < 3.0);
-        if rates_ok {
-            self.good.rates = m.body_rates_rad_s;
-        }
-        self.quality.rates.update(rates_ok);
-
-        let [phi, theta, psi] = m.attitude_rad;
-        let attitude_ok = all_finite(&m.attitude_rad)
-            && phi.abs() <= core::f32::consts::PI
-            && theta.abs() <= core::f32::consts::FRAC_PI_2
-            && psi.abs() <= 2.0 * core::f32::consts::PI;
-        if attitude_ok {
-            self.good.attitude = m.attitude_rad;
-        }
-        self.quality.attitude.update(attitude_ok);
-
-        let air = AirData {
-            tas: m.true_airspeed_mps,
-            cas: m.calibrated_airspeed_mps,
-            mach: m.mach,
-            altitude: m.altitude_m,
-            vertical_speed: m.vertical_speed_mps,
-            alpha: m.alpha_rad,
-            beta: m.beta_rad,
+    /// Takes each flight sensor's value from the monitor's readings (the measurement, its
+    /// analytical estimate, or held), and checks the actuator positions.
+    fn measurements(&mut self, m: &Measurements, readings: &SensorReadings) {
+        let v = |s: FlightSensor| readings.get(s);
+        self.good.rates = [v(S::RollRate), v(S::PitchRate), v(S::YawRate)];
+        self.good.attitude = [v(S::Roll), v(S::Pitch), v(S::Heading)];
+        self.good.air = AirData {
+            tas: v(S::TrueAirspeed),
+            cas: v(S::CalibratedAirspeed),
+            mach: v(S::Mach),
+            altitude: v(S::Altitude),
+            vertical_speed: v(S::VerticalSpeed),
+            alpha: v(S::Alpha),
+            beta: v(S::Beta),
         };
-        let air_ok = all_finite(&[
-            air.tas,
-            air.cas,
-            air.mach,
-            air.altitude,
-            air.vertical_speed,
-            air.alpha,
-            air.beta,
-        ]) && air.alpha.abs() < 0.6
-            && air.beta.abs() < 0.6
-            && air.vertical_speed.abs() < 200.0
-            && (0.0..400.0).contains(&air.cas)
-            && FlightCondition::from_air_data(air.mach, air.altitude, air.tas).is_ok();
-        if air_ok {
-            self.good.air = air;
-        }
-        self.quality.air_data.update(air_ok);
+        self.quality.rates = group(readings, &[S::RollRate, S::PitchRate, S::YawRate]);
+        self.quality.attitude = group(readings, &[S::Roll, S::Pitch, S::Heading]);
+        self.quality.air_data = group(
+            readings,
+            &[
+                S::TrueAirspeed,
+                S::CalibratedAirspeed,
+                S::Mach,
+                S::Altitude,
+                S::VerticalSpeed,
+                S::Alpha,
+                S::Beta,
+            ],
+        );
+        self.quality.synthetic = readings.synthetic;
 
         let mut missing = 0_u8;
         let lanes = self
@@ -189,6 +167,21 @@ impl InputValidation {
         }
         self.quality.positions_missing = missing;
     }
+}
+
+/// A group is as fresh as its stalest sensor.
+fn group(readings: &SensorReadings, sensors: &[FlightSensor]) -> Freshness {
+    let mut freshness = Freshness {
+        stale_cycles: 0,
+        ever_valid: true,
+    };
+    for s in sensors {
+        let i = s.index();
+        let held = readings.held_cycles.get(i).copied().unwrap_or(u32::MAX);
+        freshness.stale_cycles = freshness.stale_cycles.max(held);
+        freshness.ever_valid &= readings.ever_valid.get(i).copied().unwrap_or(false);
+    }
+    freshness
 }
 
 /// True if every target the modes hold is a number.

@@ -279,7 +279,7 @@ impl FlightCondition {
 }
 
 /// ISA pressure (Pa) and temperature (K) at pressure altitude `h` (m), up to 20 km.
-fn isa(h: f32) -> (f32, f32) {
+pub(crate) fn isa(h: f32) -> (f32, f32) {
     if h <= 11_000.0 {
         let t = 288.15 - 0.0065 * h;
         (101_325.0 * libm::powf(t / 288.15, 5.255_88), t)

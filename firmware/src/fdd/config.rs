@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 use crate::fdd::decision::{DecisionVector, SignatureError, SignatureMatrix, MAX_SIGNATURES};
 use crate::fdd::evaluation::{EvaluatorError, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::ID_CAPACITY;
+use crate::fdd::sensors::{SensorConfigError, SensorMonitorConfig};
 use crate::fdd::MAX_CHANNELS;
 use crate::inputs::{ActuatorSpec, Input, InputKind};
 
@@ -143,6 +144,8 @@ pub struct FddConfig {
     /// How long a channel's position may be missing before it counts as a fault indication
     /// (a silent actuator node is a failed actuator) (s).
     pub signal_timeout_s: f32,
+    /// The system-wide monitoring of the flight sensors.
+    pub sensors: SensorMonitorConfig,
 }
 
 /// Why a configuration was refused. Variants that concern one channel carry its input.
@@ -171,6 +174,8 @@ pub enum ConfigError {
     SignatureInput(Input),
     /// The signal timeout is negative or not finite.
     SignalTimeout,
+    /// The flight-sensor monitoring's declaration is invalid.
+    Sensors(SensorConfigError),
 }
 
 impl core::fmt::Display for ConfigError {
@@ -206,6 +211,7 @@ impl core::fmt::Display for ConfigError {
             ConfigError::SignalTimeout => {
                 f.write_str("signal_timeout_s must be non-negative and finite")
             }
+            ConfigError::Sensors(e) => write!(f, "{e}"),
         }
     }
 }
@@ -357,6 +363,7 @@ impl FddConfig {
             channels,
             isolation: IsolationConfig::Strong,
             signal_timeout_s: 0.1,
+            sensors: SensorMonitorConfig::standard(),
         }
     }
 
@@ -383,6 +390,7 @@ impl FddConfig {
         if !finite_non_negative(self.signal_timeout_s) {
             return Err(ConfigError::SignalTimeout);
         }
+        self.sensors.validate().map_err(ConfigError::Sensors)?;
         self.signature_matrix().map(|_| ())
     }
 

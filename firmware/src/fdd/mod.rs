@@ -21,6 +21,7 @@ pub mod decision;
 pub mod evaluation;
 pub mod identification;
 pub mod residual;
+pub mod sensors;
 pub mod supervision;
 pub mod system;
 

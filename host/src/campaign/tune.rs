@@ -167,6 +167,7 @@ pub fn evaluate(channel: &ChannelConfig, ts_s: f32, recordings: &[Recording]) ->
         channels,
         isolation: IsolationConfig::Strong,
         signal_timeout_s: 0.1,
+        sensors: fcc::fdd::sensors::SensorMonitorConfig::standard(),
     };
     let input = channel.input;
     let period_us = (f64::from(ts_s) * 1e6).round() as u64;
