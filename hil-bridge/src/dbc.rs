@@ -84,6 +84,9 @@ fn comment(spec: &MessageSpec) -> String {
         MessageClass::Monitor if spec.id == crate::wire::EVALUATION_ID => {
             "FCC fault monitoring, round robin: input k mod 24 in cycle k; its monitoring state, reconfiguration stage, saturation, decision i_k, and log10 of theta and J_th (raw -32767 = 0, -32768 = no channel)".into()
         }
+        MessageClass::Monitor if spec.id == crate::wire::SENSOR_MONITOR_ID => {
+            "FCC flight-sensor monitoring, round robin: sensor k mod 16 in cycle k; its state, flown on its analytical estimate, identified fault type, whether the sensor relations indicate a fault no single sensor explains, and the fault's value (IEEE 754: bias or drift rate in the sensor's SI unit, stuck reading, noise factor)".into()
+        }
         MessageClass::Monitor => {
             "FCC fault identification, round robin: input k mod 24 in cycle k; identified type, confidence, value (stuck position or amplitude in rad or throttle fraction, runaway rate in rad/s, or remaining efficiency) and oscillation frequency".into()
         }
@@ -206,6 +209,24 @@ fn write_value_tables(out: &mut String) -> std::fmt::Result {
                 "VAL_ {} node_state 3 \"failed\" 2 \"degraded\" 1 \"operational\" 0 \"initialising\" ;",
                 spec.id
             )?,
+            MessageClass::Monitor if spec.id == crate::wire::SENSOR_MONITOR_ID => {
+                let sensors: std::vec::Vec<String> = fcc::fdd::sensors::FlightSensor::ALL
+                    .iter()
+                    .rev()
+                    .map(|s| std::format!("{} \"{}\"", s.index(), s.name()))
+                    .collect();
+                writeln!(out, "VAL_ {} sensor {} ;", spec.id, sensors.join(" "))?;
+                writeln!(
+                    out,
+                    "VAL_ {} sensor_state 2 \"isolated\" 1 \"suspected\" 0 \"healthy\" ;",
+                    spec.id
+                )?;
+                writeln!(
+                    out,
+                    "VAL_ {} fault_type 5 \"loss_of_signal\" 4 \"noise_increase\" 3 \"stuck\" 2 \"drift\" 1 \"bias\" 0 \"none\" ;",
+                    spec.id
+                )?;
+            }
             MessageClass::Monitor => {
                 let inputs: std::vec::Vec<String> = fcc::inputs::Input::ALL
                     .iter()

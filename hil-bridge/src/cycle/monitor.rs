@@ -1,17 +1,19 @@
 //! The FCC's report to the cockpit's displays: the two status frames (the fault indication of
-//! every channel, the reconfiguration stage and cycle; ids 330, 331) and the two monitor
-//! frames that go round robin (one input's evaluation and identified fault a cycle; ids 332,
-//! 333), with every node's heartbeat (ids 2000–2006), and the [`MonitorAssembler`] with which
-//! the aircraft side reads them back into a [`MonitorTable`].
+//! every channel, the reconfiguration stage and cycle; ids 330, 331) and the three monitor
+//! frames that go round robin (one input's evaluation and identified fault a cycle, ids 332,
+//! 333; one flight sensor's state and identified fault, id 334), with every node's heartbeat
+//! (ids 2000–2006), and the [`MonitorAssembler`] with which the aircraft side reads them back
+//! into a [`MonitorTable`].
 
 use fcc::control::reconfiguration::Stage;
+use fcc::fdd::sensors::{FlightSensor, SENSOR_COUNT};
 use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 
 use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
 use crate::wire::{
     scaling, stage_code, stage_of, Body, ChannelIndication, Evaluation, Frame, Identification,
-    Message, Node, NodeState, Repr, MONITOR_FRAMES, STATUS_FRAMES,
+    Message, Node, NodeState, Repr, SensorReport, MONITOR_FRAMES, STATUS_FRAMES,
 };
 
 /// Rows a [`MonitorAssembler`] collects: the fault states, the status, the two monitor frames
@@ -72,6 +74,12 @@ pub fn encode_status(status: &StatusReport, counter: u8) -> [Frame; STATUS_FRAME
     ]
 }
 
+/// The flight sensor whose identification the frames of cycle `cycle` carry: k mod 16.
+pub fn monitored_sensor(cycle: u64) -> FlightSensor {
+    let index = (cycle % SENSOR_COUNT as u64) as usize;
+    FlightSensor::from_index(index).unwrap_or(FlightSensor::RollRate)
+}
+
 /// The input whose monitoring the frames of cycle `cycle` carry: k mod 24, so the whole table
 /// goes every 24 cycles.
 pub fn monitored_input(cycle: u64) -> Input {
@@ -79,8 +87,9 @@ pub fn monitored_input(cycle: u64) -> Input {
     Input::from_index(index).unwrap_or(Input::AileronOuterLeft)
 }
 
-/// The two monitor frames of cycle `cycle` (ids 332, 333): the evaluation and the identified
-/// fault of [`monitored_input`]`(cycle)`, from the FCC's status.
+/// The three monitor frames of cycle `cycle` (ids 332, 333, 334): the evaluation and the
+/// identified fault of [`monitored_input`]`(cycle)` and the monitoring of
+/// [`monitored_sensor`]`(cycle)`, from the FCC's status.
 pub fn encode_monitor(status: &fcc::FccStatus, cycle: u64, counter: u8) -> [Frame; MONITOR_FRAMES] {
     let input = monitored_input(cycle);
     let channel = status.channels[input];
@@ -114,7 +123,30 @@ pub fn encode_monitor(status: &fcc::FccStatus, cycle: u64, counter: u8) -> [Fram
             body: Body::Identification(identification),
         }
         .emit(),
+        Repr {
+            message: Message::SENSOR_MONITOR,
+            counter,
+            body: Body::SensorMonitor(sensor_report(status, cycle)),
+        }
+        .emit(),
     ]
+}
+
+fn sensor_report(status: &fcc::FccStatus, cycle: u64) -> SensorReport {
+    let sensor = monitored_sensor(cycle);
+    let row = status
+        .sensors
+        .get(sensor.index())
+        .copied()
+        .unwrap_or_default();
+    SensorReport {
+        sensor,
+        state: row.state,
+        synthetic: status.quality.synthetic & (1 << sensor.index()) != 0,
+        fault_type: row.identified.map(|f| f.fault_type),
+        unexplained: status.sensor_unexplained,
+        value: row.identified.map_or(0.0, |f| f.value),
+    }
 }
 
 /// The heartbeat of `node` (ids 2000–2006).
@@ -136,6 +168,13 @@ pub struct ChannelMonitor {
     pub identification: Option<Identification>,
 }
 
+/// One flight sensor's row of the fault monitoring display: its last `FDD_SENSOR_MONITOR`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SensorMonitor {
+    /// The last report received for it, if any (up to 16 cycles old).
+    pub report: Option<SensorReport>,
+}
+
 /// The FCC's fault monitoring as the aircraft side (the cockpit's displays) has it from the
 /// bus: every input's last monitor frames, the fault states and stage of the last status
 /// frames, the FCC's node state.
@@ -151,6 +190,10 @@ pub struct MonitorTable {
     pub fcc_cycle: Option<u32>,
     /// The FCC's state from its last heartbeat.
     pub fcc_state: Option<NodeState>,
+    /// Per flight sensor, in [`FlightSensor::ALL`] order.
+    pub sensors: [SensorMonitor; SENSOR_COUNT],
+    /// The last sensor report said the flight-sensor decision is unexplained.
+    pub sensor_unexplained: bool,
 }
 
 impl Default for MonitorTable {
@@ -161,6 +204,8 @@ impl Default for MonitorTable {
             stage: Stage::Nominal,
             fcc_cycle: None,
             fcc_state: None,
+            sensors: [SensorMonitor::default(); SENSOR_COUNT],
+            sensor_unexplained: false,
         }
     }
 }
@@ -182,6 +227,12 @@ impl MonitorTable {
             Body::Evaluation(e) => self.channels[e.input].evaluation = Some(*e),
             Body::Identification(i) => self.channels[i.input].identification = Some(*i),
             Body::Heartbeat(state) => self.fcc_state = Some(*state),
+            Body::SensorMonitor(report) => {
+                if let Some(row) = self.sensors.get_mut(report.sensor.index()) {
+                    row.report = Some(*report);
+                }
+                self.sensor_unexplained = report.unexplained;
+            }
             Body::Short3(_) | Body::Float(_) => {}
         }
     }
@@ -196,7 +247,8 @@ pub struct MonitorCycle {
     pub stale: MessageMask,
 }
 
-/// Collects the FCC's status (330, 331), monitor (332, 333) and heartbeat (2000) frames into a
+/// Collects the FCC's status (330, 331), monitor (332, 333, 334) and heartbeat (2000) frames
+/// into a
 /// [`MonitorTable`]: the aircraft side's (the cockpit displays') view of the FCC.
 #[derive(Clone, Copy, Debug)]
 pub struct MonitorAssembler {

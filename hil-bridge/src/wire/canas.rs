@@ -56,6 +56,10 @@ pub enum DataType {
     /// User-defined: one input's identified fault in bytes 2..8 (input, type, value,
     /// frequency), counter in byte 0 (packed layout).
     Identification = 104,
+    /// User-defined: one flight sensor's monitoring in bytes 2..8 (sensor; state, synthetic
+    /// flag, fault type and the unexplained flag; value as IEEE 754), counter in byte 0
+    /// (packed layout).
+    SensorMonitor = 105,
 }
 
 impl DataType {
@@ -69,6 +73,7 @@ impl DataType {
             102 => Some(DataType::FccStatus),
             103 => Some(DataType::Evaluation),
             104 => Some(DataType::Identification),
+            105 => Some(DataType::SensorMonitor),
             _ => None,
         }
     }
@@ -86,6 +91,7 @@ impl DataType {
                 | DataType::ChannelStates
                 | DataType::Evaluation
                 | DataType::Identification
+                | DataType::SensorMonitor
         )
     }
 }

@@ -1,12 +1,13 @@
 //! The enumerated codes the FCC's status and monitor frames carry, each with its encoder
 //! beside its decoder: the per-channel fault indication (two bits), the monitoring state and
 //! the fault type (three bits each), the reconfiguration stage (three bits, and a byte in
-//! `FCC_STATUS`).
+//! `FCC_STATUS`), a flight sensor's state (two bits) and identified fault type (three bits).
 //!
 //! Every decoder answers `None` for a code with no meaning, so a parser can reject the frame;
 //! every encoder writes only codes its decoder accepts.
 
 use fcc::control::reconfiguration::Stage;
+use fcc::fdd::sensors::{SensorFaultType, SensorState};
 use fcc::health::{FaultType, HealthState as MonitoringState};
 
 /// What `FCC_FAULT_STATES` indicates for one input's channel, in two bits: the summary of the
@@ -120,6 +121,43 @@ pub(crate) const fn fault_type_of(code: u8) -> Option<Option<FaultType>> {
         5 => Some(FaultType::EngineFailure),
         _ => return None,
     })
+}
+
+/// The two-bit code of a flight sensor's state (`FCC_SENSOR_STATES`): 0 healthy, 1 suspected,
+/// 2 isolated; 3 has no meaning.
+pub(crate) const fn sensor_state_code(state: SensorState) -> u64 {
+    match state {
+        SensorState::Healthy => 0,
+        SensorState::Suspected => 1,
+        SensorState::Isolated => 2,
+    }
+}
+
+/// The state of a two-bit sensor state code ([`sensor_state_code`] reversed).
+pub(crate) const fn sensor_state_of(code: u64) -> Option<SensorState> {
+    match code & 0b11 {
+        0 => Some(SensorState::Healthy),
+        1 => Some(SensorState::Suspected),
+        2 => Some(SensorState::Isolated),
+        _ => None,
+    }
+}
+
+/// The three-bit code of an identified sensor fault type (0: none; 1..5 as
+/// [`SensorFaultType::code`]).
+pub(crate) const fn sensor_fault_code(fault: Option<SensorFaultType>) -> u8 {
+    match fault {
+        Some(f) => f.code(),
+        None => 0,
+    }
+}
+
+/// The fault type of a three-bit code: `Some(None)` for 0, `None` for a code with no meaning.
+pub(crate) fn sensor_fault_of(code: u8) -> Option<Option<SensorFaultType>> {
+    match code & 0b111 {
+        0 => Some(None),
+        c => SensorFaultType::of_code(c).map(Some),
+    }
 }
 
 #[cfg(test)]

@@ -120,14 +120,14 @@ mod tests {
         let load = bus_load(100, 1_000_000);
         let frames: [u32; CLASS_COUNT] = load.classes.map(|c| c.frames_per_cycle);
         // commands, feedback, sensors, cockpit, status, monitor, heartbeats
-        assert_eq!(frames, [8, 8, 6, 3, 2, 2, 7]);
-        assert_eq!(load.frames_per_cycle, 36);
-        // 36 frames × 135 bits × 100 Hz = 486 000 bit/s.
-        assert_eq!(load.bits_per_second, 486_000);
-        assert!((load.fraction - 0.486).abs() < 1e-12);
+        assert_eq!(frames, [8, 8, 6, 3, 2, 3, 7]);
+        assert_eq!(load.frames_per_cycle, 37);
+        // 37 frames × 135 bits × 100 Hz = 499 500 bit/s.
+        assert_eq!(load.bits_per_second, 499_500);
+        assert!((load.fraction - 0.4995).abs() < 1e-12);
         assert!(load.fraction <= 0.5);
         assert!((load.classes[0].fraction - 0.108).abs() < 1e-12);
-        // One more frame a cycle would still fit (37 × 135 × 100 = 499 500); two would not.
+        // The budget is spent: one more frame a cycle would not fit (38 × 135 × 100 = 513 000).
         assert!(f64::from(38 * worst_case_frame_bits(8) * 100) / 1e6 > 0.5);
     }
 

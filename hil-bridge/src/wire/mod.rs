@@ -20,11 +20,11 @@ pub use codes::{stage_code, stage_of, ChannelIndication};
 pub use frame::{Frame, FrameError, MAX_DLC, MAX_STANDARD_ID};
 pub use load::{bus_load, worst_case_frame_bits, BusLoad, ClassLoad};
 pub use node::{Node, NodeState};
-pub use repr::{Body, Evaluation, Identification, ParseError, Repr};
+pub use repr::{Body, Evaluation, Identification, ParseError, Repr, SensorReport};
 pub use table::{
     Message, MessageClass, MessageSpec, Signal, SignalKind, CLASS_COUNT, COCKPIT_BASE_ID,
     COCKPIT_FRAMES, COMMAND_BASE_ID, COMMAND_FRAMES, EVALUATION_ID, FAULT_STATES_ID, FCC_STATUS_ID,
     FEEDBACK_BASE_ID, FEEDBACK_FRAMES, HEARTBEAT_BASE_ID, HEARTBEAT_FRAMES, IDENTIFICATION_ID,
-    MESSAGES, MESSAGE_COUNT, MONITOR_FRAMES, SENSOR_BASE_ID, SENSOR_FRAMES, STATUS_FRAMES,
-    VALUES_PER_FRAME,
+    MESSAGES, MESSAGE_COUNT, MONITOR_FRAMES, SENSOR_BASE_ID, SENSOR_FRAMES, SENSOR_MONITOR_ID,
+    STATUS_FRAMES, VALUES_PER_FRAME,
 };

@@ -8,13 +8,14 @@
 use core::fmt;
 
 use fcc::control::reconfiguration::Stage;
+use fcc::fdd::sensors::{FlightSensor, SensorFaultType, SensorState};
 use fcc::health::{FaultType, HealthState as MonitoringState};
 use fcc::inputs::{Input, INPUT_COUNT};
 
 use super::canas::{DataType, Packet};
 use super::codes::{
-    fault_type_code, fault_type_of, monitoring_code, monitoring_of, stage_code, stage_of,
-    ChannelIndication,
+    fault_type_code, fault_type_of, monitoring_code, monitoring_of, sensor_fault_code,
+    sensor_fault_of, sensor_state_code, sensor_state_of, stage_code, stage_of, ChannelIndication,
 };
 use super::frame::{Frame, MAX_DLC};
 use super::node::NodeState;
@@ -37,6 +38,33 @@ mod flag {
     pub const FAULT_TYPE: u32 = 5;
     /// `FDD_IDENTIFICATION`: the identification is confident, bit 4 (bits 3..0 reserved).
     pub const CONFIDENT: u32 = 4;
+    /// `FDD_SENSOR_MONITOR`: sensor state, bits 7..6.
+    pub const SENSOR_STATE: u32 = 6;
+    /// `FDD_SENSOR_MONITOR`: flown on the analytical estimate, bit 5.
+    pub const SYNTHETIC: u32 = 5;
+    /// `FDD_SENSOR_MONITOR`: fault type, bits 4..2.
+    pub const SENSOR_FAULT_TYPE: u32 = 2;
+    /// `FDD_SENSOR_MONITOR`: the decision matches no single sensor, bit 1 (bit 0 reserved).
+    pub const UNEXPLAINED: u32 = 1;
+}
+
+/// One flight sensor's monitoring as the FCC reports it (`FDD_SENSOR_MONITOR`), sensor k on
+/// cycles k mod 16.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorReport {
+    /// The sensor.
+    pub sensor: FlightSensor,
+    /// Its supervised state.
+    pub state: SensorState,
+    /// The FCC flies its analytical estimate in its place.
+    pub synthetic: bool,
+    /// The identified type; `None` while nothing is identified.
+    pub fault_type: Option<SensorFaultType>,
+    /// The flight-sensor decision matches no single sensor (the whole monitor's flag, sent
+    /// with every sensor).
+    pub unexplained: bool,
+    /// The size in the type's unit (bias, drift rate, stuck reading, noise factor).
+    pub value: f32,
 }
 
 /// One input's fault evaluation as the FCC reports it (`FDD_EVALUATION`). θ and J_th stay raw
@@ -121,6 +149,8 @@ pub enum Body {
     Evaluation(Evaluation),
     /// One input's identified fault.
     Identification(Identification),
+    /// One flight sensor's monitoring.
+    SensorMonitor(SensorReport),
 }
 
 /// A validated message: which it is, its rolling counter and its payload.
@@ -281,6 +311,10 @@ impl Repr {
                     packet.set_packed_header(DataType::Identification, counter);
                     packet.set_packed_u48(i.payload());
                 }
+                Body::SensorMonitor(report) => {
+                    packet.set_packed_header(DataType::SensorMonitor, counter);
+                    packet.set_packed_u48(report.payload());
+                }
             }
         }
         Frame::full(spec.id, data)
@@ -320,7 +354,35 @@ fn parse_body(data_type: DataType, word: u64) -> Option<Body> {
         DataType::Uchar4 => Body::Heartbeat(NodeState::from_code(byte(word, 4))?),
         DataType::Evaluation => Body::Evaluation(Evaluation::of_payload(word)?),
         DataType::Identification => Body::Identification(Identification::of_payload(word)?),
+        DataType::SensorMonitor => Body::SensorMonitor(SensorReport::of_payload(word)?),
     })
+}
+
+impl SensorReport {
+    /// The payload: the sensor in byte 2, the flags in byte 3, the value's IEEE 754 bits in
+    /// bytes 4..8.
+    fn payload(&self) -> u64 {
+        let flags = ((sensor_state_code(self.state) as u8) << flag::SENSOR_STATE)
+            | (u8::from(self.synthetic) << flag::SYNTHETIC)
+            | (sensor_fault_code(self.fault_type) << flag::SENSOR_FAULT_TYPE)
+            | (u8::from(self.unexplained) << flag::UNEXPLAINED);
+        let [v0, v1, v2, v3] = self.value.to_bits().to_be_bytes();
+        u64::from_be_bytes([0, 0, self.sensor.index() as u8, flags, v0, v1, v2, v3])
+    }
+
+    /// The report a data field `word` carries, `None` for an undefined sensor, state or type.
+    /// Bit 0 of the flags byte is reserved: sent as zero, not read.
+    fn of_payload(word: u64) -> Option<SensorReport> {
+        let flags = byte(word, 3);
+        Some(SensorReport {
+            sensor: FlightSensor::from_index(usize::from(byte(word, 2)))?,
+            state: sensor_state_of(u64::from(flags >> flag::SENSOR_STATE))?,
+            synthetic: (flags >> flag::SYNTHETIC) & 1 != 0,
+            fault_type: sensor_fault_of((flags >> flag::SENSOR_FAULT_TYPE) & 0b111)?,
+            unexplained: (flags >> flag::UNEXPLAINED) & 1 != 0,
+            value: f32::from_bits(word as u32),
+        })
+    }
 }
 
 /// The 48-bit payload of `FCC_FAULT_STATES`: two bits an input, input 0 in the two most
@@ -412,6 +474,38 @@ mod tests {
     // ACT_CMD_0 (id 300 = 0x12C), counter 7: aileron_outer_left = -0.25 rad (raw -8333 =
     // 0xDF73), aileron_outer_right = 0 (raw 0), aileron_inner_left = missing (0x8000).
     static COMMAND: [u8; 8] = [0x07, 0x64, 0xDF, 0x73, 0x00, 0x00, 0x80, 0x00];
+
+    // FDD_SENSOR_MONITOR (id 334), counter 5: sensor 1 (pitch_rate), flags 0xA4 = state
+    // isolated (10), synthetic (1), fault type bias (001), not unexplained (0), reserved 0;
+    // value 0.01 as IEEE 754 (0x3C23D70A).
+    static SENSOR_MONITOR: [u8; 8] = [0x05, 0x69, 0x01, 0xA4, 0x3C, 0x23, 0xD7, 0x0A];
+
+    #[test]
+    fn sensor_monitor_frame_parse_and_emit() {
+        let repr = Repr::parse(&frame(334, SENSOR_MONITOR)).unwrap();
+        assert_eq!(repr.message, Message::SENSOR_MONITOR);
+        assert_eq!(repr.counter, 5);
+        let report = SensorReport {
+            sensor: FlightSensor::PitchRate,
+            state: SensorState::Isolated,
+            synthetic: true,
+            fault_type: Some(SensorFaultType::Bias),
+            unexplained: false,
+            value: 0.01,
+        };
+        assert_eq!(repr.body, Body::SensorMonitor(report));
+        assert_eq!(repr.emit().data(), &SENSOR_MONITOR[..]);
+        // State code 3, a fault type code 6 and sensor 16 mean nothing: rejected.
+        for (byte, value) in [(3, 0xE4), (3, 0xB8), (2, 16)] {
+            let mut bad = SENSOR_MONITOR;
+            bad[byte] = value;
+            assert_eq!(
+                Repr::parse(&frame(334, bad)),
+                Err(ParseError::Value { id: 334 }),
+                "byte {byte} = {value:#x}"
+            );
+        }
+    }
 
     #[test]
     fn command_frame_parse_and_emit() {

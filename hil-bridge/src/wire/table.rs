@@ -20,6 +20,7 @@
 //! | 331       | reconfiguration stage, cycle counter | FCC | status | standard, user type 102 |
 //! | 332       | one input's evaluation: state, stage, θ, J_th | FCC | monitor | packed, user type 103 |
 //! | 333       | one input's identified fault: type, value, frequency | FCC | monitor | packed, user type 104 |
+//! | 334       | one flight sensor's monitoring: state, synthetic, identified fault and value | FCC | monitor | packed, user type 105 |
 //! | 2000–2006 | heartbeats FCC, ACE1–4, ADIRU, cockpit | each node | heartbeat | standard UCHAR4 |
 //!
 //! Commands, positions, sensors and the cockpit are normal-operation data (300–1799), commands
@@ -203,6 +204,8 @@ pub const FCC_STATUS_ID: u16 = 331;
 pub const EVALUATION_ID: u16 = 332;
 /// Identifier of the monitor frame with one input's identified fault.
 pub const IDENTIFICATION_ID: u16 = 333;
+/// Identifier of the monitor frame with one flight sensor's monitoring.
+pub const SENSOR_MONITOR_ID: u16 = 334;
 /// First heartbeat identifier (FCC); node n's is this plus its index in [`Node::ALL`].
 pub const HEARTBEAT_BASE_ID: u16 = 2000;
 
@@ -216,10 +219,11 @@ pub const FEEDBACK_FRAMES: usize = COMMAND_FRAMES;
 pub const SENSOR_FRAMES: usize = 6;
 /// Cockpit frames a cycle.
 pub const COCKPIT_FRAMES: usize = 3;
-/// Status frames a cycle.
+/// Status frames a cycle (the channels' fault states, the FCC's status).
 pub const STATUS_FRAMES: usize = 2;
-/// Monitor frames a cycle (one input's evaluation and identification).
-pub const MONITOR_FRAMES: usize = 2;
+/// Monitor frames a cycle (one input's evaluation and identification, one flight sensor's
+/// monitoring).
+pub const MONITOR_FRAMES: usize = 3;
 /// Heartbeat frames a cycle (one per node).
 pub const HEARTBEAT_FRAMES: usize = Node::ALL.len();
 /// Rows of the message table.
@@ -371,6 +375,24 @@ static IDENTIFICATION: [Signal; 7] = [
 ];
 
 static FAULT_STATES: [Signal; 2 + INPUT_COUNT] = fault_state_signals();
+static SENSOR_MONITOR: [Signal; 8] = [
+    COUNTER,
+    DATA_TYPE,
+    Signal::raw("sensor", 16, 8),
+    Signal::raw("sensor_state", 24, 2),
+    Signal::raw("synthetic", 26, 1),
+    Signal::raw("fault_type", 27, 3),
+    Signal::raw("unexplained", 30, 1),
+    Signal {
+        name: "value",
+        msb: 32,
+        bits: 32,
+        kind: SignalKind::Float,
+        factor: 1.0,
+        offset: 0.0,
+        unit: "SI",
+    },
+];
 static FCC_STATUS: [Signal; 5] = [
     NODE_ID,
     DATA_TYPE,
@@ -520,6 +542,12 @@ pub static MESSAGES: [MessageSpec; MESSAGE_COUNT] = [
         DataType::Identification,
         &IDENTIFICATION,
     ),
+    monitor(
+        SENSOR_MONITOR_ID,
+        "FDD_SENSOR_MONITOR",
+        DataType::SensorMonitor,
+        &SENSOR_MONITOR,
+    ),
     heartbeat(Node::Fcc, "HEARTBEAT_FCC"),
     heartbeat(Node::Ace1, "HEARTBEAT_ACE1"),
     heartbeat(Node::Ace2, "HEARTBEAT_ACE2"),
@@ -580,10 +608,12 @@ impl Message {
     pub const EVALUATION: Message = Message(27);
     /// The monitor frame with one input's identified fault.
     pub const IDENTIFICATION: Message = Message(28);
+    /// The monitor frame with one flight sensor's monitoring.
+    pub const SENSOR_MONITOR: Message = Message(29);
 
     /// The heartbeat of `node`.
     pub const fn heartbeat(node: Node) -> Message {
-        Message(29 + node.index() as u8)
+        Message(30 + node.index() as u8)
     }
 
     /// The message with identifier `id`, if the table has one.
@@ -592,8 +622,8 @@ impl Message {
             300..=307 => id - 300,
             310..=317 => id - 310 + 8,
             320..=328 => id - 320 + 16,
-            330..=333 => id - 330 + 25,
-            2000..=2006 => id - 2000 + 29,
+            330..=334 => id - 330 + 25,
+            2000..=2006 => id - 2000 + 30,
             _ => return None,
         };
         Some(Message(index as u8))
@@ -659,6 +689,7 @@ mod tests {
         assert_eq!(Message::cockpit(3), None);
         assert_eq!(Message::EVALUATION.id(), EVALUATION_ID);
         assert_eq!(Message::IDENTIFICATION.id(), IDENTIFICATION_ID);
+        assert_eq!(Message::SENSOR_MONITOR.id(), SENSOR_MONITOR_ID);
         for class in MessageClass::ALL {
             assert!(
                 MESSAGES.iter().any(|m| m.class == class),
