@@ -6,6 +6,9 @@
 //!   activation, and the reconfiguration's t_norm (re-admission) after that.
 //! - **False alarms**: an input isolated at a time when no scheduled fault on it (actuator, or
 //!   its position sensor) has begun.
+//! - **Flight-sensor faults** ([`crate::sensor_assessment`]) follow the actuator faults in
+//!   `faults`, under the key `sensor`; a flight sensor isolated without a fault is a false
+//!   alarm too.
 //!
 //! What needs the aircraft (the deviations from the fault-free flight, loss of control, the
 //! state hash) is the host's (`ftc_host::assessment`), around this.
@@ -18,6 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::faults::{ActuatorFault, SensorChannel};
 use crate::scenario::Scenario;
+use crate::sensor_assessment::SensorAssessment;
 
 /// The identified fault as the summary reports it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,8 +41,12 @@ pub struct IdentifiedSummary {
 /// One scheduled fault and what the FCC made of it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FaultSummary {
-    /// The input name.
+    /// The input name (empty, and not written, for a flight-sensor fault).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
     pub actuator: String,
+    /// The flight sensor's name, for a flight-sensor fault ([`crate::sensor_assessment`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<String>,
     /// The fault kind, as in the scenario.
     #[serde(rename = "type")]
     pub fault_type: String,
@@ -62,11 +70,15 @@ pub struct FaultSummary {
     pub t_reintegrated: Option<f64>,
 }
 
-/// A confirmed fault on an input with no fault.
+/// A confirmed fault on an input or a flight sensor with no fault.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FalseAlarm {
-    /// The input name.
+    /// The input name (empty, and not written, for a flight sensor).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
     pub actuator: String,
+    /// The flight sensor's name, for a flight sensor isolated without a fault.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<String>,
     /// When it was isolated (s).
     pub t: f64,
 }
@@ -84,8 +96,9 @@ fn seconds(t: Option<Instant>) -> Option<f64> {
     t.map(Instant::as_secs_f64)
 }
 
-fn kind_and_params(fault: &ActuatorFault) -> (String, serde_json::Value) {
-    let mut value = serde_json::to_value(fault.kind).unwrap_or(serde_json::Value::Null);
+/// A fault kind's `kind` tag and its other fields, as the scenario writes them.
+pub(crate) fn kind_and_params(kind: impl Serialize) -> (String, serde_json::Value) {
+    let mut value = serde_json::to_value(kind).unwrap_or(serde_json::Value::Null);
     let kind = value
         .get("kind")
         .and_then(|k| k.as_str())
@@ -105,9 +118,10 @@ fn position_sensor_of(channel: SensorChannel) -> Option<Input> {
 }
 
 fn unobserved(fault: &ActuatorFault) -> FaultSummary {
-    let (fault_type, params) = kind_and_params(fault);
+    let (fault_type, params) = kind_and_params(fault.kind);
     FaultSummary {
         actuator: fault.input.name().to_string(),
+        sensor: None,
         fault_type,
         params,
         t_on: fault.t_on_s,
@@ -128,6 +142,7 @@ pub struct FaultAssessment {
     faults: Vec<FaultSummary>,
     false_alarms: Vec<FalseAlarm>,
     was_isolated: [bool; INPUT_COUNT],
+    sensors: SensorAssessment,
 }
 
 impl FaultAssessment {
@@ -138,6 +153,7 @@ impl FaultAssessment {
             faults: scenario.actuator_fault.iter().map(unobserved).collect(),
             false_alarms: Vec::new(),
             was_isolated: [false; INPUT_COUNT],
+            sensors: SensorAssessment::new(&scenario.sensor_fault),
         }
     }
 
@@ -209,17 +225,21 @@ impl FaultAssessment {
             if excluded && !self.was_isolated[k] && !self.input_has_begun_fault(input, t_s) {
                 self.false_alarms.push(FalseAlarm {
                     actuator: input.name().to_string(),
+                    sensor: None,
                     t: t_s,
                 });
             }
             self.was_isolated[k] = excluded;
         }
+        self.sensors.observe(t_s, fcc, &mut self.false_alarms);
     }
 
     /// What the FCC made of the faults.
     pub fn finish(self) -> FaultFindings {
+        let mut faults = self.faults;
+        faults.extend(self.sensors.finish());
         FaultFindings {
-            faults: self.faults,
+            faults,
             false_alarms: self.false_alarms,
         }
     }

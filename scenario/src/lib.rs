@@ -31,6 +31,7 @@ pub mod fdd_file;
 pub mod limits;
 pub mod output;
 pub mod scenario;
+pub mod sensor_assessment;
 pub mod uncertainty;
 
 pub use assessment::{FalseAlarm, FaultAssessment, FaultFindings, FaultSummary, IdentifiedSummary};

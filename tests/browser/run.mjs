@@ -127,6 +127,15 @@ async function main() {
     await page.evaluate(() => window.__ftc.setStereo('mono'));
     await page.screenshot({ path: join(OUT, 'page-before-fault.png'), fullPage: true });
 
+    // The flight sensors' monitoring: one row per sensor from the FCC's status frames, every
+    // sensor measured and healthy in this fault-free cruise.
+    const sensors = await page.evaluate(() => Array.from(
+      document.querySelectorAll('#sensor-table tr[data-sensor]'),
+      (r) => `${r.dataset.sensor}:${r.dataset.state}:${r.cells[2].textContent}`));
+    check('the sensor table shows the 16 flight sensors healthy and measured',
+      sensors.length === 16 && sensors.every((t) => t.endsWith(':healthy:measured')),
+      sensors.filter((t) => !t.endsWith(':healthy:measured')).join(', ') || `${sensors.length} rows`);
+
     // A fault from the panel: stuck at 10° on the inner left aileron.
     const before = await page.evaluate((n) => window.__ftc.surfaceColourClass(n), SURFACE);
     check('the surface is healthy before the fault', before === 'healthy', before);

@@ -180,9 +180,13 @@ pub fn table(summary: &Summary) -> String {
                 other => format!("{other} {:.3}", i.value),
             })
             .unwrap_or_else(|| "-".into());
+        let device = match &fault.sensor {
+            Some(sensor) => format!("sensor {sensor}"),
+            None => fault.actuator.clone(),
+        };
         text.push_str(&format!(
             "{} {}\n  t_f,act  {}\n  t_f,det  {}\n  t_isol   {}\n  t_f,id   {}  ({identified})\n  t_f,dea  {}\n  t_clear  {}\n  t_norm   {}\n",
-            fault.actuator,
+            device,
             fault.fault_type,
             time(Some(fault.t_on)),
             time(fault.t_detect),

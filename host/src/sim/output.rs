@@ -6,7 +6,11 @@
 //! as the FCC received it), `.r`, `.theta`, `.j_th`, `.i`, `.state` (FDD) and `.stage`
 //! (reconfiguration); then the aircraft: latitude and longitude (deg), altitude (m), Euler
 //! angles (deg), body rates (deg/s), TAS and CAS (m/s), Mach, α and β (deg), the elastic
-//! coordinates η1..η4, engine N1 (%), the lateral mode, the unmet roll and pitch demand. Rows
+//! coordinates η1..η4, engine N1 (%), the lateral mode, the unmet roll and pitch demand; per
+//! flight sensor `<sensor>.state`, `.synthetic`, `.fault`, `.value` (the system-wide
+//! monitoring's verdict), each sensor relation's `relation.<name>.r` and `.j_th`, and the
+//! confirmed relations `relation.decision` (bit k: relation k of
+//! `fcc::fdd::sensors::relations::Relation::ALL`). Rows
 //! are written as the run goes, so an interrupted run keeps what it flew (Parquet: up to the
 //! last complete row group).
 
@@ -14,6 +18,8 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+use fcc::fdd::sensors::relations::Relation;
+use fcc::fdd::sensors::FlightSensor;
 use fcc::inputs::Input;
 use plotters::prelude::*;
 
@@ -82,8 +88,22 @@ pub fn log_columns() -> Vec<String> {
         }
     }
     names.extend(STATE_COLUMNS.iter().map(|s| s.to_string()));
+    for sensor in FlightSensor::ALL {
+        for field in SENSOR_FIELDS {
+            names.push(format!("{}.{field}", sensor.name()));
+        }
+    }
+    for relation in Relation::ALL {
+        names.push(format!("relation.{}.r", relation.name()));
+        names.push(format!("relation.{}.j_th", relation.name()));
+    }
+    names.push("relation.decision".into());
     names
 }
+
+/// Per flight sensor: its monitoring state, 1 while flown on its analytical estimate, and the
+/// identified fault's type and value.
+const SENSOR_FIELDS: [&str; 4] = ["state", "synthetic", "fault", "value"];
 
 fn channel_state_code(state: fcc::health::HealthState) -> u8 {
     use fcc::health::HealthState::*;
@@ -93,6 +113,15 @@ fn channel_state_code(state: fcc::health::HealthState) -> u8 {
         Isolated => 2,
         Identified => 3,
         Cleared => 4,
+    }
+}
+
+fn sensor_state_code(state: fcc::fdd::sensors::SensorState) -> u8 {
+    use fcc::fdd::sensors::SensorState::*;
+    match state {
+        Healthy => 0,
+        Suspected => 1,
+        Isolated => 2,
     }
 }
 
@@ -152,6 +181,24 @@ pub fn log_row(record: &CycleRecord, row: &mut Vec<Cell>) {
     });
     row.push(Num(f64::from(status.unmet.roll_nm)));
     row.push(Num(f64::from(status.unmet.pitch_nm)));
+    for (k, sensor) in status.sensors.iter().enumerate() {
+        let state = sensor.state;
+        let code = sensor_state_code(state);
+        row.push(Code(code, state.name()));
+        row.push(Num(f64::from(status.quality.synthetic >> k & 1)));
+        match sensor.identified {
+            Some(f) => {
+                row.push(Code(f.fault_type.code(), f.fault_type.name()));
+                row.push(Num(f64::from(f.value)));
+            }
+            None => row.extend([Missing, Missing]),
+        }
+    }
+    for (r, j) in status.sensor_relations {
+        row.push(Num(f64::from(r)));
+        row.push(Num(f64::from(j)));
+    }
+    row.push(Num(f64::from(status.sensor_decision)));
 }
 
 /// The time-series log as CSV.

@@ -13,6 +13,7 @@ use fcc::control::autopilot::{
     LateralMode, LongitudinalMode, ModeSelection, PilotInputs, ThrustMode,
 };
 use fcc::control::reconfiguration::Stage;
+use fcc::fdd::sensors::{FlightSensor, SensorState, SENSOR_COUNT};
 use fcc::health::{FaultType, HealthState as Monitoring};
 use fcc::inputs::{Input, InputKind, ACTUATORS, INPUT_COUNT};
 use hil_bridge::wire::{ChannelIndication, NodeState};
@@ -152,6 +153,26 @@ pub struct Snapshot {
     pub stage: &'static str,
     /// The FCC holds its commands (stale or no data, failed solve), as its heartbeat says.
     pub degraded: bool,
+    /// The 16 flight sensors as the system-wide monitoring judges them.
+    pub sensors: [SensorView; SENSOR_COUNT],
+    /// The flight-sensor relations indicate a fault no single sensor explains.
+    pub sensor_unexplained: bool,
+}
+
+/// One flight sensor's monitoring, for the fault monitoring display.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SensorView {
+    /// The sensor's scenario name (`pitch_rate`, `alpha`, ...).
+    pub name: &'static str,
+    /// `healthy`, `suspected` or `isolated`.
+    pub state: &'static str,
+    /// The FCC flies its analytical estimate in its place.
+    pub synthetic: bool,
+    /// The identified fault: `bias`, `drift`, `stuck`, `noise_increase`, `loss_of_signal`.
+    pub fault: Option<&'static str>,
+    /// Its size in the sensor's SI unit (bias, drift rate per second, stuck reading, noise
+    /// factor).
+    pub value: f32,
 }
 
 /// The FCC as the aircraft side has it from the bus: what a snapshot shows of it.
@@ -285,6 +306,17 @@ impl Snapshot {
                 table.fcc_state,
                 Some(NodeState::Degraded | NodeState::Failed)
             ),
+            sensors: core::array::from_fn(|k| {
+                let report = table.sensors[k].report;
+                SensorView {
+                    name: FlightSensor::ALL[k].name(),
+                    state: report.map_or(SensorState::Healthy, |r| r.state).name(),
+                    synthetic: report.is_some_and(|r| r.synthetic),
+                    fault: report.and_then(|r| r.fault_type).map(|f| f.name()),
+                    value: report.map_or(0.0, |r| r.value),
+                }
+            }),
+            sensor_unexplained: table.sensor_unexplained,
         }
     }
 

@@ -276,6 +276,12 @@ export function drawEicas(canvas, s, layout) {
     else if (v.fdd === 'detected') alerts.push([AMBER, `${name} FAULT DETECTED`]);
     else if (v.stage === 'awaiting_normal' || v.stage === 'readmitting') alerts.push([CYAN, `${name} ${v.stage.toUpperCase()}`]);
   });
+  s.sensors.forEach((v) => {
+    const name = v.name.toUpperCase();
+    if (v.state === 'isolated') alerts.push([AMBER, `${name} SENSOR FAULT${v.synthetic ? ' (SYNTH)' : ''}`]);
+    else if (v.synthetic) alerts.push([CYAN, `${name} SYNTHETIC`]);
+  });
+  if (s.sensor_unexplained) alerts.push([AMBER, 'SENSOR DISAGREE']);
   if (s.degraded) alerts.unshift([RED, 'FCC DEGRADED']);
   g.font = 'bold 12px monospace';
   alerts.slice(0, 4).forEach(([c, t], k) => {
@@ -316,5 +322,27 @@ export function updateFaultTable(table, s, layout) {
         `${id.kind === 'oscillatory' ? ` ${id.frequency_hz.toFixed(2)} Hz` : ''}${id.confident ? '' : ' ?'}`
       : '';
     row.cells[4].textContent = v.stage;
+  });
+}
+
+/// The flight sensors' monitoring as an HTML table: state, flown on the analytical estimate
+/// or not, the identified fault.
+export function updateSensorTable(table, s) {
+  if (table.rows.length !== s.sensors.length + 1) {
+    table.innerHTML = '<tr><th>sensor</th><th>state</th><th>flown</th><th>identified</th></tr>';
+    s.sensors.forEach((v) => {
+      const row = table.insertRow();
+      row.dataset.sensor = v.name;
+      row.insertCell().textContent = v.name;
+      for (let k = 0; k < 3; k++) row.insertCell();
+    });
+  }
+  s.sensors.forEach((v, i) => {
+    const row = table.rows[i + 1];
+    row.dataset.state = v.state;
+    row.className = v.state === 'isolated' ? 'fault' : (v.state === 'suspected' ? 'compensated' : '');
+    row.cells[1].textContent = v.state;
+    row.cells[2].textContent = v.synthetic ? 'estimate' : 'measured';
+    row.cells[3].textContent = v.fault ? `${v.fault} ${v.value.toPrecision(3)}` : '';
   });
 }

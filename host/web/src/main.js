@@ -5,7 +5,7 @@
 // the 3-D view shows, the stereo mode, and counters.
 
 import { AircraftView, surfaceClass } from './scene.js';
-import { drawPfd, drawHsi, drawEicas, updateFaultTable } from './displays.js';
+import { drawPfd, drawHsi, drawEicas, updateFaultTable, updateSensorTable } from './displays.js';
 import { PilotControls } from './controls.js';
 
 const $ = (id) => document.getElementById(id);
@@ -144,6 +144,7 @@ function frame(now) {
       drawHsi($('hsi'), state);
       drawEicas($('eicas'), state, layout);
       updateFaultTable($('fault-table'), state, layout);
+      updateSensorTable($('sensor-table'), state);
       $('clock').textContent = `t = ${state.t_s.toFixed(2)} s${state.paused ? ' (paused)' : ''}`;
       $('pause').textContent = state.paused ? 'resume' : 'pause';
       $('autopilot').textContent = autopilotEngaged() ? 'A/P disengage' : 'A/P engage';
