@@ -421,7 +421,13 @@ impl FlightSensorMonitor {
 
     /// Each sensor's value: the reading while it is usable, else its estimate, else held.
     fn accommodate(&mut self, raw: &[f32; SENSOR_COUNT], usable: &[bool; SENSOR_COUNT]) {
-        let estimates = self.relations.estimates(raw, usable, &self.isolation);
+        // The estimates cost a dozen transcendental functions: only a cycle that needs one
+        // computes them.
+        let estimates = if usable.iter().all(|u| *u) {
+            [None; SENSOR_COUNT]
+        } else {
+            self.relations.estimates(raw, usable, &self.isolation)
+        };
         let lanes = self
             .readings
             .values

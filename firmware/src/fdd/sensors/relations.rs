@@ -127,15 +127,17 @@ pub(crate) fn wrap_pi(angle: f32) -> f32 {
 
 /// Calibrated airspeed (m/s) of `mach` at static pressure `p_pa` (the subsonic pitot relation).
 pub fn cas_of_mach(mach: f32, p_pa: f32) -> f32 {
+    // x^3.5 as x³·√x: one `pow` fewer.
     let x = 1.0 + 0.2 * mach * mach;
-    let qc = p_pa * (libm::powf(x, 3.5) - 1.0);
+    let qc = p_pa * (x * x * x * libm::sqrtf(x) - 1.0);
     A0_MPS * libm::sqrtf((5.0 * (libm::powf(qc / P0_PA + 1.0, 2.0 / 7.0) - 1.0)).max(0.0))
 }
 
 /// Mach of calibrated airspeed `cas_mps` at static pressure `p_pa` ([`cas_of_mach`] reversed).
 pub fn mach_of_cas(cas_mps: f32, p_pa: f32) -> f32 {
     let c = cas_mps / A0_MPS;
-    let qc = P0_PA * (libm::powf(1.0 + 0.2 * c * c, 3.5) - 1.0);
+    let x = 1.0 + 0.2 * c * c;
+    let qc = P0_PA * (x * x * x * libm::sqrtf(x) - 1.0);
     libm::sqrtf((5.0 * (libm::powf(qc / p_pa + 1.0, 2.0 / 7.0) - 1.0)).max(0.0))
 }
 
@@ -611,14 +613,15 @@ impl Relations {
     /// The pitot (`C`) and speed-of-sound (`T`) relations.
     fn air_data(&mut self, raw: &[f32; SENSOR_COUNT], good: &[bool; SENSOR_COUNT]) {
         let (mach, h) = (get(raw, S::Mach), get(raw, S::Altitude));
+        let (p, t) = isa(h);
         if all_ok(good, Relation::Pitot.sensors()) {
-            let (p, _) = isa(h);
             let r = get(raw, S::CalibratedAirspeed) - cas_of_mach(mach, p);
             let r = self.pitot.update(r, self.filter);
             self.set(Relation::Pitot, r, self.config.cas_mps);
         }
         if all_ok(good, Relation::SpeedOfSound.sensors()) && mach > 0.05 {
-            let ratio = get(raw, S::TrueAirspeed) / (mach * speed_of_sound_mps(h)) - 1.0;
+            let sound = libm::sqrtf(GAMMA_AIR * R_AIR * t);
+            let ratio = get(raw, S::TrueAirspeed) / (mach * sound) - 1.0;
             let threshold = self.config.tas_ratio;
             let r = self
                 .speed_of_sound
