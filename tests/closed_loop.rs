@@ -5,6 +5,7 @@
 use fcc::inputs::Input;
 use ftc_host::sim::Simulation;
 use ftc_host::sim::{run_scenario, state_hash, RunOptions};
+use ftc_scenario::assessment::FaultSummary;
 use ftc_scenario::{from_text, LoadedScenario};
 
 const DEMO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
@@ -110,6 +111,15 @@ fn demo_over_sixteen_seeds_detects_within_two_seconds_and_identifies_within_a_te
     }
 }
 
+/// The kinds each input of the fault matrix flies.
+fn matrix_kinds(input: Input) -> &'static [&'static str] {
+    if input.is_surface() {
+        &["stuck", "runaway", "oscillatory"]
+    } else {
+        &["throttle_stuck", "flame_out"]
+    }
+}
+
 fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64) -> LoadedScenario {
     // A jam where the surface rests would be latent: a retracted spoiler stuck retracted, or a
     // surface stuck at the neutral its command returns to, shows nothing at component level
@@ -128,31 +138,179 @@ fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64)
             "kind = \"oscillatory\"\nmode = \"liquid\"\namplitude = 0.035\nfrequency_hz = 2.0"
                 .to_string()
         }
+        "throttle_stuck" | "flame_out" => format!("kind = \"{kind}\""),
         _ => unreachable!(),
+    };
+    // A lever stuck where the autothrottle holds it shows nothing until the speed target
+    // moves it: 10 m/s faster at the fault.
+    let speed_change = if input.is_surface() {
+        String::new()
+    } else {
+        format!(
+            "[[mission]]\nt_s = 6.0\nairspeed_mps = {}\n",
+            airspeed_mps + 10.0
+        )
     };
     let text = format!(
         "name = \"matrix-{name}-{kind}-{altitude_m}\"\nseed = 3\nduration_s = 16.0\n\
          [initial]\naltitude_m = {altitude_m}\nairspeed_mps = {airspeed_mps}\n\
          [environment]\nturbulence = \"light\"\n\
-         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 20.0\n\
+         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 20.0\n{speed_change}\
          [[actuator_fault]]\ninput = \"{name}\"\n{fault}\nt_on_s = 6.0\n",
         name = input.name()
     );
     from_text(&text, "matrix").unwrap()
 }
 
-/// Every surface, stuck, running away and oscillating, in cruise and at low altitude: detected
-/// within 2 s (the stabilizer within 10 s) and isolated on the right input, with no other input
-/// isolated and no loss of control. The rudder hard-over at cruise speed is held because
-/// the ratio changer stops the rudder at 9.2° there (it ran to 30° before the plant modelled
-/// it, and control was lost).
+/// One input's `.state` and `.stage` columns of a `log.csv`: (t, state, stage) per row.
+fn state_columns(log: &std::path::Path, input: Input) -> Vec<(f64, String, String)> {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: String| header.iter().position(|h| *h == name).unwrap();
+    let state = column(format!("{}.state", input.name()));
+    let stage = column(format!("{}.stage", input.name()));
+    lines
+        .map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            (
+                cells[0].parse().unwrap(),
+                cells[state].to_string(),
+                cells[stage].to_string(),
+            )
+        })
+        .collect()
+}
+
+/// The event times as the log shows them, each the time of a row where a column changes: a
+/// step out of healthy/cleared (detection), into isolated or identified (isolation), into
+/// identified (identification); into cleared after the last isolation and into readmitting
+/// after that (t_norm).
+#[derive(Debug, Default, PartialEq)]
+struct LoggedEvents {
+    detect: Option<f64>,
+    isolate: Option<f64>,
+    identify: Option<f64>,
+    cleared: Option<f64>,
+    reintegrated: Option<f64>,
+}
+
+fn logged_events(rows: &[(f64, String, String)], t_on: f64) -> LoggedEvents {
+    let quiet = |s: &str| s == "healthy" || s == "cleared";
+    let excluded = |s: &str| s == "isolated" || s == "identified";
+    let mut e = LoggedEvents::default();
+    for pair in rows.windows(2) {
+        let ((_, state0, stage0), (t, state, stage)) = (&pair[0], &pair[1]);
+        if *t < t_on - 1e-9 {
+            continue;
+        }
+        if e.detect.is_none() && quiet(state0) && !quiet(state) {
+            e.detect = Some(*t);
+        }
+        if e.detect.is_none() {
+            continue;
+        }
+        if excluded(state) && !excluded(state0) {
+            e.isolate.get_or_insert(*t);
+            (e.cleared, e.reintegrated) = (None, None);
+        }
+        if state == "identified" && state0 != "identified" {
+            e.identify.get_or_insert(*t);
+        }
+        if e.isolate.is_some() && state == "cleared" && state0 != "cleared" {
+            (e.cleared, e.reintegrated) = (Some(*t), None);
+        }
+        if e.cleared.is_some() && stage == "readmitting" && stage0 != "readmitting" {
+            e.reintegrated.get_or_insert(*t);
+        }
+    }
+    e
+}
+
+/// Issue 16: summary.json's event times against log.csv's state and stage columns of the same
+/// run, and the fault matrix's faults, which never go away, are never reported cleared.
+fn check_event_times(
+    case: &str,
+    f: &FaultSummary,
+    log: &std::path::Path,
+    input: Input,
+) -> Vec<String> {
+    let logged = logged_events(&state_columns(log, input), f.t_on);
+    let reported = LoggedEvents {
+        detect: f.t_detect,
+        isolate: f.t_isolate,
+        identify: f.t_identify,
+        cleared: f.t_cleared,
+        reintegrated: f.t_reintegrated,
+    };
+    let mut failures = Vec::new();
+    if reported != logged {
+        failures.push(format!("{case}: summary {reported:?}, log {logged:?}"));
+    }
+    if f.t_cleared.is_some() {
+        failures.push(format!(
+            "{case}: a permanent fault reported cleared at {:?}",
+            f.t_cleared
+        ));
+    }
+    failures
+}
+
+/// One case of the fault matrix: what failed, if anything.
+fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<String> {
+    let loaded = matrix_scenario(input, kind, altitude, airspeed);
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("matrix-{}-{kind}-{altitude}", input.name()));
+    let options = RunOptions {
+        skip_reference: true,
+        out: Some(out.clone()),
+        ..RunOptions::default()
+    };
+    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let f = &s.faults[0];
+    let case = format!("{} {kind} at {altitude} m", input.name());
+    let mut failures = Vec::new();
+    if f.t_isolate.is_none() {
+        failures.push(format!("{case}: not isolated"));
+    }
+    // The stabilizer is a 0.5 deg/s screw-jack trim: its command, and so its residual, builds
+    // up slowly.
+    let bound = if input == Input::Stabilizer {
+        10.0
+    } else {
+        2.0
+    };
+    if let Some(t) = f.t_detect {
+        if t - f.t_on > bound {
+            failures.push(format!("{case}: detected after {:.2} s", t - f.t_on));
+        }
+    }
+    if !s.false_alarms.is_empty() {
+        failures.push(format!(
+            "{case}: other inputs isolated {:?}",
+            s.false_alarms
+        ));
+    }
+    if s.loss_of_control {
+        failures.push(format!("{case}: loss of control"));
+    }
+    failures.extend(check_event_times(&case, f, &out.join("log.csv"), input));
+    failures
+}
+
+/// Every input with each of its kinds (surfaces stuck, running away and oscillating; throttles
+/// with a stuck lever and a flame-out) in cruise and at low altitude: detected within 2 s (the
+/// stabilizer within 10 s) and isolated on the right input, with no other input isolated, no
+/// loss of control, and the summary's event times those of the log's state and stage columns.
+/// The rudder hard-over at cruise speed is held because the ratio changer stops the rudder at
+/// 9.2° there (it ran to 30° before the plant modelled it, and control was lost).
 #[test]
-fn fault_matrix_every_surface_three_faults_two_conditions() {
+fn fault_matrix_every_input_every_kind_two_conditions() {
     let conditions = [(10_000.0, 240.0), (3_000.0, 150.0)];
     let mut cases = Vec::new();
     for (altitude, airspeed) in conditions {
-        for input in Input::ALL.into_iter().filter(|i| i.is_surface()) {
-            for kind in ["stuck", "runaway", "oscillatory"] {
+        for input in Input::ALL {
+            for &kind in matrix_kinds(input) {
                 cases.push((input, kind, altitude, airspeed));
             }
         }
@@ -163,43 +321,12 @@ fn fault_matrix_every_surface_three_faults_two_conditions() {
             .into_iter()
             .map(|chunk| {
                 scope.spawn(move || {
-                    let mut failures = Vec::new();
-                    for &(input, kind, altitude, airspeed) in chunk {
-                        let loaded = matrix_scenario(input, kind, altitude, airspeed);
-                        let options = RunOptions {
-                            skip_reference: true,
-                            ..RunOptions::default()
-                        };
-                        let s = run_scenario(&loaded, &options).unwrap().summary;
-                        let f = &s.faults[0];
-                        let case = format!("{} {kind} at {altitude} m", input.name());
-                        if f.t_isolate.is_none() {
-                            failures.push(format!("{case}: not isolated"));
-                        }
-                        // The stabilizer is a 0.5 deg/s screw-jack trim: its command, and so
-                        // its residual, builds up slowly.
-                        let bound = if input == Input::Stabilizer {
-                            10.0
-                        } else {
-                            2.0
-                        };
-                        if let Some(t) = f.t_detect {
-                            if t - f.t_on > bound {
-                                failures
-                                    .push(format!("{case}: detected after {:.2} s", t - f.t_on));
-                            }
-                        }
-                        if !s.false_alarms.is_empty() {
-                            failures.push(format!(
-                                "{case}: other inputs isolated {:?}",
-                                s.false_alarms
-                            ));
-                        }
-                        if s.loss_of_control {
-                            failures.push(format!("{case}: loss of control"));
-                        }
-                    }
-                    failures
+                    chunk
+                        .iter()
+                        .flat_map(|&(input, kind, altitude, airspeed)| {
+                            matrix_case(input, kind, altitude, airspeed)
+                        })
+                        .collect::<Vec<_>>()
                 })
             })
             .collect();
@@ -208,12 +335,48 @@ fn fault_matrix_every_surface_three_faults_two_conditions() {
             .flat_map(|h| h.join().unwrap())
             .collect()
     });
-    assert_eq!(cases.len(), 120);
+    // 20 surfaces × 3 kinds and 4 throttles × 2 kinds, at 2 conditions.
+    assert_eq!(cases.len(), 136);
     assert!(
         failures.is_empty(),
-        "{} of 120 cases failed:\n{}",
+        "{} of 136 cases failed:\n{}",
         failures.len(),
         failures.join("\n")
+    );
+}
+
+/// Issue 16: a slow stabilizer runaway (0.2°/s) passes through the position its model
+/// predicts for the neutral command, so its residual stays small for longer than the clear
+/// dwell; it was reported cleared 3 s after onset, before it was identified, and re-isolated
+/// after. It keeps moving, so it must stay isolated, and the summary's times are the log's.
+#[test]
+fn issue_16_slow_stabilizer_runaway_is_never_reported_cleared() {
+    let text = DEMO
+        .replace("duration_s = 70.0", "duration_s = 30.0")
+        .replace(
+        "input = \"aileron_inner_left\"\nkind = \"stuck_current\"\nt_on_s = 12.5\nt_off_s = 40.0",
+        "input = \"stabilizer\"\nkind = \"runaway\"\nrate = 0.0035\nt_on_s = 5.0",
+    );
+    let loaded = from_text(&text, "slow-runaway").unwrap();
+    assert_eq!(loaded.scenario.actuator_fault[0].input, Input::Stabilizer);
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("issue-16-slow-runaway");
+    let options = RunOptions {
+        skip_reference: true,
+        out: Some(out.clone()),
+        ..RunOptions::default()
+    };
+    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let f = &s.faults[0];
+    assert!(f.t_isolate.is_some(), "{f:?}");
+    let failures = check_event_times("slow runaway", f, &out.join("log.csv"), Input::Stabilizer);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    let rows = state_columns(&out.join("log.csv"), Input::Stabilizer);
+    let isolated_at = f.t_isolate.unwrap();
+    assert!(
+        rows.iter()
+            .filter(|(t, ..)| *t >= isolated_at)
+            .all(|(_, state, _)| state == "isolated" || state == "identified"),
+        "the channel left isolation while the stabilizer ran away"
     );
 }
 

@@ -1,18 +1,21 @@
 //! What the FCC made of a scenario's faults, read from its outputs alone: the `faults` and
 //! `false_alarms` of `summary.json`, which `ftc run` and `fcc-hil` report alike.
 //!
-//! - **Fault events** are read from the FCC's status each cycle: the first detection,
-//!   isolation, identification and clearing of the faulty input at or after the fault's
-//!   activation, and the reconfiguration's t_norm (re-admission) after that.
+//! - **Fault events** are read from the FCC's status each cycle as transitions of the faulty
+//!   input's monitoring state and reconfiguration stage (the `.state` and `.stage` columns of
+//!   `log.csv`): the first detection, isolation and identification at or after the fault's
+//!   activation, and the clearing and t_norm (re-admission) of the last isolation, if it
+//!   cleared.
 //! - **False alarms**: an input isolated at a time when no scheduled fault on it (actuator, or
 //!   its position sensor) has begun.
 //!
 //! What needs the aircraft (the deviations from the fault-free flight, loss of control, the
 //! state hash) is the host's (`ftc_host::assessment`), around this.
 
+use fcc::control::reconfiguration::Stage;
+use fcc::fdd::ChannelStatus;
 use fcc::health::HealthState;
-use fcc::inputs::{Input, INPUT_COUNT};
-use fcc::time::Instant;
+use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 use fcc::FccOutputs;
 use serde::{Deserialize, Serialize};
 
@@ -80,8 +83,64 @@ pub struct FaultFindings {
     pub false_alarms: Vec<FalseAlarm>,
 }
 
-fn seconds(t: Option<Instant>) -> Option<f64> {
-    t.map(Instant::as_secs_f64)
+/// One input's monitoring state and reconfiguration stage at a cycle: the `.state` and
+/// `.stage` columns of `log.csv`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Seen {
+    state: HealthState,
+    stage: Stage,
+}
+
+/// The event times as transitions of the state and stage the FCC reports each cycle, the same
+/// values `log.csv` writes, from `before` (the previous cycle) to `now` (the cycle at `t_s`):
+/// detection the first step out of healthy or cleared, isolation the first into isolated,
+/// identification the first into identified; clearing a step into cleared, and re-admission
+/// (t_norm) a step into the readmitting stage after it. A fault isolated again after it was
+/// cleared had not gone: its clearing and re-admission are withdrawn until it clears again.
+fn record_transitions(
+    fault: &mut FaultSummary,
+    before: Seen,
+    now: Seen,
+    t_s: f64,
+    channel: &ChannelStatus,
+) {
+    let quiet = |s: HealthState| matches!(s, HealthState::Healthy | HealthState::Cleared);
+    if fault.t_detect.is_none() && quiet(before.state) && !quiet(now.state) {
+        fault.t_detect = Some(t_s);
+    }
+    if fault.t_detect.is_none() {
+        return;
+    }
+    if now.state.excluded() && !before.state.excluded() {
+        fault.t_isolate.get_or_insert(t_s);
+        fault.t_cleared = None;
+        fault.t_reintegrated = None;
+    }
+    if fault.t_identify.is_none()
+        && now.state == HealthState::Identified
+        && before.state != HealthState::Identified
+    {
+        fault.t_identify = Some(t_s);
+        fault.identified = channel.identified.map(|f| IdentifiedSummary {
+            fault_type: f.fault_type.name().to_string(),
+            value: f64::from(f.value),
+            frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
+        });
+    }
+    if fault.t_isolate.is_some()
+        && now.state == HealthState::Cleared
+        && before.state != HealthState::Cleared
+    {
+        fault.t_cleared = Some(t_s);
+        fault.t_reintegrated = None;
+    }
+    if fault.t_cleared.is_some()
+        && fault.t_reintegrated.is_none()
+        && now.stage == Stage::Readmitting
+        && before.stage != Stage::Readmitting
+    {
+        fault.t_reintegrated = Some(t_s);
+    }
 }
 
 fn kind_and_params(fault: &ActuatorFault) -> (String, serde_json::Value) {
@@ -128,6 +187,8 @@ pub struct FaultAssessment {
     faults: Vec<FaultSummary>,
     false_alarms: Vec<FalseAlarm>,
     was_isolated: [bool; INPUT_COUNT],
+    /// Every input's state and stage at the last cycle.
+    seen: PerInput<Seen>,
 }
 
 impl FaultAssessment {
@@ -138,6 +199,7 @@ impl FaultAssessment {
             faults: scenario.actuator_fault.iter().map(unobserved).collect(),
             false_alarms: Vec::new(),
             was_isolated: [false; INPUT_COUNT],
+            seen: PerInput::splat(Seen::default()),
         }
     }
 
@@ -169,36 +231,20 @@ impl FaultAssessment {
     /// re-admission and false alarms.
     pub fn observe_fcc(&mut self, t_s: f64, fcc: &FccOutputs) {
         let status = &fcc.status;
+        let before = self.seen;
+        for input in Input::ALL {
+            self.seen[input] = Seen {
+                state: status.channels[input].map_or(HealthState::Healthy, |c| c.state),
+                stage: status.reconfiguration[input].stage,
+            };
+        }
         for (fault, scheduled) in self.faults.iter_mut().zip(&self.scenario.actuator_fault) {
-            let Some(channel) = status.channels[scheduled.input] else {
+            let input = scheduled.input;
+            let Some(channel) = status.channels[input] else {
                 continue;
             };
-            let after = |t: Option<Instant>| seconds(t).filter(|&t| t >= scheduled.t_on_s - 1e-9);
-            if fault.t_detect.is_none() {
-                fault.t_detect = after(channel.t_detected);
-            }
-            if fault.t_isolate.is_none() {
-                fault.t_isolate = after(channel.t_isolated);
-            }
-            if fault.t_identify.is_none() && channel.state == HealthState::Identified {
-                fault.t_identify = after(channel.t_identified);
-                fault.identified = channel.identified.map(|f| IdentifiedSummary {
-                    fault_type: f.fault_type.name().to_string(),
-                    value: f64::from(f.value),
-                    frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
-                });
-            }
-            if let Some(isolated) = fault.t_isolate {
-                if fault.t_cleared.is_none() {
-                    fault.t_cleared = seconds(channel.t_cleared).filter(|&t| t > isolated);
-                }
-            }
-            if let Some(cleared) = fault.t_cleared {
-                if fault.t_reintegrated.is_none() {
-                    let stage = status.reconfiguration[scheduled.input];
-                    fault.t_reintegrated =
-                        seconds(stage.readmitted_at).filter(|&t| t >= cleared - 1e-9);
-                }
+            if t_s >= scheduled.t_on_s - 1e-9 {
+                record_transitions(fault, before[input], self.seen[input], t_s, &channel);
             }
         }
         for (k, channel) in status.channels.iter().enumerate() {

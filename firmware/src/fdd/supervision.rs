@@ -7,9 +7,13 @@
 //!   transient and the channel returns to where it was. A confirmation time of zero isolates at
 //!   the detecting sample.
 //! - **Latch**: once isolated, the channel stays isolated whatever the residual does, until
-//! - **Clearing** (t_norm): the indication has been absent for the dwell time without a break.
-//!   The channel is then reported cleared, the controller may re-admit it, and a new indication
-//!   starts the cycle again.
+//! - **Clearing** (t_norm): the indication has been absent for the dwell time without a break,
+//!   and the device is at rest against its model (the caller's `at_rest`: the residual does
+//!   not drift). The channel is then reported cleared, the controller may re-admit it, and a
+//!   new indication starts the cycle again. The second condition is what keeps a slow runaway
+//!   isolated: while its position passes through the model's prediction the residual is small
+//!   for longer than the dwell, but it keeps moving, so the fault has not gone. A device not
+//!   yet at rest when the dwell is over is cleared at the first sample it is.
 //!
 //! Durations are counted in samples (rounded up from seconds at the configured Ts), so the logic
 //! is exact and cannot drift with time.
@@ -98,8 +102,9 @@ impl Supervisor {
         }
     }
 
-    /// One sample with the fault indicated or not.
-    pub fn update(&mut self, now: Instant, indicated: bool) -> Transitions {
+    /// One sample with the fault indicated or not; `at_rest` says the device is not drifting
+    /// from its model, which clearing needs besides the dwell without indication.
+    pub fn update(&mut self, now: Instant, indicated: bool, at_rest: bool) -> Transitions {
         let mut changes = Transitions::default();
         match self.state {
             HealthState::Healthy | HealthState::Cleared => {
@@ -129,7 +134,7 @@ impl Supervisor {
                     self.run = 0;
                 } else {
                     self.run = self.run.saturating_add(1);
-                    if self.run >= self.clear_samples {
+                    if self.run >= self.clear_samples && at_rest {
                         self.state = HealthState::Cleared;
                         self.t_cleared = Some(now);
                         self.run = 0;
@@ -177,7 +182,7 @@ mod tests {
         let mut s = Supervisor::new(3, 5);
         let mut k = 0;
         let mut step = |s: &mut Supervisor, i: bool| {
-            let t = s.update(at(k), i);
+            let t = s.update(at(k), i, true);
             k += 1;
             t
         };
@@ -213,11 +218,26 @@ mod tests {
     }
 
     #[test]
+    fn a_device_still_drifting_is_not_cleared_until_it_rests() {
+        // Regression (issue 16): a slow runaway passing through its model's prediction gave
+        // no indication for longer than the dwell and was reported cleared while it moved on.
+        let mut s = Supervisor::new(0, 5);
+        assert!(s.update(at(0), true, true).isolated);
+        for k in 1..=20 {
+            assert!(!s.update(at(k), false, false).cleared);
+        }
+        assert_eq!(s.state(), HealthState::Isolated);
+        // At rest at k = 21, long after the dwell: cleared at once.
+        assert!(s.update(at(21), false, true).cleared);
+        assert_eq!(s.t_cleared(), Some(at(21)));
+    }
+
+    #[test]
     fn transient_indication_is_not_a_fault() {
         let mut s = Supervisor::new(3, 5);
-        assert!(s.update(at(0), true).detected);
-        assert!(s.update(at(1), true) == Transitions::default());
-        let t = s.update(at(2), false);
+        assert!(s.update(at(0), true, true).detected);
+        assert!(s.update(at(1), true, true) == Transitions::default());
+        let t = s.update(at(2), false, true);
         assert!(t.transient);
         assert_eq!(s.state(), HealthState::Healthy);
         assert_eq!(s.t_isolated(), None);
@@ -226,12 +246,12 @@ mod tests {
     #[test]
     fn zero_confirmation_isolates_at_detection() {
         let mut s = Supervisor::new(0, 1);
-        let t = s.update(at(7), true);
+        let t = s.update(at(7), true, true);
         assert!(t.detected && t.isolated);
         assert_eq!(s.t_isolated(), Some(at(7)));
-        assert!(s.update(at(8), false).cleared);
+        assert!(s.update(at(8), false, true).cleared);
         // A new fault after clearing starts again from Cleared.
-        assert!(s.update(at(9), true).detected);
+        assert!(s.update(at(9), true, true).detected);
         assert_eq!(s.t_cleared(), None);
     }
 }

@@ -77,6 +77,7 @@ struct Channel {
     identifier: Identifier,
     timeout_samples: u32,
     missing_samples: u32,
+    clear_samples: usize,
 }
 
 /// The running FDD system.
@@ -129,6 +130,7 @@ impl FddSystem {
                 },
                 timeout_samples: samples_in(config.signal_timeout_s, ts),
                 missing_samples: 0,
+                clear_samples: samples_in(c.clear_dwell_s, ts) as usize,
             };
             // Cannot fail: validation bounds the channel count by the capacity.
             let _ = channels.push(channel);
@@ -281,14 +283,19 @@ fn supervise(
     now: Instant,
     positions: &PerInput<f32>,
 ) {
-    let transitions = channel.supervisor.update(now, status.indicated);
+    let at_rest = channel.identifier.at_rest(channel.clear_samples);
+    let transitions = channel.supervisor.update(now, status.indicated, at_rest);
     if transitions.detected {
         channel.identifier.reset();
         status.identified = None;
         status.t_identified = None;
     }
     let state = channel.supervisor.state();
-    if matches!(state, HealthState::Detected | HealthState::Isolated) {
+    // Identified too: the window then keeps the latest samples for the test of rest.
+    if matches!(
+        state,
+        HealthState::Detected | HealthState::Isolated | HealthState::Identified
+    ) {
         let measured = positions[channel.input];
         if let Some(result) = channel.identifier.push(now, measured, status.predicted) {
             status.identified = Some(result);

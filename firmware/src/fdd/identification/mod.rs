@@ -37,6 +37,14 @@ pub const ID_CAPACITY: usize = 256;
 /// Samples between two evaluations of a full window.
 pub const REEVALUATE_SAMPLES: u32 = 8;
 
+/// The residual drift, in noise tolerances over the clearing dwell, below which a device is
+/// at rest ([`Identifier::at_rest`]). The slope of a line fitted to n samples of white noise
+/// σ has a standard deviation of σ·√(12/n)/span, so over 100 samples a drift of 0.75
+/// tolerances (2.25σ of the configured noise, 1.35σ of a 0.5 mrad sensor) is four to seven
+/// standard deviations of the fit's own noise, while a 0.05°/s runaway drifts 0.97 tolerances
+/// over a 1 s dwell.
+pub const REST_DRIFT_TOLERANCES: f32 = 0.75;
+
 /// An identified fault.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IdentifiedFault {
@@ -179,6 +187,27 @@ impl Identifier {
     /// The latest result, if any.
     pub fn result(&self) -> Option<IdentifiedFault> {
         self.result
+    }
+
+    /// True unless the last `samples` residuals (at most a window's) drift along a line by
+    /// more than [`REST_DRIFT_TOLERANCES`] noise tolerances over their span: the device is at
+    /// rest against its model, as the clearing of a fault needs
+    /// ([`crate::fdd::supervision`]). A throttle is always at rest here: its model is only
+    /// approximate in spool transients and it has no runaway to tell from them.
+    pub fn at_rest(&self, samples: usize) -> bool {
+        if self.classes == Classes::Engine {
+            return true;
+        }
+        let n = samples.min(self.samples.len());
+        let skip = self.samples.len().saturating_sub(n);
+        let residuals = self.all().skip(skip).map(|s| s.measured - s.predicted);
+        match fit_line(residuals, self.ts_s) {
+            Some(fit) => {
+                let span_s = n.saturating_sub(1) as f32 * self.ts_s;
+                libm::fabsf(fit.slope) * span_s <= REST_DRIFT_TOLERANCES * self.tolerance
+            }
+            None => true,
+        }
     }
 
     /// Adds the sample of step `now`; returns the result when it changes.
