@@ -8,14 +8,7 @@ use ftc_host::sim::{run_scenario, RunOptions, Simulation};
 use ftc_scenario::{from_text, LoadedScenario};
 
 /// Cruise, low altitude and speed with flaps, high altitude.
-const CONDITIONS: [(&str, &str); 3] = [
-    ("cruise", "altitude_m = 10000.0\nairspeed_mps = 240.0"),
-    (
-        "low",
-        "altitude_m = 1500.0\nairspeed_mps = 130.0\nflaps_deg = 20.0",
-    ),
-    ("high", "altitude_m = 12000.0\nairspeed_mps = 250.0"),
-];
+use ftc_tests::FLIGHT_CONDITIONS as CONDITIONS;
 
 const T_ON_S: f64 = 5.0;
 

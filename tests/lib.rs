@@ -25,3 +25,14 @@ pub fn binary(name: &str) -> PathBuf {
     );
     path
 }
+
+/// Three flight conditions as a scenario's `[initial]` lines: cruise, low altitude and speed
+/// with flaps (an approach), high altitude.
+pub const FLIGHT_CONDITIONS: [(&str, &str); 3] = [
+    ("cruise", "altitude_m = 10000.0\nairspeed_mps = 240.0"),
+    (
+        "approach",
+        "altitude_m = 1500.0\nairspeed_mps = 130.0\nflaps_deg = 20.0",
+    ),
+    ("high", "altitude_m = 12000.0\nairspeed_mps = 250.0"),
+];

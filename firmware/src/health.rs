@@ -52,6 +52,12 @@ pub enum FaultType {
     /// The surface moves away at a constant rate (size: the rate; the moment is taken at the
     /// measured position).
     Runaway,
+    /// The surface ran away at a constant rate and came to rest, at a stop or jammed (size:
+    /// the rate; where it rests is the identification's `stop_position`).
+    RunawayThenStuck,
+    /// The surface is disconnected from its actuator and floats where its hinge moment
+    /// vanishes, near zero deflection, whatever its command (size: its mean position, rad).
+    Disconnected,
     /// The actuator reaches only a fraction of its commanded travel (size: the fraction).
     LossOfEfficiency,
     /// The surface oscillates, the oscillatory failure case, OFC (size: the amplitude).
@@ -69,6 +75,8 @@ impl FaultType {
         match self {
             FaultType::Stuck => "stuck",
             FaultType::Runaway => "runaway",
+            FaultType::RunawayThenStuck => "runaway_then_stuck",
+            FaultType::Disconnected => "disconnected",
             FaultType::LossOfEfficiency => "loss_of_efficiency",
             FaultType::Oscillatory => "oscillatory",
             FaultType::EngineFailure => "engine_failure",
@@ -95,6 +103,8 @@ mod tests {
         let types = [
             (FaultType::Stuck, "stuck"),
             (FaultType::Runaway, "runaway"),
+            (FaultType::RunawayThenStuck, "runaway_then_stuck"),
+            (FaultType::Disconnected, "disconnected"),
             (FaultType::LossOfEfficiency, "loss_of_efficiency"),
             (FaultType::Oscillatory, "oscillatory"),
             (FaultType::EngineFailure, "engine_failure"),

@@ -227,7 +227,7 @@ fn write_value_tables(out: &mut String) -> std::fmt::Result {
                 } else {
                     writeln!(
                         out,
-                        "VAL_ {} fault_type 5 \"engine_failure\" 4 \"oscillatory\" 3 \"loss_of_efficiency\" 2 \"runaway\" 1 \"stuck\" 0 \"none\" ;",
+                        "VAL_ {} fault_type 7 \"disconnected\" 6 \"runaway_then_stuck\" 5 \"engine_failure\" 4 \"oscillatory\" 3 \"loss_of_efficiency\" 2 \"runaway\" 1 \"stuck\" 0 \"none\" ;",
                         spec.id
                     )?;
                 }

@@ -172,14 +172,23 @@ pub fn report(outcome: &ReplayOutcome, t_start: f64) -> String {
                     fcc::health::FaultType::Stuck if throttle => format!("at N1 {:.3}", f.value),
                     fcc::health::FaultType::Stuck => format!("at {:.3} deg", f.value.to_degrees()),
                     fcc::health::FaultType::Runaway => format!("{:.3} deg/s", f.value.to_degrees()),
+                    fcc::health::FaultType::RunawayThenStuck => format!(
+                        "{:.3} deg/s, at rest at {:.3} deg",
+                        f.value.to_degrees(),
+                        f.stop_position.to_degrees()
+                    ),
+                    fcc::health::FaultType::Disconnected => {
+                        format!("floating about {:.3} deg", f.value.to_degrees())
+                    }
                     fcc::health::FaultType::LossOfEfficiency => format!("factor {:.3}", f.value),
                     fcc::health::FaultType::EngineFailure => {
                         format!("thrust fraction {:.3} left", f.value)
                     }
                     fcc::health::FaultType::Oscillatory => format!(
-                        "{:.3} deg at {:.2} Hz",
+                        "{:.3} deg at {:.2} Hz{}",
                         f.value.to_degrees(),
-                        f.frequency_hz
+                        f.frequency_hz,
+                        if f.clipped { ", clipped" } else { "" }
                     ),
                 };
                 let confidence = if f.confident { "" } else { " (not confirmed)" };

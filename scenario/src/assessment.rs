@@ -13,8 +13,8 @@
 //! state hash) is the host's (`ftc_host::assessment`), around this.
 
 use fcc::control::reconfiguration::Stage;
-use fcc::fdd::ChannelStatus;
-use fcc::health::HealthState;
+use fcc::fdd::{ChannelStatus, IdentifiedFault};
+use fcc::health::{FaultType, HealthState};
 use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 use fcc::FccOutputs;
 use serde::{Deserialize, Serialize};
@@ -25,16 +25,42 @@ use crate::scenario::Scenario;
 /// The identified fault as the summary reports it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct IdentifiedSummary {
-    /// `stuck`, `runaway`, `loss_of_efficiency`, `oscillatory` or `engine_failure`.
+    /// `stuck`, `runaway`, `runaway_then_stuck`, `loss_of_efficiency`, `oscillatory`,
+    /// `disconnected` or `engine_failure` ([`fcc::health::FaultType::name`]).
     #[serde(rename = "type")]
     pub fault_type: String,
-    /// Stuck position (rad), runaway rate (rad/s), efficiency factor, or amplitude (rad); for a
-    /// throttle a fraction: the N1 a stuck lever holds, or the thrust fraction a failed engine
-    /// keeps (`fcc::fdd::identification::engine`).
+    /// Stuck position (rad), runaway rate (rad/s, also of a runaway then stuck), efficiency
+    /// factor, amplitude (rad) or a floating surface's position (rad); for a throttle a
+    /// fraction: the N1 a stuck lever holds, or the thrust fraction a failed engine keeps
+    /// (`fcc::fdd::identification::engine`).
     pub value: f64,
     /// Oscillation frequency (Hz), for oscillatory failures.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub frequency_hz: Option<f64>,
+    /// Where a runaway then stuck came to rest (rad).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_position: Option<f64>,
+    /// An oscillation clipped against a stop (a half-wave).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub clipped: bool,
+    /// How well the class's model fits, 0 to 1.
+    #[serde(default)]
+    pub confidence: f64,
+}
+
+impl IdentifiedSummary {
+    /// The summary of an identification.
+    pub fn of(f: &IdentifiedFault) -> IdentifiedSummary {
+        IdentifiedSummary {
+            fault_type: f.fault_type.name().to_string(),
+            value: f64::from(f.value),
+            frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
+            stop_position: (f.fault_type == FaultType::RunawayThenStuck)
+                .then_some(f64::from(f.stop_position)),
+            clipped: f.clipped,
+            confidence: f64::from(f.confidence),
+        }
+    }
 }
 
 /// One scheduled fault and what the FCC made of it.
@@ -57,7 +83,8 @@ pub struct FaultSummary {
     pub t_isolate: Option<f64>,
     /// Identification (s).
     pub t_identify: Option<f64>,
-    /// What identification found.
+    /// What identification last found while the fault was identified (a runaway that came
+    /// to rest is then a runaway then stuck).
     pub identified: Option<IdentifiedSummary>,
     /// Reported cleared (s).
     pub t_cleared: Option<f64>,
@@ -121,11 +148,11 @@ fn record_transitions(
         && before.state != HealthState::Identified
     {
         fault.t_identify = Some(t_s);
-        fault.identified = channel.identified.map(|f| IdentifiedSummary {
-            fault_type: f.fault_type.name().to_string(),
-            value: f64::from(f.value),
-            frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
-        });
+    }
+    if fault.t_identify.is_some() && now.state == HealthState::Identified {
+        if let Some(f) = &channel.identified {
+            fault.identified = Some(IdentifiedSummary::of(f));
+        }
     }
     if fault.t_isolate.is_some()
         && now.state == HealthState::Cleared

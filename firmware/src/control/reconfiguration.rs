@@ -9,7 +9,8 @@
 //! 2. **Compensated** once the fault is identified: the identified value is a measured
 //!    disturbance in the feed-forward path. A surface stuck at δ makes the moment B_i·δ, which
 //!    is subtracted from the demand so the others cancel it; a runaway surface's moment is
-//!    taken at its measured position; a loss of efficiency k re-admits the device with its
+//!    taken at its measured position, as is that of a runaway that came to rest and of a
+//!    disconnected (floating) surface; a loss of efficiency k re-admits the device with its
 //!    column scaled by k (blended in over the ramp); an oscillation has no mean moment to
 //!    cancel and stays excluded. A stuck throttle lever is a stuck input: its engine's thrust
 //!    at the N1 it holds is compensated. A failed engine stays excluded: its remaining thrust
@@ -282,8 +283,10 @@ impl Reconfiguration {
                         command,
                         position: Some(value.clamp(spec.min, spec.max)),
                     },
+                    // A surface that runs, ran into rest or floats makes its moment where it is.
                     Some(FaultEstimate {
-                        fault_type: FaultType::Runaway,
+                        fault_type:
+                            FaultType::Runaway | FaultType::RunawayThenStuck | FaultType::Disconnected,
                         ..
                     }) if position.is_finite() => InputRole::Fixed {
                         command,

@@ -97,7 +97,8 @@ pub const fn stage_of(code: u8) -> Option<Stage> {
 }
 
 /// The three-bit code of an identified fault type (`FDD_IDENTIFICATION`): 0 none, 1 stuck, 2
-/// runaway, 3 loss of efficiency, 4 oscillatory, 5 engine failure.
+/// runaway, 3 loss of efficiency, 4 oscillatory, 5 engine failure, 6 runaway then stuck, 7
+/// disconnected.
 pub(crate) const fn fault_type_code(fault: Option<FaultType>) -> u8 {
     match fault {
         None => 0,
@@ -106,6 +107,8 @@ pub(crate) const fn fault_type_code(fault: Option<FaultType>) -> u8 {
         Some(FaultType::LossOfEfficiency) => 3,
         Some(FaultType::Oscillatory) => 4,
         Some(FaultType::EngineFailure) => 5,
+        Some(FaultType::RunawayThenStuck) => 6,
+        Some(FaultType::Disconnected) => 7,
     }
 }
 
@@ -118,6 +121,8 @@ pub(crate) const fn fault_type_of(code: u8) -> Option<Option<FaultType>> {
         3 => Some(FaultType::LossOfEfficiency),
         4 => Some(FaultType::Oscillatory),
         5 => Some(FaultType::EngineFailure),
+        6 => Some(FaultType::RunawayThenStuck),
+        7 => Some(FaultType::Disconnected),
         _ => return None,
     })
 }
@@ -149,6 +154,6 @@ mod tests {
             }
         }
         // Five states and "no channel"; five stages; five types and "none".
-        assert_eq!((monitoring, stages, faults), (6, 5, 6));
+        assert_eq!((monitoring, stages, faults), (6, 5, 8));
     }
 }

@@ -603,12 +603,15 @@ mod tests {
         reserved[3] |= 0x0F;
         let repr = Repr::parse(&frame(333, reserved)).unwrap();
         assert_eq!(repr.emit(), frame(333, IDENTIFICATION_FRAME));
-        let mut bad = IDENTIFICATION_FRAME;
-        bad[3] = 0xE0; // fault type 7
-        assert_eq!(
-            Repr::parse(&frame(333, bad)),
-            Err(ParseError::Value { id: 333 })
-        );
+        // Every three-bit type code is defined since issue 16: 6 runaway then stuck, 7
+        // disconnected.
+        let mut last = IDENTIFICATION_FRAME;
+        last[3] = 0xF0; // fault type 7, confident
+        let repr = Repr::parse(&frame(333, last)).unwrap();
+        let Body::Identification(i) = repr.body else {
+            panic!("{repr:?}")
+        };
+        assert_eq!(i.fault_type, Some(FaultType::Disconnected));
         // A monitor frame of the wrong data type or length is rejected like any other.
         assert_eq!(
             Repr::parse(&frame(333, EVALUATION_FRAME)),
