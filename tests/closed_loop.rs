@@ -295,13 +295,120 @@ fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<St
         failures.push(format!("{case}: loss of control"));
     }
     failures.extend(check_event_times(&case, f, &out.join("log.csv"), input));
+    failures.extend(check_identification(
+        &case,
+        f,
+        &out.join("log.csv"),
+        input,
+        kind,
+    ));
+    failures
+}
+
+/// The log's column `name`, as numbers.
+fn log_column(log: &std::path::Path, name: &str) -> Vec<f64> {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == name).unwrap();
+    lines
+        .map(|line| line.split(',').nth(k).unwrap().parse().unwrap())
+        .collect()
+}
+
+/// Issue 16 item 5: what the fault matrix's identification must find. The type exactly (a
+/// runaway that has come to rest by the end of the flight is a runaway then stuck); the
+/// stuck position within 0.1° (a lever's N1 fraction within 0.01 of where the log shows it
+/// held), the runaway rate within 5 % and where it came to rest within 0.1°, the oscillation's
+/// amplitude within 10 % and its frequency within 5 %, a flame-out's remaining thrust within
+/// 0.05 of none.
+fn check_identification(
+    case: &str,
+    f: &FaultSummary,
+    log: &std::path::Path,
+    input: Input,
+    kind: &str,
+) -> Vec<String> {
+    let Some(id) = &f.identified else {
+        return vec![format!("{case}: not identified")];
+    };
+    // The last second of the measured position: where the device is at the end.
+    let u_ac = log_column(log, &format!("{}.u_ac", input.name()));
+    let last = &u_ac[u_ac.len() - 100..];
+    let mean = last.iter().sum::<f64>() / last.len() as f64;
+    let std = (last.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / last.len() as f64).sqrt();
+    let stuck_rad = if input == Input::Stabilizer {
+        0.0349
+    } else {
+        0.0524
+    };
+    let rel = |value: f64, truth: f64| ((value - truth) / truth).abs();
+    let deg = |rad: f64| rad.to_degrees();
+    let (expected, error) = match kind {
+        "stuck" => (
+            "stuck",
+            (deg(id.value - stuck_rad).abs() > 0.1)
+                .then(|| format!("at {:.3} deg, not {:.3}", deg(id.value), deg(stuck_rad))),
+        ),
+        "runaway" => {
+            let at_rest = std < 0.05f64.to_radians();
+            let mut error = (rel(id.value, 0.0873) > 0.05)
+                .then(|| format!("rate {:.3} deg/s, not 5", deg(id.value)));
+            if at_rest {
+                let stop = id.stop_position.unwrap_or(f64::NAN);
+                if stop.is_nan() || deg(stop - mean).abs() > 0.1 {
+                    error = Some(format!(
+                        "at rest at {:.3} deg, not {:.3}",
+                        deg(stop),
+                        deg(mean)
+                    ));
+                }
+            }
+            (
+                if at_rest {
+                    "runaway_then_stuck"
+                } else {
+                    "runaway"
+                },
+                error,
+            )
+        }
+        "oscillatory" => {
+            let frequency = id.frequency_hz.unwrap_or(0.0);
+            let bad = rel(id.value, 0.035) > 0.1 || rel(frequency, 2.0) > 0.05;
+            (
+                "oscillatory",
+                bad.then(|| format!("{:.3} deg at {frequency:.3} Hz", deg(id.value))),
+            )
+        }
+        "throttle_stuck" => (
+            "stuck",
+            ((id.value - mean).abs() > 0.01)
+                .then(|| format!("N1 fraction {:.4}, held {mean:.4}", id.value)),
+        ),
+        "flame_out" => (
+            "engine_failure",
+            (id.value.abs() > 0.05).then(|| format!("thrust fraction {:.3} left", id.value)),
+        ),
+        _ => unreachable!(),
+    };
+    let mut failures = Vec::new();
+    if id.fault_type != expected {
+        failures.push(format!(
+            "{case}: identified {} ({:.4}), not {expected}",
+            id.fault_type, id.value
+        ));
+    } else if let Some(e) = error {
+        failures.push(format!("{case}: {e}"));
+    }
     failures
 }
 
 /// Every input with each of its kinds (surfaces stuck, running away and oscillating; throttles
 /// with a stuck lever and a flame-out) in cruise and at low altitude: detected within 2 s (the
 /// stabilizer within 10 s) and isolated on the right input, with no other input isolated, no
-/// loss of control, and the summary's event times those of the log's state and stage columns.
+/// loss of control, the summary's event times those of the log's state and stage columns, and
+/// each fault identified as [`check_identification`] says.
 /// The rudder hard-over at cruise speed is held because the ratio changer stops the rudder at
 /// 9.2° there (it ran to 30° before the plant modelled it, and control was lost).
 #[test]
