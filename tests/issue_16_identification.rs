@@ -135,7 +135,7 @@ fn spoiler_half_wave_against_its_stop_is_clipped_with_its_sine() {
 }
 
 /// The stabilizer at 0.2°/s: a runaway with its rate while it moves (it reaches its
-/// stop after about 17 s), within 8 s of isolation (3.3 to 5.8 s measured: the 2 s line, the
+/// stop after about 17 s), within 8 s of isolation (at most 5.8 s measured: the 2 s line, the
 /// rate's precision, and the screw-jack model's ramp to neutral in the residual).
 #[test]
 fn slow_stabilizer_runaway_is_a_runaway_with_its_rate() {
