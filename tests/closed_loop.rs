@@ -2,6 +2,8 @@
 //! and determinism. Every run goes through the same path as `ftc run`: plant, sensors and FCC
 //! meeting over the in-memory bus.
 
+use std::path::{Path, PathBuf};
+
 use fcc::inputs::Input;
 use ftc_host::sim::Simulation;
 use ftc_host::sim::{run_scenario, state_hash, RunOptions};
@@ -256,17 +258,26 @@ fn check_event_times(
     failures
 }
 
-/// One case of the fault matrix: what failed, if anything.
-fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<String> {
-    let loaded = matrix_scenario(input, kind, altitude, airspeed);
-    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("matrix-{}-{kind}-{altitude}", input.name()));
+/// Flies `loaded` without its fault-free reference, writing its output under the test's
+/// temporary directory in `name`: the summary and the path of its `log.csv`.
+fn fly_with_log(loaded: &LoadedScenario, name: &str) -> (ftc_host::assessment::Summary, PathBuf) {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let options = RunOptions {
         skip_reference: true,
         out: Some(out.clone()),
         ..RunOptions::default()
     };
-    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let summary = run_scenario(loaded, &options).unwrap().summary;
+    (summary, out.join("log.csv"))
+}
+
+/// One case of the fault matrix: what failed, if anything.
+fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<String> {
+    let loaded = matrix_scenario(input, kind, altitude, airspeed);
+    let (s, log) = fly_with_log(
+        &loaded,
+        &format!("matrix-{}-{kind}-{altitude}", input.name()),
+    );
     let f = &s.faults[0];
     let case = format!("{} {kind} at {altitude} m", input.name());
     let mut failures = Vec::new();
@@ -294,14 +305,8 @@ fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<St
     if s.loss_of_control {
         failures.push(format!("{case}: loss of control"));
     }
-    failures.extend(check_event_times(&case, f, &out.join("log.csv"), input));
-    failures.extend(check_identification(
-        &case,
-        f,
-        &out.join("log.csv"),
-        input,
-        kind,
-    ));
+    failures.extend(check_event_times(&case, f, &log, input));
+    failures.extend(check_identification(&case, f, &log, input, kind));
     failures
 }
 
@@ -466,18 +471,12 @@ fn issue_16_slow_stabilizer_runaway_is_never_reported_cleared() {
     );
     let loaded = from_text(&text, "slow-runaway").unwrap();
     assert_eq!(loaded.scenario.actuator_fault[0].input, Input::Stabilizer);
-    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("issue-16-slow-runaway");
-    let options = RunOptions {
-        skip_reference: true,
-        out: Some(out.clone()),
-        ..RunOptions::default()
-    };
-    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let (s, log) = fly_with_log(&loaded, "issue-16-slow-runaway");
     let f = &s.faults[0];
     assert!(f.t_isolate.is_some(), "{f:?}");
-    let failures = check_event_times("slow runaway", f, &out.join("log.csv"), Input::Stabilizer);
+    let failures = check_event_times("slow runaway", f, &log, Input::Stabilizer);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    let rows = state_columns(&out.join("log.csv"), Input::Stabilizer);
+    let rows = state_columns(&log, Input::Stabilizer);
     let isolated_at = f.t_isolate.unwrap();
     assert!(
         rows.iter()
