@@ -2,9 +2,12 @@
 //! and determinism. Every run goes through the same path as `ftc run`: plant, sensors and FCC
 //! meeting over the in-memory bus.
 
+use std::path::{Path, PathBuf};
+
 use fcc::inputs::Input;
 use ftc_host::sim::Simulation;
 use ftc_host::sim::{run_scenario, state_hash, RunOptions};
+use ftc_scenario::assessment::FaultSummary;
 use ftc_scenario::{from_text, LoadedScenario};
 
 const DEMO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
@@ -110,6 +113,15 @@ fn demo_over_sixteen_seeds_detects_within_two_seconds_and_identifies_within_a_te
     }
 }
 
+/// The kinds each input of the fault matrix flies.
+fn matrix_kinds(input: Input) -> &'static [&'static str] {
+    if input.is_surface() {
+        &["stuck", "runaway", "oscillatory"]
+    } else {
+        &["throttle_stuck", "flame_out"]
+    }
+}
+
 fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64) -> LoadedScenario {
     // A jam where the surface rests would be latent: a retracted spoiler stuck retracted, or a
     // surface stuck at the neutral its command returns to, shows nothing at component level
@@ -128,31 +140,289 @@ fn matrix_scenario(input: Input, kind: &str, altitude_m: f64, airspeed_mps: f64)
             "kind = \"oscillatory\"\nmode = \"liquid\"\namplitude = 0.035\nfrequency_hz = 2.0"
                 .to_string()
         }
+        "throttle_stuck" | "flame_out" => format!("kind = \"{kind}\""),
         _ => unreachable!(),
+    };
+    // A lever stuck where the autothrottle holds it shows nothing until the speed target
+    // moves it: 10 m/s faster at the fault.
+    let speed_change = if input.is_surface() {
+        String::new()
+    } else {
+        format!(
+            "[[mission]]\nt_s = 6.0\nairspeed_mps = {}\n",
+            airspeed_mps + 10.0
+        )
     };
     let text = format!(
         "name = \"matrix-{name}-{kind}-{altitude_m}\"\nseed = 3\nduration_s = 16.0\n\
          [initial]\naltitude_m = {altitude_m}\nairspeed_mps = {airspeed_mps}\n\
          [environment]\nturbulence = \"light\"\n\
-         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 20.0\n\
+         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 20.0\n{speed_change}\
          [[actuator_fault]]\ninput = \"{name}\"\n{fault}\nt_on_s = 6.0\n",
         name = input.name()
     );
     from_text(&text, "matrix").unwrap()
 }
 
-/// Every surface, stuck, running away and oscillating, in cruise and at low altitude: detected
-/// within 2 s (the stabilizer within 10 s) and isolated on the right input, with no other input
-/// isolated and no loss of control. The rudder hard-over at cruise speed is held because
-/// the ratio changer stops the rudder at 9.2° there (it ran to 30° before the plant modelled
-/// it, and control was lost).
+/// One input's `.state` and `.stage` columns of a `log.csv`: (t, state, stage) per row.
+fn state_columns(log: &std::path::Path, input: Input) -> Vec<(f64, String, String)> {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: String| header.iter().position(|h| *h == name).unwrap();
+    let state = column(format!("{}.state", input.name()));
+    let stage = column(format!("{}.stage", input.name()));
+    lines
+        .map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            (
+                cells[0].parse().unwrap(),
+                cells[state].to_string(),
+                cells[stage].to_string(),
+            )
+        })
+        .collect()
+}
+
+/// The event times as the log shows them, each the time of a row where a column changes: a
+/// step out of healthy/cleared (detection), into isolated or identified (isolation), into
+/// identified (identification); into cleared after the last isolation and into readmitting
+/// after that (t_norm).
+#[derive(Debug, Default, PartialEq)]
+struct LoggedEvents {
+    detect: Option<f64>,
+    isolate: Option<f64>,
+    identify: Option<f64>,
+    cleared: Option<f64>,
+    reintegrated: Option<f64>,
+}
+
+fn logged_events(rows: &[(f64, String, String)], t_on: f64) -> LoggedEvents {
+    let quiet = |s: &str| s == "healthy" || s == "cleared";
+    let excluded = |s: &str| s == "isolated" || s == "identified";
+    let mut e = LoggedEvents::default();
+    for pair in rows.windows(2) {
+        let ((_, state0, stage0), (t, state, stage)) = (&pair[0], &pair[1]);
+        if *t < t_on - 1e-9 {
+            continue;
+        }
+        if e.detect.is_none() && quiet(state0) && !quiet(state) {
+            e.detect = Some(*t);
+        }
+        if e.detect.is_none() {
+            continue;
+        }
+        if excluded(state) && !excluded(state0) {
+            e.isolate.get_or_insert(*t);
+            (e.cleared, e.reintegrated) = (None, None);
+        }
+        if state == "identified" && state0 != "identified" {
+            e.identify.get_or_insert(*t);
+        }
+        if e.isolate.is_some() && state == "cleared" && state0 != "cleared" {
+            (e.cleared, e.reintegrated) = (Some(*t), None);
+        }
+        if e.cleared.is_some() && stage == "readmitting" && stage0 != "readmitting" {
+            e.reintegrated.get_or_insert(*t);
+        }
+    }
+    e
+}
+
+/// Issue 16: summary.json's event times against log.csv's state and stage columns of the same
+/// run, and the fault matrix's faults, which never go away, are never reported cleared.
+fn check_event_times(
+    case: &str,
+    f: &FaultSummary,
+    log: &std::path::Path,
+    input: Input,
+) -> Vec<String> {
+    let logged = logged_events(&state_columns(log, input), f.t_on);
+    let reported = LoggedEvents {
+        detect: f.t_detect,
+        isolate: f.t_isolate,
+        identify: f.t_identify,
+        cleared: f.t_cleared,
+        reintegrated: f.t_reintegrated,
+    };
+    let mut failures = Vec::new();
+    if reported != logged {
+        failures.push(format!("{case}: summary {reported:?}, log {logged:?}"));
+    }
+    if f.t_cleared.is_some() {
+        failures.push(format!(
+            "{case}: a permanent fault reported cleared at {:?}",
+            f.t_cleared
+        ));
+    }
+    failures
+}
+
+/// Flies `loaded` without its fault-free reference, writing its output under the test's
+/// temporary directory in `name`: the summary and the path of its `log.csv`.
+fn fly_with_log(loaded: &LoadedScenario, name: &str) -> (ftc_host::assessment::Summary, PathBuf) {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let options = RunOptions {
+        skip_reference: true,
+        out: Some(out.clone()),
+        ..RunOptions::default()
+    };
+    let summary = run_scenario(loaded, &options).unwrap().summary;
+    (summary, out.join("log.csv"))
+}
+
+/// One case of the fault matrix: what failed, if anything.
+fn matrix_case(input: Input, kind: &str, altitude: f64, airspeed: f64) -> Vec<String> {
+    let loaded = matrix_scenario(input, kind, altitude, airspeed);
+    let (s, log) = fly_with_log(
+        &loaded,
+        &format!("matrix-{}-{kind}-{altitude}", input.name()),
+    );
+    let f = &s.faults[0];
+    let case = format!("{} {kind} at {altitude} m", input.name());
+    let mut failures = Vec::new();
+    if f.t_isolate.is_none() {
+        failures.push(format!("{case}: not isolated"));
+    }
+    // The stabilizer is a 0.5 deg/s screw-jack trim: its command, and so its residual, builds
+    // up slowly.
+    let bound = if input == Input::Stabilizer {
+        10.0
+    } else {
+        2.0
+    };
+    if let Some(t) = f.t_detect {
+        if t - f.t_on > bound {
+            failures.push(format!("{case}: detected after {:.2} s", t - f.t_on));
+        }
+    }
+    if !s.false_alarms.is_empty() {
+        failures.push(format!(
+            "{case}: other inputs isolated {:?}",
+            s.false_alarms
+        ));
+    }
+    if s.loss_of_control {
+        failures.push(format!("{case}: loss of control"));
+    }
+    failures.extend(check_event_times(&case, f, &log, input));
+    failures.extend(check_identification(&case, f, &log, input, kind));
+    failures
+}
+
+/// The log's column `name`, as numbers.
+fn log_column(log: &std::path::Path, name: &str) -> Vec<f64> {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == name).unwrap();
+    lines
+        .map(|line| line.split(',').nth(k).unwrap().parse().unwrap())
+        .collect()
+}
+
+/// Issue 16 item 5: what the fault matrix's identification must find. The type exactly (a
+/// runaway that has come to rest by the end of the flight is a runaway then stuck); the
+/// stuck position within 0.1° (a lever's N1 fraction within 0.01 of where the log shows it
+/// held), the runaway rate within 5 % and where it came to rest within 0.1°, the oscillation's
+/// amplitude within 10 % and its frequency within 5 %, a flame-out's remaining thrust within
+/// 0.05 of none.
+fn check_identification(
+    case: &str,
+    f: &FaultSummary,
+    log: &std::path::Path,
+    input: Input,
+    kind: &str,
+) -> Vec<String> {
+    let Some(id) = &f.identified else {
+        return vec![format!("{case}: not identified")];
+    };
+    // The last second of the measured position: where the device is at the end.
+    let u_ac = log_column(log, &format!("{}.u_ac", input.name()));
+    let last = &u_ac[u_ac.len() - 100..];
+    let mean = last.iter().sum::<f64>() / last.len() as f64;
+    let std = (last.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / last.len() as f64).sqrt();
+    let stuck_rad = if input == Input::Stabilizer {
+        0.0349
+    } else {
+        0.0524
+    };
+    let rel = |value: f64, truth: f64| ((value - truth) / truth).abs();
+    let deg = |rad: f64| rad.to_degrees();
+    let (expected, error) = match kind {
+        "stuck" => (
+            "stuck",
+            (deg(id.value - stuck_rad).abs() > 0.1)
+                .then(|| format!("at {:.3} deg, not {:.3}", deg(id.value), deg(stuck_rad))),
+        ),
+        "runaway" => {
+            let at_rest = std < 0.05f64.to_radians();
+            let mut error = (rel(id.value, 0.0873) > 0.05)
+                .then(|| format!("rate {:.3} deg/s, not 5", deg(id.value)));
+            if at_rest {
+                let stop = id.stop_position.unwrap_or(f64::NAN);
+                if stop.is_nan() || deg(stop - mean).abs() > 0.1 {
+                    error = Some(format!(
+                        "at rest at {:.3} deg, not {:.3}",
+                        deg(stop),
+                        deg(mean)
+                    ));
+                }
+            }
+            (
+                if at_rest {
+                    "runaway_then_stuck"
+                } else {
+                    "runaway"
+                },
+                error,
+            )
+        }
+        "oscillatory" => {
+            let frequency = id.frequency_hz.unwrap_or(0.0);
+            let bad = rel(id.value, 0.035) > 0.1 || rel(frequency, 2.0) > 0.05;
+            (
+                "oscillatory",
+                bad.then(|| format!("{:.3} deg at {frequency:.3} Hz", deg(id.value))),
+            )
+        }
+        "throttle_stuck" => (
+            "stuck",
+            ((id.value - mean).abs() > 0.01)
+                .then(|| format!("N1 fraction {:.4}, held {mean:.4}", id.value)),
+        ),
+        "flame_out" => (
+            "engine_failure",
+            (id.value.abs() > 0.05).then(|| format!("thrust fraction {:.3} left", id.value)),
+        ),
+        _ => unreachable!(),
+    };
+    let mut failures = Vec::new();
+    if id.fault_type != expected {
+        failures.push(format!(
+            "{case}: identified {} ({:.4}), not {expected}",
+            id.fault_type, id.value
+        ));
+    } else if let Some(e) = error {
+        failures.push(format!("{case}: {e}"));
+    }
+    failures
+}
+
+/// Every input with each of its kinds (surfaces stuck, running away and oscillating; throttles
+/// with a stuck lever and a flame-out) in cruise and at low altitude: detected within 2 s (the
+/// stabilizer within 10 s) and isolated on the right input, with no other input isolated, no
+/// loss of control, the summary's event times those of the log's state and stage columns, and
+/// each fault identified as [`check_identification`] says.
+/// The rudder hard-over at cruise speed is held because the ratio changer stops the rudder at
+/// 9.2° there (it ran to 30° before the plant modelled it, and control was lost).
 #[test]
-fn fault_matrix_every_surface_three_faults_two_conditions() {
+fn fault_matrix_every_input_every_kind_two_conditions() {
     let conditions = [(10_000.0, 240.0), (3_000.0, 150.0)];
     let mut cases = Vec::new();
     for (altitude, airspeed) in conditions {
-        for input in Input::ALL.into_iter().filter(|i| i.is_surface()) {
-            for kind in ["stuck", "runaway", "oscillatory"] {
+        for input in Input::ALL {
+            for &kind in matrix_kinds(input) {
                 cases.push((input, kind, altitude, airspeed));
             }
         }
@@ -163,43 +433,12 @@ fn fault_matrix_every_surface_three_faults_two_conditions() {
             .into_iter()
             .map(|chunk| {
                 scope.spawn(move || {
-                    let mut failures = Vec::new();
-                    for &(input, kind, altitude, airspeed) in chunk {
-                        let loaded = matrix_scenario(input, kind, altitude, airspeed);
-                        let options = RunOptions {
-                            skip_reference: true,
-                            ..RunOptions::default()
-                        };
-                        let s = run_scenario(&loaded, &options).unwrap().summary;
-                        let f = &s.faults[0];
-                        let case = format!("{} {kind} at {altitude} m", input.name());
-                        if f.t_isolate.is_none() {
-                            failures.push(format!("{case}: not isolated"));
-                        }
-                        // The stabilizer is a 0.5 deg/s screw-jack trim: its command, and so
-                        // its residual, builds up slowly.
-                        let bound = if input == Input::Stabilizer {
-                            10.0
-                        } else {
-                            2.0
-                        };
-                        if let Some(t) = f.t_detect {
-                            if t - f.t_on > bound {
-                                failures
-                                    .push(format!("{case}: detected after {:.2} s", t - f.t_on));
-                            }
-                        }
-                        if !s.false_alarms.is_empty() {
-                            failures.push(format!(
-                                "{case}: other inputs isolated {:?}",
-                                s.false_alarms
-                            ));
-                        }
-                        if s.loss_of_control {
-                            failures.push(format!("{case}: loss of control"));
-                        }
-                    }
-                    failures
+                    chunk
+                        .iter()
+                        .flat_map(|&(input, kind, altitude, airspeed)| {
+                            matrix_case(input, kind, altitude, airspeed)
+                        })
+                        .collect::<Vec<_>>()
                 })
             })
             .collect();
@@ -208,12 +447,42 @@ fn fault_matrix_every_surface_three_faults_two_conditions() {
             .flat_map(|h| h.join().unwrap())
             .collect()
     });
-    assert_eq!(cases.len(), 120);
+    // 20 surfaces × 3 kinds and 4 throttles × 2 kinds, at 2 conditions.
+    assert_eq!(cases.len(), 136);
     assert!(
         failures.is_empty(),
-        "{} of 120 cases failed:\n{}",
+        "{} of 136 cases failed:\n{}",
         failures.len(),
         failures.join("\n")
+    );
+}
+
+/// Issue 16: a slow stabilizer runaway (0.2°/s) passes through the position its model
+/// predicts for the neutral command, so its residual stays small for longer than the clear
+/// dwell; it was reported cleared 3 s after onset, before it was identified, and re-isolated
+/// after. It keeps moving, so it must stay isolated, and the summary's times are the log's.
+#[test]
+fn issue_16_slow_stabilizer_runaway_is_never_reported_cleared() {
+    let text = DEMO
+        .replace("duration_s = 70.0", "duration_s = 30.0")
+        .replace(
+        "input = \"aileron_inner_left\"\nkind = \"stuck_current\"\nt_on_s = 12.5\nt_off_s = 40.0",
+        "input = \"stabilizer\"\nkind = \"runaway\"\nrate = 0.0035\nt_on_s = 5.0",
+    );
+    let loaded = from_text(&text, "slow-runaway").unwrap();
+    assert_eq!(loaded.scenario.actuator_fault[0].input, Input::Stabilizer);
+    let (s, log) = fly_with_log(&loaded, "issue-16-slow-runaway");
+    let f = &s.faults[0];
+    assert!(f.t_isolate.is_some(), "{f:?}");
+    let failures = check_event_times("slow runaway", f, &log, Input::Stabilizer);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    let rows = state_columns(&log, Input::Stabilizer);
+    let isolated_at = f.t_isolate.unwrap();
+    assert!(
+        rows.iter()
+            .filter(|(t, ..)| *t >= isolated_at)
+            .all(|(_, state, _)| state == "isolated" || state == "identified"),
+        "the channel left isolation while the stabilizer ran away"
     );
 }
 

@@ -1,9 +1,11 @@
 //! What the FCC made of a scenario's faults, read from its outputs alone: the `faults` and
 //! `false_alarms` of `summary.json`, which `ftc run` and `fcc-hil` report alike.
 //!
-//! - **Fault events** are read from the FCC's status each cycle: the first detection,
-//!   isolation, identification and clearing of the faulty input at or after the fault's
-//!   activation, and the reconfiguration's t_norm (re-admission) after that.
+//! - **Fault events** are read from the FCC's status each cycle as transitions of the faulty
+//!   input's monitoring state and reconfiguration stage (the `.state` and `.stage` columns of
+//!   `log.csv`): the first detection, isolation and identification at or after the fault's
+//!   activation, and the clearing and t_norm (re-admission) of the last isolation, if it
+//!   cleared.
 //! - **False alarms**: an input isolated at a time when no scheduled fault on it (actuator, or
 //!   its position sensor) has begun.
 //! - **Flight-sensor faults** ([`crate::sensor_assessment`]) follow the actuator faults in
@@ -13,9 +15,10 @@
 //! What needs the aircraft (the deviations from the fault-free flight, loss of control, the
 //! state hash) is the host's (`ftc_host::assessment`), around this.
 
-use fcc::health::HealthState;
-use fcc::inputs::{Input, INPUT_COUNT};
-use fcc::time::Instant;
+use fcc::control::reconfiguration::Stage;
+use fcc::fdd::{ChannelStatus, IdentifiedFault};
+use fcc::health::{FaultType, HealthState};
+use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 use fcc::FccOutputs;
 use serde::{Deserialize, Serialize};
 
@@ -26,16 +29,43 @@ use crate::sensor_assessment::SensorAssessment;
 /// The identified fault as the summary reports it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct IdentifiedSummary {
-    /// `stuck`, `runaway`, `loss_of_efficiency`, `oscillatory` or `engine_failure`.
+    /// `stuck`, `runaway`, `runaway_then_stuck`, `loss_of_efficiency`, `oscillatory`,
+    /// `disconnected` or `engine_failure` ([`fcc::health::FaultType::name`]).
     #[serde(rename = "type")]
     pub fault_type: String,
-    /// Stuck position (rad), runaway rate (rad/s), efficiency factor, or amplitude (rad); for a
-    /// throttle a fraction: the N1 a stuck lever holds, or the thrust fraction a failed engine
-    /// keeps (`fcc::fdd::identification::engine`).
+    /// Stuck position (rad), runaway rate (rad/s, also of a runaway then stuck), efficiency
+    /// factor, amplitude (rad) or a floating surface's position (rad); for a throttle a
+    /// fraction: the N1 a stuck lever holds, or the thrust fraction a failed engine keeps
+    /// (`fcc::fdd::identification::engine`).
     pub value: f64,
     /// Oscillation frequency (Hz), for oscillatory failures.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub frequency_hz: Option<f64>,
+    /// Where a runaway then stuck came to rest (rad).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_position: Option<f64>,
+    /// An oscillation clipped against a stop (a half-wave).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub clipped: bool,
+    /// How well the class's model fits, 0 to 1 (actuator faults; the flight-sensor
+    /// identification has none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub confidence: Option<f64>,
+}
+
+impl IdentifiedSummary {
+    /// The summary of an identification.
+    pub fn of(f: &IdentifiedFault) -> IdentifiedSummary {
+        IdentifiedSummary {
+            fault_type: f.fault_type.name().to_string(),
+            value: f64::from(f.value),
+            frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
+            stop_position: (f.fault_type == FaultType::RunawayThenStuck)
+                .then_some(f64::from(f.stop_position)),
+            clipped: f.clipped,
+            confidence: Some(f64::from(f.confidence)),
+        }
+    }
 }
 
 /// One scheduled fault and what the FCC made of it.
@@ -62,7 +92,8 @@ pub struct FaultSummary {
     pub t_isolate: Option<f64>,
     /// Identification (s).
     pub t_identify: Option<f64>,
-    /// What identification found.
+    /// What identification last found while the fault was identified (a runaway that came
+    /// to rest is then a runaway then stuck).
     pub identified: Option<IdentifiedSummary>,
     /// Reported cleared (s).
     pub t_cleared: Option<f64>,
@@ -92,8 +123,64 @@ pub struct FaultFindings {
     pub false_alarms: Vec<FalseAlarm>,
 }
 
-fn seconds(t: Option<Instant>) -> Option<f64> {
-    t.map(Instant::as_secs_f64)
+/// One input's monitoring state and reconfiguration stage at a cycle: the `.state` and
+/// `.stage` columns of `log.csv`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Seen {
+    state: HealthState,
+    stage: Stage,
+}
+
+/// The event times as transitions of the state and stage the FCC reports each cycle, the same
+/// values `log.csv` writes, from `before` (the previous cycle) to `now` (the cycle at `t_s`):
+/// detection the first step out of healthy or cleared, isolation the first into isolated,
+/// identification the first into identified; clearing a step into cleared, and re-admission
+/// (t_norm) a step into the readmitting stage after it. A fault isolated again after it was
+/// cleared had not gone: its clearing and re-admission are withdrawn until it clears again.
+fn record_transitions(
+    fault: &mut FaultSummary,
+    before: Seen,
+    now: Seen,
+    t_s: f64,
+    channel: &ChannelStatus,
+) {
+    let quiet = |s: HealthState| matches!(s, HealthState::Healthy | HealthState::Cleared);
+    if fault.t_detect.is_none() && quiet(before.state) && !quiet(now.state) {
+        fault.t_detect = Some(t_s);
+    }
+    if fault.t_detect.is_none() {
+        return;
+    }
+    if now.state.excluded() && !before.state.excluded() {
+        fault.t_isolate.get_or_insert(t_s);
+        fault.t_cleared = None;
+        fault.t_reintegrated = None;
+    }
+    if fault.t_identify.is_none()
+        && now.state == HealthState::Identified
+        && before.state != HealthState::Identified
+    {
+        fault.t_identify = Some(t_s);
+    }
+    if fault.t_identify.is_some() && now.state == HealthState::Identified {
+        if let Some(f) = &channel.identified {
+            fault.identified = Some(IdentifiedSummary::of(f));
+        }
+    }
+    if fault.t_isolate.is_some()
+        && now.state == HealthState::Cleared
+        && before.state != HealthState::Cleared
+    {
+        fault.t_cleared = Some(t_s);
+        fault.t_reintegrated = None;
+    }
+    if fault.t_cleared.is_some()
+        && fault.t_reintegrated.is_none()
+        && now.stage == Stage::Readmitting
+        && before.stage != Stage::Readmitting
+    {
+        fault.t_reintegrated = Some(t_s);
+    }
 }
 
 /// A fault kind's `kind` tag and its other fields, as the scenario writes them.
@@ -143,6 +230,8 @@ pub struct FaultAssessment {
     false_alarms: Vec<FalseAlarm>,
     was_isolated: [bool; INPUT_COUNT],
     sensors: SensorAssessment,
+    /// Every input's state and stage at the last cycle.
+    seen: PerInput<Seen>,
 }
 
 impl FaultAssessment {
@@ -154,6 +243,7 @@ impl FaultAssessment {
             false_alarms: Vec::new(),
             was_isolated: [false; INPUT_COUNT],
             sensors: SensorAssessment::new(&scenario.sensor_fault),
+            seen: PerInput::splat(Seen::default()),
         }
     }
 
@@ -185,36 +275,20 @@ impl FaultAssessment {
     /// re-admission and false alarms.
     pub fn observe_fcc(&mut self, t_s: f64, fcc: &FccOutputs) {
         let status = &fcc.status;
+        let before = self.seen;
+        for input in Input::ALL {
+            self.seen[input] = Seen {
+                state: status.channels[input].map_or(HealthState::Healthy, |c| c.state),
+                stage: status.reconfiguration[input].stage,
+            };
+        }
         for (fault, scheduled) in self.faults.iter_mut().zip(&self.scenario.actuator_fault) {
-            let Some(channel) = status.channels[scheduled.input] else {
+            let input = scheduled.input;
+            let Some(channel) = status.channels[input] else {
                 continue;
             };
-            let after = |t: Option<Instant>| seconds(t).filter(|&t| t >= scheduled.t_on_s - 1e-9);
-            if fault.t_detect.is_none() {
-                fault.t_detect = after(channel.t_detected);
-            }
-            if fault.t_isolate.is_none() {
-                fault.t_isolate = after(channel.t_isolated);
-            }
-            if fault.t_identify.is_none() && channel.state == HealthState::Identified {
-                fault.t_identify = after(channel.t_identified);
-                fault.identified = channel.identified.map(|f| IdentifiedSummary {
-                    fault_type: f.fault_type.name().to_string(),
-                    value: f64::from(f.value),
-                    frequency_hz: (f.frequency_hz > 0.0).then_some(f64::from(f.frequency_hz)),
-                });
-            }
-            if let Some(isolated) = fault.t_isolate {
-                if fault.t_cleared.is_none() {
-                    fault.t_cleared = seconds(channel.t_cleared).filter(|&t| t > isolated);
-                }
-            }
-            if let Some(cleared) = fault.t_cleared {
-                if fault.t_reintegrated.is_none() {
-                    let stage = status.reconfiguration[scheduled.input];
-                    fault.t_reintegrated =
-                        seconds(stage.readmitted_at).filter(|&t| t >= cleared - 1e-9);
-                }
+            if t_s >= scheduled.t_on_s - 1e-9 {
+                record_transitions(fault, before[input], self.seen[input], t_s, &channel);
             }
         }
         for (k, channel) in status.channels.iter().enumerate() {

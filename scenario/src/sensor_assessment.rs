@@ -99,6 +99,9 @@ impl SensorAssessment {
                         fault_type: found.fault_type.name().to_string(),
                         value: f64::from(found.value),
                         frequency_hz: None,
+                        stop_position: None,
+                        clipped: false,
+                        confidence: None,
                     });
                 }
             }
