@@ -14,13 +14,17 @@
 //!   ([`session::SessionSide`]): pacing (lockstep or real time), the wait for the partner's
 //!   frames, the deadline checks and the report.
 //! - [`recorded`]: a session side with a candump frame log of everything it sends and takes.
+//! - [`interrupt`]: SIGINT and SIGTERM as a flag a run polls once a cycle, so that it stops
+//!   at a cycle's end and closes what it recorded whole.
 //!
 //! Dependencies run one way: [`Mode`] here, below [`clock`] and [`timing`], below [`link`] and
-//! [`report`], below [`session`], below [`recorded`].
+//! [`report`], below [`session`], below [`recorded`]; [`interrupt`] stands apart (a session's
+//! side polls it).
 
 use serde::{Deserialize, Serialize};
 
 pub mod clock;
+pub mod interrupt;
 pub mod link;
 pub mod recorded;
 pub mod report;

@@ -171,6 +171,10 @@ impl<S: SessionSide> SessionSide for Recorded<'_, S> {
         self.side.handshake_frames()
     }
 
+    fn stop_requested(&self) -> bool {
+        self.side.stop_requested()
+    }
+
     fn frame_counters(&self) -> FrameCounters {
         self.side.frame_counters()
     }

@@ -16,6 +16,10 @@
 //! 5. the side steps and sends what the step produced; the cycle's times go to the deadline
 //!    monitor and the latency samples.
 //!
+//! Before each cycle the loop asks the side whether to stop ([`SessionSide::stop_requested`],
+//! a signal's [`super::interrupt::Interrupt`]): a session stops only between cycles, so what
+//! it reports covers whole cycles.
+//!
 //! Guarantees: a frame is handed to the side once, in arrival order, with the cycle it is
 //! taken for; no wait outlasts its deadline by more than one drain of the link; the report
 //! counts only the session's own cycles (a warm-up is the caller's, given as a number).
@@ -131,6 +135,8 @@ pub enum SessionError {
         /// How long it waited (ns).
         timeout_ns: u64,
     },
+    /// The side asked to stop ([`SessionSide::stop_requested`]) before the first cycle.
+    Interrupted,
 }
 
 impl fmt::Display for SessionError {
@@ -146,6 +152,7 @@ impl fmt::Display for SessionError {
                 "no {awaited} from the {partner} within {} s",
                 timeout_ns / 1_000_000_000
             ),
+            SessionError::Interrupted => f.write_str("interrupted before the first cycle"),
         }
     }
 }
@@ -154,7 +161,7 @@ impl std::error::Error for SessionError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             SessionError::Link(error) => Some(error),
-            SessionError::Silent { .. } => None,
+            SessionError::Silent { .. } | SessionError::Interrupted => None,
         }
     }
 }
@@ -205,6 +212,13 @@ pub trait SessionSide {
         Vec::new()
     }
 
+    /// True when the session should stop before its next cycle (a signal asked for it); a
+    /// handshake that waits should give up on it too, with [`SessionError::Interrupted`].
+    /// Never, by default.
+    fn stop_requested(&self) -> bool {
+        false
+    }
+
     /// The assemblers' frame counters.
     fn frame_counters(&self) -> FrameCounters;
 
@@ -219,6 +233,8 @@ pub struct Outcome {
     pub timing: TimingReport,
     /// The session ended early: the partner went silent for the idle timeout.
     pub ended_early: bool,
+    /// The session stopped early because the side asked it to ([`SessionSide::stop_requested`]).
+    pub interrupted: bool,
 }
 
 /// Runs a session of `side` on `port`.
@@ -237,8 +253,13 @@ pub fn run<S: SessionSide, P: BusPort>(
     };
     let mut figures = Figures::new(period_ns);
     let mut ended_early = false;
+    let mut interrupted = false;
     let mut j = 0u64;
     while start.first_cycle.saturating_add(j) < config.cycles {
+        if side.stop_requested() {
+            interrupted = true;
+            break;
+        }
         let k = start.first_cycle + j;
         let (release_ns, start_ns) =
             match release(&mut link, side, config, &schedule, j, k, &mut progress) {
@@ -293,6 +314,7 @@ pub fn run<S: SessionSide, P: BusPort>(
     Ok(Outcome {
         timing,
         ended_early,
+        interrupted,
     })
 }
 
