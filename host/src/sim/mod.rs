@@ -6,9 +6,12 @@
 //!   through bus frames.
 //! - [`run_scenario`]: a whole run with its fault-free reference, its assessment
 //!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]).
+//! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
+//!   grow with its length.
 
 mod output;
 mod run;
+pub mod trace;
 
 pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
 
@@ -19,7 +22,8 @@ use ftc_scenario::LoadedScenario;
 
 use crate::assessment::{fnv1a, Assessment, Summary};
 use crate::live::Live;
-use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
+use crate::sim::output::{CsvLog, Event};
+use crate::sim::trace::{ChannelTrace, FlightTrace};
 
 /// How a run reports.
 #[derive(Clone, Debug, Default)]

@@ -8,7 +8,8 @@
 //! angles (deg), body rates (deg/s), TAS and CAS (m/s), Mach, α and β (deg), the elastic
 //! coordinates η1..η4, engine N1 (%), the lateral mode, the unmet roll and pitch demand. Rows
 //! are written as the run goes, so an interrupted run keeps what it flew (Parquet: up to the
-//! last complete row group).
+//! last complete row group). The plotted series are decimated as they come
+//! (`crate::sim::trace`).
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -20,6 +21,7 @@ use plotters::prelude::*;
 use crate::assessment::Summary;
 use crate::plots::ensure_font;
 use crate::sim::run::CycleRecord;
+use crate::sim::trace::{ChannelTrace, FlightTrace, MinMaxSeries};
 
 /// One value of a log row: a number, a named state (its code in Parquet, its name in CSV), or
 /// nothing (a channel the FDD does not monitor).
@@ -311,38 +313,6 @@ pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
     file.flush()
 }
 
-/// The series a Fig. 7-style plot shows for one input.
-#[derive(Clone, Debug, Default)]
-pub struct ChannelTrace {
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Command u (deg).
-    pub u_deg: Vec<f64>,
-    /// Measured position u_ac (deg).
-    pub u_ac_deg: Vec<f64>,
-    /// Evaluation θ.
-    pub theta: Vec<f64>,
-    /// Threshold J_th.
-    pub threshold: Vec<f64>,
-}
-
-impl ChannelTrace {
-    /// Appends a cycle of input `input`.
-    pub fn push(&mut self, record: &CycleRecord, input: Input) {
-        let k = input.index();
-        self.t.push(record.t_s);
-        self.u_deg
-            .push(f64::from(record.fcc.commands[input]).to_degrees());
-        self.u_ac_deg
-            .push(f64::from(record.measured_positions[k]).to_degrees());
-        let channel = record.fcc.status.channels[input];
-        self.theta
-            .push(channel.map(|c| f64::from(c.theta)).unwrap_or(f64::NAN));
-        self.threshold
-            .push(channel.map(|c| f64::from(c.threshold)).unwrap_or(f64::NAN));
-    }
-}
-
 /// An event line drawn across both panels.
 #[derive(Clone, Debug)]
 pub struct Event {
@@ -377,10 +347,10 @@ fn draw_fig7<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
     let (upper, lower) = root.split_vertically(root.dim_in_pixel().1 / 2);
-    let t0 = trace.t.first().copied().unwrap_or(0.0);
-    let t1 = trace.t.last().copied().unwrap_or(1.0).max(t0 + 1e-3);
+    let (t0, t1) = trace.span_s();
+    let t1 = t1.max(t0 + 1e-3);
 
-    let (y0, y1) = extent(trace.u_deg.iter().chain(&trace.u_ac_deg).copied());
+    let (y0, y1) = extent(trace.u_deg.values().chain(trace.u_ac_deg.values()));
     let mut top = ChartBuilder::on(&upper)
         .margin(12)
         .x_label_area_size(30)
@@ -393,13 +363,13 @@ fn draw_fig7<DB: DrawingBackend>(
         .label_style(("sans-serif", 13))
         .draw()?;
     top.draw_series(LineSeries::new(
-        trace.t.iter().copied().zip(trace.u_deg.iter().copied()),
+        trace.u_deg.points().map(|p| (p.t, p.v)),
         BLUE.stroke_width(2),
     ))?
     .label("u")
     .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLUE.stroke_width(2)));
     top.draw_series(LineSeries::new(
-        trace.t.iter().copied().zip(trace.u_ac_deg.iter().copied()),
+        trace.u_ac_deg.points().map(|p| (p.t, p.v)),
         RED.stroke_width(2),
     ))?
     .label("u_ac")
@@ -426,14 +396,13 @@ fn draw_fig7<DB: DrawingBackend>(
 
     let theta_hi = trace
         .theta
-        .iter()
-        .chain(&trace.threshold)
+        .values()
+        .chain(trace.threshold.values())
         .filter(|v| v.is_finite())
-        .fold(0.0f64, |a, &b| a.max(b));
+        .fold(0.0f64, f64::max);
     let threshold = trace
         .threshold
-        .iter()
-        .copied()
+        .values()
         .find(|v| v.is_finite())
         .unwrap_or(1.0);
     // θ spans orders of magnitude; show it up to five thresholds so the crossing is visible.
@@ -455,18 +424,14 @@ fn draw_fig7<DB: DrawingBackend>(
         .draw()?;
     bottom
         .draw_series(LineSeries::new(
-            trace
-                .t
-                .iter()
-                .copied()
-                .zip(trace.theta.iter().map(|v| v.min(y_hi))),
+            trace.theta.points().map(|p| (p.t, p.v.min(y_hi))),
             GREEN.stroke_width(2),
         ))?
         .label("θ")
         .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], GREEN.stroke_width(2)));
     bottom
         .draw_series(LineSeries::new(
-            trace.t.iter().copied().zip(trace.threshold.iter().copied()),
+            trace.threshold.points().map(|p| (p.t, p.v)),
             BLACK.stroke_width(1),
         ))?
         .label("J_th")
@@ -514,36 +479,6 @@ pub fn plot_channel(
     Ok(())
 }
 
-/// The aircraft's attitude, altitude and airspeed over the run.
-#[derive(Clone, Debug, Default)]
-pub struct FlightTrace {
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Bank (deg).
-    pub bank_deg: Vec<f64>,
-    /// Pitch (deg).
-    pub pitch_deg: Vec<f64>,
-    /// Heading (deg).
-    pub heading_deg: Vec<f64>,
-    /// Altitude (m).
-    pub altitude_m: Vec<f64>,
-    /// CAS (m/s).
-    pub cas_mps: Vec<f64>,
-}
-
-impl FlightTrace {
-    /// Appends a cycle.
-    pub fn push(&mut self, record: &CycleRecord) {
-        let p = &record.plant;
-        self.t.push(record.t_s);
-        self.bank_deg.push(p.euler_rad[0].to_degrees());
-        self.pitch_deg.push(p.euler_rad[1].to_degrees());
-        self.heading_deg.push(p.euler_rad[2].to_degrees());
-        self.altitude_m.push(p.altitude_m);
-        self.cas_mps.push(p.calibrated_airspeed_mps);
-    }
-}
-
 fn draw_flight<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -552,9 +487,9 @@ fn draw_flight<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
     let panels = root.split_evenly((5, 1));
-    let t0 = trace.t.first().copied().unwrap_or(0.0);
-    let t1 = trace.t.last().copied().unwrap_or(1.0).max(t0 + 1e-3);
-    let series: [(&str, &Vec<f64>); 5] = [
+    let (t0, t1) = trace.span_s();
+    let t1 = t1.max(t0 + 1e-3);
+    let series: [(&str, &MinMaxSeries); 5] = [
         ("bank (deg)", &trace.bank_deg),
         ("pitch (deg)", &trace.pitch_deg),
         ("heading (deg)", &trace.heading_deg),
@@ -562,7 +497,7 @@ fn draw_flight<DB: DrawingBackend>(
         ("CAS (m/s)", &trace.cas_mps),
     ];
     for (panel, (name, values)) in panels.iter().zip(series) {
-        let (y0, y1) = extent(values.iter().copied());
+        let (y0, y1) = extent(values.values());
         let mut chart = ChartBuilder::on(panel)
             .margin(8)
             .x_label_area_size(22)
@@ -574,7 +509,7 @@ fn draw_flight<DB: DrawingBackend>(
             .label_style(("sans-serif", 12))
             .draw()?;
         chart.draw_series(LineSeries::new(
-            trace.t.iter().copied().zip(values.iter().copied()),
+            values.points().map(|p| (p.t, p.v)),
             BLUE.stroke_width(2),
         ))?;
     }
