@@ -91,6 +91,7 @@ fn lockstep_fcc() -> FccSessionConfig {
         phase_ns: 0,
         idle_timeout_ns: 10 * SECOND,
         budget: Budget::default(),
+        interrupt: None,
     }
 }
 
@@ -102,6 +103,7 @@ fn lockstep_host() -> HostSessionConfig {
         command_window_ns: 0,
         budget: Budget::default(),
         viz: None,
+        interrupt: None,
     }
 }
 

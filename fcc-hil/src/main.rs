@@ -9,7 +9,10 @@
 //! The scenario gives the rate, the FDD bank, the duration and the faults the report assesses;
 //! the aircraft, with its cockpit (the pilot's inputs and the modes), is on the bus. At the end
 //! it prints its timing and writes its report (JSON) to `--report`. Exit codes: 0, 1 failure
-//! (no aircraft on the bus, I/O), 2 bad input, 3 timing budget exceeded.
+//! (no aircraft on the bus, I/O), 2 bad input, 3 timing budget exceeded, 130 or 143 stopped by
+//! SIGINT or SIGTERM: the session ends at its cycle, the frame log is closed whole and the
+//! report is written for the cycles run, marked `interrupted` (a second signal ends the process
+//! at once).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -22,6 +25,8 @@ use fcc_hil::{FccSession, FccSessionConfig};
 use ftc_scenario::error::{InputError, EXIT_BAD_INPUT};
 use ftc_scenario::scenario::{self, session_scenario};
 use hil_bridge::runtime::clock::lock_memory_for_realtime;
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
+use hil_bridge::runtime::session::SessionError;
 use hil_bridge::runtime::Mode;
 
 /// The FCC on the bus.
@@ -76,7 +81,17 @@ struct Args {
     limits: BudgetArgs,
 }
 
-fn run(args: &Args) -> anyhow::Result<bool> {
+/// How a session ended, for the exit code.
+enum Ended {
+    /// Within its budget (or none).
+    WithinBudget,
+    /// Its budget exceeded.
+    OverBudget,
+    /// Stopped by a signal.
+    Interrupted(Interruption),
+}
+
+fn run(args: &Args) -> anyhow::Result<Ended> {
     let mode = Mode::from(args.mode);
     if mode == Mode::Realtime {
         lock_memory_for_realtime("fcc-hil");
@@ -90,6 +105,8 @@ fn run(args: &Args) -> anyhow::Result<bool> {
         ftc_scenario::output::prepare_file(path, "--candump")?;
     }
     let period_s = loaded.scenario.fcc_period_s();
+    let interrupt = Interrupt::install()
+        .map_err(|e| anyhow::anyhow!("cannot install the SIGINT and SIGTERM handlers: {e}"))?;
     let config = FccSessionConfig {
         mode,
         start_timeout_ns: ns(args.start_timeout_s),
@@ -97,6 +114,7 @@ fn run(args: &Args) -> anyhow::Result<bool> {
         phase_ns: ns(args.phase_us.map_or(period_s / 4.0, |us| us / 1e6)),
         idle_timeout_ns: ns(args.idle_timeout_s),
         budget: budget_of(args.budget.as_ref(), &args.limits)?,
+        interrupt: Some(interrupt.clone()),
     };
     let report = with_bus(
         &args.bus,
@@ -109,7 +127,22 @@ fn run(args: &Args) -> anyhow::Result<bool> {
                 .as_deref()
                 .map(|path| args.bus.log_target(path)),
         },
-    )?;
+    );
+    let report = match (report, interrupt.received()) {
+        (Err(e), Some(signal))
+            if matches!(
+                e.downcast_ref::<SessionError>(),
+                Some(SessionError::Interrupted)
+            ) =>
+        {
+            return Ok(Ended::Interrupted(Interruption {
+                signal,
+                cycles: 0,
+                t_s: 0.0,
+            }));
+        }
+        (report, _) => report?,
+    };
     if let Some(path) = &args.report {
         write_atomically(path, &(serde_json::to_string_pretty(&report)? + "\n"))
             .map_err(|e| anyhow::anyhow!("--report {}: cannot write: {e}", path.display()))?;
@@ -119,18 +152,30 @@ fn run(args: &Args) -> anyhow::Result<bool> {
     if report.ended_early {
         eprintln!("fcc-hil: the aircraft went silent; the session ended early");
     }
-    Ok(report
+    if let Some(interruption) = report.interrupted {
+        return Ok(Ended::Interrupted(interruption));
+    }
+    let within = report
         .timing
         .budget
         .as_ref()
-        .is_none_or(|v| v.exceeded.is_empty()))
+        .is_none_or(|v| v.exceeded.is_empty());
+    Ok(if within {
+        Ended::WithinBudget
+    } else {
+        Ended::OverBudget
+    })
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
     match run(&args) {
-        Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => ExitCode::from(EXIT_BUDGET_EXCEEDED),
+        Ok(Ended::WithinBudget) => ExitCode::SUCCESS,
+        Ok(Ended::OverBudget) => ExitCode::from(EXIT_BUDGET_EXCEEDED),
+        Ok(Ended::Interrupted(interruption)) => {
+            eprintln!("fcc-hil: {interruption}");
+            ExitCode::from(interruption.signal.exit_code())
+        }
         Err(error) => {
             eprintln!("fcc-hil: error: {error:#}");
             if error.downcast_ref::<InputError>().is_some() {

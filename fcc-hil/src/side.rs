@@ -26,6 +26,10 @@
 //! or a pilot at the web page. The scenario gives this side only its rate, FDD bank, duration
 //! and the faults its report assesses. No frame can make this side panic: every frame goes
 //! through the assembler, which counts what it rejects.
+//!
+//! With an interrupt ([`FccSessionConfig::interrupt`]) a signal stops the session at the end
+//! of its cycle: the frame log is closed whole and the report covers the cycles run, marked
+//! `interrupted`.
 
 use fcc::replay::{OutputDigest, Record, RECORD_BYTES};
 use fcc::FccOutputs;
@@ -34,6 +38,7 @@ use ftc_scenario::{cycle_time_s, cycles_of, FalseAlarm, FaultAssessment, FaultSu
 use ftc_scenario::{LoadedScenario, Scenario};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::runtime::clock::{now_ns, Schedule};
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 use hil_bridge::runtime::link::{BusPort, Link};
 use hil_bridge::runtime::recorded::{FrameLog, LogTarget, Recorded};
 use hil_bridge::runtime::report::{Budget, TimingReport};
@@ -136,7 +141,7 @@ impl FccSide {
 }
 
 /// How an FCC session runs.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct FccSessionConfig {
     /// Lockstep or real time.
     pub mode: Mode,
@@ -150,6 +155,9 @@ pub struct FccSessionConfig {
     pub idle_timeout_ns: u64,
     /// The limits the session is held to.
     pub budget: Budget,
+    /// Polled before each cycle (and while waiting for the aircraft): once raised, the
+    /// session stops there.
+    pub interrupt: Option<Interrupt>,
 }
 
 /// What `fcc-hil` writes at the end of a session.
@@ -170,6 +178,10 @@ pub struct FccReport {
     pub false_alarms: Vec<FalseAlarm>,
     /// The session ended early: the aircraft went silent.
     pub ended_early: bool,
+    /// The session was stopped by a signal before its end: which, after how many cycles, at
+    /// what simulated time (cycles run × T); absent for a session run to its end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted: Option<Interruption>,
     /// Timing.
     pub timing: TimingReport,
 }
@@ -209,6 +221,7 @@ struct OnBus<'a> {
     phase_ns: u64,
     /// The frames the handshake handed to the node, for a frame log.
     handshake: Vec<Frame>,
+    interrupt: Option<Interrupt>,
 }
 
 impl SessionSide for OnBus<'_> {
@@ -223,6 +236,9 @@ impl SessionSide for OnBus<'_> {
         let mut first: Option<u8> = None;
         let mut next_announce = started_ns;
         while first.is_none() {
+            if self.stop_requested() {
+                return Err(SessionError::Interrupted);
+            }
             let now = now_ns();
             if now >= give_up_ns {
                 return Err(SessionError::Silent {
@@ -294,6 +310,12 @@ impl SessionSide for OnBus<'_> {
         std::mem::take(&mut self.handshake)
     }
 
+    fn stop_requested(&self) -> bool {
+        self.interrupt
+            .as_ref()
+            .is_some_and(|i| i.received().is_some())
+    }
+
     fn frame_counters(&self) -> FrameCounters {
         self.side.frame_counters()
     }
@@ -333,6 +355,7 @@ pub fn run<P: BusPort>(
         start_timeout_ns: config.start_timeout_ns,
         phase_ns: config.phase_ns,
         handshake: Vec::new(),
+        interrupt: config.interrupt.clone(),
     };
     let log = candump
         .map(|target| {
@@ -347,6 +370,15 @@ pub fn run<P: BusPort>(
     let outcome = outcome?;
     logged.map_err(|e| anyhow::anyhow!("--candump: cannot write: {e}"))?;
     let summary = side.assessment.clone().finish();
+    let interrupted = outcome
+        .interrupted
+        .then(|| config.interrupt.as_ref().and_then(Interrupt::received))
+        .flatten()
+        .map(|signal| Interruption {
+            signal,
+            cycles: side.cycles,
+            t_s: side.cycles as f64 * loaded.scenario.fcc_period_s(),
+        });
     Ok(FccReport {
         scenario: loaded.scenario.name.clone(),
         bus,
@@ -360,6 +392,7 @@ pub fn run<P: BusPort>(
         faults: summary.faults,
         false_alarms: summary.false_alarms,
         ended_early: outcome.ended_early,
+        interrupted,
         timing: outcome.timing,
     })
 }

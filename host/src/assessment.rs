@@ -54,6 +54,11 @@ pub struct Summary {
     pub loss_of_control: bool,
     /// Hash of the final state (hex).
     pub state_hash: String,
+    /// The run was stopped by a signal (SIGINT, SIGTERM) before its end: which, after how many
+    /// cycles, at what simulated time; everything above covers those cycles. Absent for a run
+    /// flown to its end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted: Option<hil_bridge::runtime::interrupt::Interruption>,
 }
 
 fn angle_difference_deg(a_rad: f64, b_rad: f64) -> f64 {
@@ -160,6 +165,7 @@ impl Assessment {
             max_deviation: self.deviation,
             loss_of_control: self.loss_of_control,
             state_hash: format!("{state_hash:016x}"),
+            interrupted: None,
         }
     }
 }

@@ -5,7 +5,9 @@
 //! the FCC reported on the bus, and the timing report) and prints the timing figures. Exit
 //! codes: 0 within budget, 1 failure (no FCC on the bus, I/O), 2 bad input, 3 the session
 //! exceeded its timing budget (`--budget FILE` with a `[timing]` table, or `--budget-*`
-//! flags, which take precedence).
+//! flags, which take precedence), 130 or 143 stopped by SIGINT or SIGTERM: the session ends
+//! at its cycle, the frame log is closed whole and `summary.json` is written for the cycles
+//! run, marked `interrupted` (a second signal ends the process at once).
 //!
 //! `--viz` (with `--viz-bind`, `--viz-token`, `--viz-origin`, `--fgfs`) serves the web page of
 //! `ftc run --viz` for the session: the plant, and the FCC as its status and monitor frames
@@ -20,6 +22,8 @@ use ftc_scenario::scenario::{self, session_scenario};
 
 use fcc_hil::cli::{budget_of, ns, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_BUDGET_EXCEEDED};
 use fcc_hil::FccReport;
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
+use hil_bridge::runtime::session::SessionError;
 
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
 
@@ -95,6 +99,20 @@ pub fn read_fcc_report(path: &std::path::Path, wait_s: f64) -> anyhow::Result<Fc
     }
 }
 
+/// A session a signal stopped in its handshake, as the interruption it is (no cycle run);
+/// any other error as it is.
+fn interrupted_before_start(error: anyhow::Error, interrupt: &Interrupt) -> anyhow::Error {
+    match (error.downcast_ref::<SessionError>(), interrupt.received()) {
+        (Some(SessionError::Interrupted), Some(signal)) => Interruption {
+            signal,
+            cycles: 0,
+            t_s: 0.0,
+        }
+        .into(),
+        _ => error,
+    }
+}
+
 /// Runs the session.
 pub fn run(args: &HilArgs) -> anyhow::Result<()> {
     let loaded = scenario::load(&args.scenario)?;
@@ -112,6 +130,8 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         ftc_scenario::output::prepare_file(path, "--candump")?;
     }
     let viz = args.live.viz_config()?;
+    let interrupt = Interrupt::install()
+        .map_err(|e| anyhow::anyhow!("cannot install the SIGINT and SIGTERM handlers: {e}"))?;
     let config = HostSessionConfig {
         mode: args.mode.into(),
         start_timeout_ns: ns(args.start_timeout_s),
@@ -121,6 +141,7 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         ),
         budget: budget_of(args.budget.as_ref(), &args.limits)?,
         viz,
+        interrupt: Some(interrupt.clone()),
     };
     let mut summary: HilSummary = with_bus(
         &args.bus,
@@ -133,8 +154,11 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
                 .as_deref()
                 .map(|path| args.bus.log_target(path)),
         },
-    )?;
-    if let Some(path) = &args.fcc_report {
+    )
+    .map_err(|e| interrupted_before_start(e, &interrupt))?;
+    // An interrupted session's FCC may have run other cycles than this side: no common state
+    // to hash, so its report is not waited for.
+    if let (Some(path), None) = (&args.fcc_report, summary.interrupted) {
         summary.complete_with(&read_fcc_report(path, args.fcc_report_wait_s)?);
     }
     if let Some(dir) = &args.out {
@@ -147,6 +171,9 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
         None => println!("plant_state_hash {}", summary.plant_state_hash),
     }
     print!("{}", summary.timing);
+    if let Some(interruption) = summary.interrupted {
+        return Err(interruption.into());
+    }
     if summary
         .timing
         .budget

@@ -1,4 +1,9 @@
 //! `ftc run SCENARIO` and `ftc demo`: the closed loop in one process.
+//!
+//! SIGINT or SIGTERM stops the flight at the end of its cycle; the log is closed whole, the
+//! summary (marked `interrupted`), the plots and the frame log are written for the cycles
+//! flown, and the command exits with the signal's code (130, 143). A second signal ends the
+//! process at once.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -7,6 +12,8 @@ use clap::Args;
 use fcc::inputs::{Input, InputKind};
 use ftc_scenario::error::InputError;
 use ftc_scenario::scenario::{self, LoadedScenario};
+
+use hil_bridge::runtime::interrupt::Interrupt;
 
 use crate::assessment::Summary;
 use crate::sim::{run_scenario, LogFormat, RunOptions};
@@ -122,6 +129,8 @@ fn fly(
     candump: Option<PathBuf>,
     live: Option<&LiveArgs>,
 ) -> anyhow::Result<Summary> {
+    let interrupt = Interrupt::install()
+        .map_err(|e| anyhow::anyhow!("cannot install the SIGINT and SIGTERM handlers: {e}"))?;
     let started = std::time::Instant::now();
     let realtime = live.is_some_and(|l| l.realtime);
     let viz = match live {
@@ -138,15 +147,17 @@ fn fly(
             realtime,
             log_format,
             candump,
+            interrupt: Some(interrupt),
         },
     )?;
     let wall = started.elapsed().as_secs_f64();
+    let simulated_s = outcome.cycles as f64 * loaded.scenario.fcc_period_s();
     println!(
         "{}: {:.0} s simulated in {:.2} s ({:.0}x real time, reference flight included), {} bus frames; wrote {}",
         loaded.scenario.name,
-        loaded.scenario.duration_s,
+        simulated_s,
         wall,
-        loaded.scenario.duration_s / wall,
+        simulated_s / wall,
         outcome.frames,
         out.display()
     );
@@ -218,7 +229,16 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         Some(&args.live),
     )?;
     print!("{}", table(&summary));
-    Ok(())
+    interrupted(&summary)
+}
+
+/// The run's end: an error carrying the signal (whose exit code `main` returns) if one
+/// stopped it, once everything is written.
+fn interrupted(summary: &Summary) -> anyhow::Result<()> {
+    match summary.interrupted {
+        Some(interruption) => Err(interruption.into()),
+        None => Ok(()),
+    }
 }
 
 /// Runs `ftc demo`.
@@ -230,7 +250,7 @@ pub fn demo(args: &DemoArgs) -> anyhow::Result<()> {
         "plot: {}",
         args.out.join("fdd_aileron_inner_left.png").display()
     );
-    Ok(())
+    interrupted(&summary)
 }
 
 #[cfg(test)]

@@ -22,6 +22,10 @@
 //! serves the same web page as `ftc run --viz`, from the plant and the FCC's status and monitor
 //! frames; the panel's faults act on this side's plant, the pilot's inputs go to the FCC in
 //! the cockpit frames. Pause is refused: the FCC keeps its own time.
+//!
+//! With an interrupt ([`HostSessionConfig::interrupt`]) a signal stops the session at the end
+//! of its cycle: the frame log is closed whole, and the summary covers the cycles run, with
+//! the panel's faults, marked `interrupted`.
 
 use fcc::inputs::{Input, INPUT_COUNT};
 use fcc::time::Instant;
@@ -30,6 +34,7 @@ use fcc_hil::FccReport;
 use ftc_scenario::error::InputError;
 use ftc_scenario::{cycles_of, LoadedScenario};
 use hil_bridge::runtime::clock::{lock_memory_for_realtime, now_ns, Schedule};
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 use hil_bridge::runtime::link::{BusPort, Link};
 use hil_bridge::runtime::recorded::{FrameLog, LogTarget, Recorded};
 use hil_bridge::runtime::report::{Budget, TimingReport};
@@ -100,6 +105,10 @@ pub struct HilSummary {
     pub bus: String,
     /// Cycles run.
     pub cycles: u64,
+    /// The session was stopped by a signal before its end: which, after how many cycles, at
+    /// what simulated time; absent for a session run to its end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted: Option<Interruption>,
     /// `ftc run`'s hash of the final state (plant state bits and the FCC's last commands),
     /// hex; present when the FCC's report was given (`--fcc-report`), as only the FCC holds
     /// its commands unquantised.
@@ -137,6 +146,9 @@ pub struct HostSessionConfig {
     pub budget: Budget,
     /// Serve the web page (3-D view, cockpit displays, fault control panel, manual flying).
     pub viz: Option<crate::viz::VizConfig>,
+    /// Polled before each cycle (and while waiting for the FCC): once raised, the session
+    /// stops there.
+    pub interrupt: Option<Interrupt>,
 }
 
 /// The aircraft with its bus bookkeeping.
@@ -297,7 +309,11 @@ struct OnBus<'a> {
     panel_faults: Vec<PanelFault>,
     start_timeout_ns: u64,
     period_ns: u64,
+    interrupt: Option<Interrupt>,
 }
+
+/// How long a wait for the partner sleeps at most before it looks at the interrupt.
+const INTERRUPT_POLL_NS: u64 = 100_000_000;
 
 impl SessionSide for OnBus<'_> {
     const ROLE: Role = Role::Aircraft;
@@ -307,7 +323,11 @@ impl SessionSide for OnBus<'_> {
     fn start<P: BusPort>(&mut self, link: &mut Link<P>, _: Mode) -> Result<Start, SessionError> {
         let until = now_ns().saturating_add(self.start_timeout_ns);
         while link.pop().is_none() {
-            if !link.wait_until(until) && link.pop().is_none() {
+            if self.stop_requested() {
+                return Err(SessionError::Interrupted);
+            }
+            let slice = now_ns().saturating_add(INTERRUPT_POLL_NS).min(until);
+            if !link.wait_until(slice) && now_ns() >= until && link.pop().is_none() {
                 return Err(SessionError::Silent {
                     awaited: "frame",
                     partner: "FCC",
@@ -350,6 +370,12 @@ impl SessionSide for OnBus<'_> {
         self.side.advance();
         self.live.publish(&self.side.aircraft);
         Vec::new()
+    }
+
+    fn stop_requested(&self) -> bool {
+        self.interrupt
+            .as_ref()
+            .is_some_and(|i| i.received().is_some())
     }
 
     fn frame_counters(&self) -> FrameCounters {
@@ -398,6 +424,7 @@ pub fn run<P: BusPort>(
         panel_faults: Vec::new(),
         start_timeout_ns: config.start_timeout_ns,
         period_ns: Schedule::period_ns_at(rate_hz),
+        interrupt: config.interrupt.clone(),
     };
     let log = candump
         .map(|target| {
@@ -413,6 +440,15 @@ pub fn run<P: BusPort>(
     logged.map_err(|e| anyhow::anyhow!("--candump: cannot write: {e}"))?;
     let panel_faults = std::mem::take(&mut on_bus.panel_faults);
     drop(on_bus);
+    let interrupted = outcome
+        .interrupted
+        .then(|| config.interrupt.as_ref().and_then(Interrupt::received))
+        .flatten()
+        .map(|signal| Interruption {
+            signal,
+            cycles: side.cycle,
+            t_s: side.aircraft.plant().time_s(),
+        });
     Ok(HilSummary {
         scenario: scenario.name.clone(),
         seed: scenario.seed,
@@ -420,7 +456,8 @@ pub fn run<P: BusPort>(
         fcc_rate_hz: rate_hz,
         mode: config.mode,
         bus,
-        cycles,
+        cycles: side.cycle,
+        interrupted,
         state_hash: None,
         plant_state_hash: side.plant_state_hash(),
         faults: None,

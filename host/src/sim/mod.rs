@@ -5,7 +5,9 @@
 //!   aircraft ([`crate::aircraft`]) and the FCC's node (`hil_bridge::FccNode`), which meet only
 //!   through bus frames.
 //! - [`run_scenario`]: a whole run with its fault-free reference, its assessment
-//!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]).
+//!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]);
+//!   stopped at a cycle's end by a signal ([`RunOptions::interrupt`]), it writes all of them
+//!   for the cycles it flew, its summary marked interrupted.
 //! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
 //!   grow with its length.
 
@@ -19,6 +21,7 @@ use std::path::PathBuf;
 
 use fcc::inputs::Input;
 use ftc_scenario::LoadedScenario;
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 
 use crate::assessment::{fnv1a, Assessment, Summary};
 use crate::live::Live;
@@ -45,6 +48,9 @@ pub struct RunOptions {
     /// Where to write every frame of the run in candump `-l` format (interface
     /// [`IN_PROCESS_INTERFACE`], simulated time); checked before the run starts.
     pub candump: Option<PathBuf>,
+    /// Polled before each cycle: once it is raised the run stops there and writes what it
+    /// flew (log closed, summary marked interrupted, plots, frame log).
+    pub interrupt: Option<Interrupt>,
 }
 
 /// The format of the time-series log.
@@ -96,6 +102,8 @@ pub struct RunOutcome {
     pub cycles: u64,
     /// Frames that crossed the bus.
     pub frames: u64,
+    /// The run was stopped by a signal before its end (its summary says so too).
+    pub interrupted: Option<Interruption>,
 }
 
 /// The same scenario without its faults: the reference the deviations are measured against.
@@ -183,7 +191,16 @@ fn fly(
         options.realtime,
         scenario.fcc_period_s(),
     )?;
+    let mut interrupted = None;
     while !sim.finished() {
+        if let Some(signal) = options.interrupt.as_ref().and_then(Interrupt::received) {
+            interrupted = Some(Interruption {
+                signal,
+                cycles: sim.cycle(),
+                t_s: sim.plant().time_s(),
+            });
+            break;
+        }
         for fault in live.handle_requests(sim.aircraft_mut()) {
             assessment.add_fault(&fault);
         }
@@ -220,7 +237,8 @@ fn fly(
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let summary = assessment.finish(state_hash(sim));
+    let mut summary = assessment.finish(state_hash(sim));
+    summary.interrupted = interrupted;
     if let Some(dir) = &options.out {
         if let Some(log) = log.take() {
             log.finish()?;
@@ -242,6 +260,7 @@ fn fly(
         summary,
         cycles: sim.cycle(),
         frames: sim.frames_exchanged(),
+        interrupted,
     })
 }
 

@@ -7,9 +7,10 @@
 //! (reconfiguration); then the aircraft: latitude and longitude (deg), altitude (m), Euler
 //! angles (deg), body rates (deg/s), TAS and CAS (m/s), Mach, α and β (deg), the elastic
 //! coordinates η1..η4, engine N1 (%), the lateral mode, the unmet roll and pitch demand. Rows
-//! are written as the run goes, so an interrupted run keeps what it flew (Parquet: up to the
-//! last complete row group). The plotted series are decimated as they come
-//! (`crate::sim::trace`).
+//! are written as the run goes and never held beyond a Parquet row group, so memory does not
+//! grow with the flight; a run stopped by SIGINT or SIGTERM (`crate::sim::RunOptions::interrupt`)
+//! closes both whole at its last cycle: the CSV ends with a whole row, the Parquet file has its
+//! footer. The plotted series are decimated as they come (`crate::sim::trace`).
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
