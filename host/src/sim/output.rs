@@ -208,7 +208,11 @@ impl CsvLog {
 /// DOUBLE (states as their codes: FDD 0 healthy, 1 detected, 2 isolated, 3 identified,
 /// 4 cleared; stage 0 nominal, 1 excluded, 2 compensated, 3 awaiting_normal, 4 readmitting;
 /// lateral mode 0 rate command, 1 heading hold; a missing value is NaN). Rows are buffered and
-/// written a row group at a time, so memory stays bounded over any length of flight.
+/// written a row group at a time ([`ROW_GROUP`] rows, 12 MB of buffer). What the format
+/// cannot bound is its footer: the writer keeps every row group's metadata until it writes
+/// the footer at the end, about 170 kB a row group of this log's 250 columns, so its memory
+/// grows with the flight by that much (about 11 kB a simulated second at 400 Hz: README,
+/// "Memory").
 pub struct ParquetLog {
     writer: parquet::file::writer::SerializedFileWriter<File>,
     columns: Vec<Vec<f64>>,
@@ -248,7 +252,13 @@ impl ParquetLog {
             .with_fields(fields)
             .build()
             .map_err(parquet_error)?;
-        let properties = parquet::file::properties::WriterProperties::builder().build();
+        // The writer keeps every row group's metadata in memory until the footer. Page
+        // statistics (a column index) and offset indexes would add to it for every row group;
+        // a row group's own statistics (each column's min and max) stay.
+        let properties = parquet::file::properties::WriterProperties::builder()
+            .set_statistics_enabled(parquet::file::properties::EnabledStatistics::Chunk)
+            .set_offset_index_disabled(true)
+            .build();
         let writer = parquet::file::writer::SerializedFileWriter::new(
             ftc_scenario::output::create(path)?,
             Arc::new(schema),
