@@ -2,7 +2,8 @@
 //! CSV with a torn last row, no summary.json and no plots, and the faults injected from the
 //! panel were lost. Now a signal stops the flight at the end of its cycle and everything is
 //! written whole; each test here starts the real binaries, sends them a real signal while they
-//! fly, and reads back what they left.
+//! fly, and reads back what they left; a HIL side still waiting for its partner ends at once
+//! with the signal's exit code.
 //!
 //! Runs are paced to the wall clock (`--realtime`, or a HIL session long enough to outlast the
 //! signal), so the signal always falls inside the flight; every process is killed by the test
@@ -296,5 +297,37 @@ fn sigint_during_a_lockstep_hil_session_keeps_both_sides_reports_and_bus_logs() 
     assert!(fcc_cycles.abs_diff(cycles) <= 1, "{fcc_cycles} {cycles}");
     assert!(candump_lines(&host_log) > 0);
     assert!(candump_lines(&fcc_log) > 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_signal_ends_either_hil_side_still_waiting_for_its_partner_at_once() {
+    let dir = scratch("handshake");
+    let scenario = scenario_file(&dir, 60.0);
+    let (fcc_address, host_address) = free_udp_addresses();
+    // Each alone on the bus, waiting up to a minute for a partner that never comes.
+    let mut fcc = Command::new(binary("fcc-hil"))
+        .arg("--scenario")
+        .arg(&scenario)
+        .args(["--start-timeout-s", "60"])
+        .args(["--udp", &fcc_address, &host_address])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut host = Command::new(binary("ftc"))
+        .arg("hil")
+        .arg(&scenario)
+        .args(["--start-timeout-s", "60"])
+        .args(["--udp", &host_address, "127.0.0.1:9"])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    signal(&fcc, Signal::SIGTERM);
+    signal(&host, Signal::SIGINT);
+    let fcc_status = exit_within(&mut fcc, Duration::from_secs(5), "fcc-hil");
+    let host_status = exit_within(&mut host, Duration::from_secs(5), "ftc hil");
+    assert_eq!(fcc_status.code(), Some(143), "{fcc_status:?}");
+    assert_eq!(host_status.code(), Some(130), "{host_status:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
