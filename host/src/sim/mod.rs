@@ -173,19 +173,9 @@ fn fly(
     let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
     let mut flight = FlightTrace::default();
-    let bar = if options.progress {
-        let bar = indicatif::ProgressBar::new(sim.total_cycles());
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} {msg} [{bar:40}] {percent:>3}% simulated, eta {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        bar.set_message(scenario.name.clone());
-        Some(bar)
-    } else {
-        None
-    };
+    let bar = options
+        .progress
+        .then(|| progress_bar(sim.total_cycles(), &scenario.name));
     let mut live = Live::start(
         options.viz.as_ref(),
         options.realtime,
@@ -243,18 +233,7 @@ fn fly(
         if let Some(log) = log.take() {
             log.finish()?;
         }
-        output::write_summary(&dir.join("summary.json"), &summary)?;
-        for (trace, input) in traces.iter().zip(&plotted) {
-            let events = events_of(&summary, *input);
-            output::plot_channel(
-                dir,
-                &format!("fdd_{}", input.name()),
-                &format!("{}: {}", scenario.name, input.name()),
-                trace,
-                &events,
-            )?;
-        }
-        output::plot_flight(dir, &scenario.name, &flight)?;
+        write_outputs(dir, &summary, &plotted, &traces, &flight)?;
     }
     Ok(RunOutcome {
         summary,
@@ -262,6 +241,40 @@ fn fly(
         frames: sim.frames_exchanged(),
         interrupted,
     })
+}
+
+fn progress_bar(cycles: u64, name: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(cycles);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} {msg} [{bar:40}] {percent:>3}% simulated, eta {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_message(name.to_string());
+    bar
+}
+
+/// `summary.json` and the plots, in `dir`.
+fn write_outputs(
+    dir: &std::path::Path,
+    summary: &Summary,
+    plotted: &[Input],
+    traces: &[ChannelTrace],
+    flight: &FlightTrace,
+) -> anyhow::Result<()> {
+    output::write_summary(&dir.join("summary.json"), summary)?;
+    for (trace, input) in traces.iter().zip(plotted) {
+        let events = events_of(summary, *input);
+        output::plot_channel(
+            dir,
+            &format!("fdd_{}", input.name()),
+            &format!("{}: {}", summary.scenario, input.name()),
+            trace,
+            &events,
+        )?;
+    }
+    output::plot_flight(dir, &summary.scenario, flight)
 }
 
 /// The Fig. 7 event times of the faults on `input`.
