@@ -243,6 +243,7 @@ fn fly(
     })
 }
 
+/// The bar of a run's cycles, named after its scenario.
 fn progress_bar(cycles: u64, name: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(cycles);
     bar.set_style(
