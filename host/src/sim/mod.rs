@@ -5,10 +5,15 @@
 //!   aircraft ([`crate::aircraft`]) and the FCC's node (`hil_bridge::FccNode`), which meet only
 //!   through bus frames.
 //! - [`run_scenario`]: a whole run with its fault-free reference, its assessment
-//!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]).
+//!   ([`crate::assessment`]), its log, summary and plots, and the live page ([`crate::live`]);
+//!   stopped at a cycle's end by a signal ([`RunOptions::interrupt`]), it writes all of them
+//!   for the cycles it flew, its summary marked interrupted.
+//! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
+//!   grow with its length.
 
 mod output;
 mod run;
+pub mod trace;
 
 pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
 
@@ -16,10 +21,12 @@ use std::path::PathBuf;
 
 use fcc::inputs::Input;
 use ftc_scenario::LoadedScenario;
+use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 
 use crate::assessment::{fnv1a, Assessment, Summary};
 use crate::live::Live;
-use crate::sim::output::{ChannelTrace, CsvLog, Event, FlightTrace};
+use crate::sim::output::{CsvLog, Event};
+use crate::sim::trace::{ChannelTrace, FlightTrace};
 
 /// How a run reports.
 #[derive(Clone, Debug, Default)]
@@ -41,6 +48,9 @@ pub struct RunOptions {
     /// Where to write every frame of the run in candump `-l` format (interface
     /// [`IN_PROCESS_INTERFACE`], simulated time); checked before the run starts.
     pub candump: Option<PathBuf>,
+    /// Polled before each cycle: once it is raised the run stops there and writes what it
+    /// flew (log closed, summary marked interrupted, plots, frame log).
+    pub interrupt: Option<Interrupt>,
 }
 
 /// The format of the time-series log.
@@ -92,6 +102,8 @@ pub struct RunOutcome {
     pub cycles: u64,
     /// Frames that crossed the bus.
     pub frames: u64,
+    /// The run was stopped by a signal before its end (its summary says so too).
+    pub interrupted: Option<Interruption>,
 }
 
 /// The same scenario without its faults: the reference the deviations are measured against.
@@ -161,25 +173,24 @@ fn fly(
     let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
     let mut flight = FlightTrace::default();
-    let bar = if options.progress {
-        let bar = indicatif::ProgressBar::new(sim.total_cycles());
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} {msg} [{bar:40}] {percent:>3}% simulated, eta {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        bar.set_message(scenario.name.clone());
-        Some(bar)
-    } else {
-        None
-    };
+    let bar = options
+        .progress
+        .then(|| progress_bar(sim.total_cycles(), &scenario.name));
     let mut live = Live::start(
         options.viz.as_ref(),
         options.realtime,
         scenario.fcc_period_s(),
     )?;
+    let mut interrupted = None;
     while !sim.finished() {
+        if let Some(signal) = options.interrupt.as_ref().and_then(Interrupt::received) {
+            interrupted = Some(Interruption {
+                signal,
+                cycles: sim.cycle(),
+                t_s: sim.plant().time_s(),
+            });
+            break;
+        }
         for fault in live.handle_requests(sim.aircraft_mut()) {
             assessment.add_fault(&fault);
         }
@@ -216,29 +227,55 @@ fn fly(
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let summary = assessment.finish(state_hash(sim));
+    let mut summary = assessment.finish(state_hash(sim));
+    summary.interrupted = interrupted;
     if let Some(dir) = &options.out {
         if let Some(log) = log.take() {
             log.finish()?;
         }
-        output::write_summary(&dir.join("summary.json"), &summary)?;
-        for (trace, input) in traces.iter().zip(&plotted) {
-            let events = events_of(&summary, *input);
-            output::plot_channel(
-                dir,
-                &format!("fdd_{}", input.name()),
-                &format!("{}: {}", scenario.name, input.name()),
-                trace,
-                &events,
-            )?;
-        }
-        output::plot_flight(dir, &scenario.name, &flight)?;
+        write_outputs(dir, &summary, &plotted, &traces, &flight)?;
     }
     Ok(RunOutcome {
         summary,
         cycles: sim.cycle(),
         frames: sim.frames_exchanged(),
+        interrupted,
     })
+}
+
+/// The bar of a run's cycles, named after its scenario.
+fn progress_bar(cycles: u64, name: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(cycles);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} {msg} [{bar:40}] {percent:>3}% simulated, eta {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_message(name.to_string());
+    bar
+}
+
+/// `summary.json` and the plots, in `dir`.
+fn write_outputs(
+    dir: &std::path::Path,
+    summary: &Summary,
+    plotted: &[Input],
+    traces: &[ChannelTrace],
+    flight: &FlightTrace,
+) -> anyhow::Result<()> {
+    output::write_summary(&dir.join("summary.json"), summary)?;
+    for (trace, input) in traces.iter().zip(plotted) {
+        let events = events_of(summary, *input);
+        output::plot_channel(
+            dir,
+            &format!("fdd_{}", input.name()),
+            &format!("{}: {}", summary.scenario, input.name()),
+            trace,
+            &events,
+        )?;
+    }
+    output::plot_flight(dir, &summary.scenario, flight)
 }
 
 /// The Fig. 7 event times of the faults on `input`.

@@ -10,9 +10,12 @@
 //! flight sensor `<sensor>.state`, `.synthetic`, `.fault`, `.value` (the system-wide
 //! monitoring's verdict), each sensor relation's `relation.<name>.r` and `.j_th`, and the
 //! confirmed relations `relation.decision` (bit k: relation k of
-//! `fcc::fdd::sensors::relations::Relation::ALL`). Rows
-//! are written as the run goes, so an interrupted run keeps what it flew (Parquet: up to the
-//! last complete row group).
+//! `fcc::fdd::sensors::relations::Relation::ALL`). Rows are written as the run goes and never
+//! held beyond a Parquet row group (the Parquet writer keeps each row group's metadata for its
+//! footer, so its memory grows slowly with the flight; the CSV's does not); a run stopped by
+//! SIGINT or SIGTERM (`crate::sim::RunOptions::interrupt`) closes both whole at its last
+//! cycle: the CSV ends with a whole row, the Parquet file has its footer. The plotted series
+//! are decimated as they come (`crate::sim::trace`).
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -26,6 +29,7 @@ use plotters::prelude::*;
 use crate::assessment::Summary;
 use crate::plots::ensure_font;
 use crate::sim::run::CycleRecord;
+use crate::sim::trace::{ChannelTrace, FlightTrace, MinMaxSeries};
 
 /// One value of a log row: a number, a named state (its code in Parquet, its name in CSV), or
 /// nothing (a channel the FDD does not monitor).
@@ -252,7 +256,11 @@ impl CsvLog {
 /// DOUBLE (states as their codes: FDD 0 healthy, 1 detected, 2 isolated, 3 identified,
 /// 4 cleared; stage 0 nominal, 1 excluded, 2 compensated, 3 awaiting_normal, 4 readmitting;
 /// lateral mode 0 rate command, 1 heading hold; a missing value is NaN). Rows are buffered and
-/// written a row group at a time, so memory stays bounded over any length of flight.
+/// written a row group at a time ([`ROW_GROUP`] rows, 12 MB of buffer). What the format
+/// cannot bound is its footer: the writer keeps every row group's metadata until it writes
+/// the footer at the end, about 170 kB a row group of this log's 250 columns, so its memory
+/// grows with the flight by that much (about 11 kB a simulated second at 400 Hz: README,
+/// "Memory").
 pub struct ParquetLog {
     writer: parquet::file::writer::SerializedFileWriter<File>,
     columns: Vec<Vec<f64>>,
@@ -292,7 +300,13 @@ impl ParquetLog {
             .with_fields(fields)
             .build()
             .map_err(parquet_error)?;
-        let properties = parquet::file::properties::WriterProperties::builder().build();
+        // The writer keeps every row group's metadata in memory until the footer. Page
+        // statistics (a column index) and offset indexes would add to it for every row group;
+        // a row group's own statistics (each column's min and max) stay.
+        let properties = parquet::file::properties::WriterProperties::builder()
+            .set_statistics_enabled(parquet::file::properties::EnabledStatistics::Chunk)
+            .set_offset_index_disabled(true)
+            .build();
         let writer = parquet::file::writer::SerializedFileWriter::new(
             ftc_scenario::output::create(path)?,
             Arc::new(schema),
@@ -358,38 +372,6 @@ pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
     file.flush()
 }
 
-/// The series a Fig. 7-style plot shows for one input.
-#[derive(Clone, Debug, Default)]
-pub struct ChannelTrace {
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Command u (deg).
-    pub u_deg: Vec<f64>,
-    /// Measured position u_ac (deg).
-    pub u_ac_deg: Vec<f64>,
-    /// Evaluation θ.
-    pub theta: Vec<f64>,
-    /// Threshold J_th.
-    pub threshold: Vec<f64>,
-}
-
-impl ChannelTrace {
-    /// Appends a cycle of input `input`.
-    pub fn push(&mut self, record: &CycleRecord, input: Input) {
-        let k = input.index();
-        self.t.push(record.t_s);
-        self.u_deg
-            .push(f64::from(record.fcc.commands[input]).to_degrees());
-        self.u_ac_deg
-            .push(f64::from(record.measured_positions[k]).to_degrees());
-        let channel = record.fcc.status.channels[input];
-        self.theta
-            .push(channel.map(|c| f64::from(c.theta)).unwrap_or(f64::NAN));
-        self.threshold
-            .push(channel.map(|c| f64::from(c.threshold)).unwrap_or(f64::NAN));
-    }
-}
-
 /// An event line drawn across both panels.
 #[derive(Clone, Debug)]
 pub struct Event {
@@ -424,10 +406,10 @@ fn draw_fig7<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
     let (upper, lower) = root.split_vertically(root.dim_in_pixel().1 / 2);
-    let t0 = trace.t.first().copied().unwrap_or(0.0);
-    let t1 = trace.t.last().copied().unwrap_or(1.0).max(t0 + 1e-3);
+    let (t0, t1) = trace.span_s();
+    let t1 = t1.max(t0 + 1e-3);
 
-    let (y0, y1) = extent(trace.u_deg.iter().chain(&trace.u_ac_deg).copied());
+    let (y0, y1) = extent(trace.u_deg.values().chain(trace.u_ac_deg.values()));
     let mut top = ChartBuilder::on(&upper)
         .margin(12)
         .x_label_area_size(30)
@@ -440,13 +422,13 @@ fn draw_fig7<DB: DrawingBackend>(
         .label_style(("sans-serif", 13))
         .draw()?;
     top.draw_series(LineSeries::new(
-        trace.t.iter().copied().zip(trace.u_deg.iter().copied()),
+        trace.u_deg.points().map(|p| (p.t, p.v)),
         BLUE.stroke_width(2),
     ))?
     .label("u")
     .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLUE.stroke_width(2)));
     top.draw_series(LineSeries::new(
-        trace.t.iter().copied().zip(trace.u_ac_deg.iter().copied()),
+        trace.u_ac_deg.points().map(|p| (p.t, p.v)),
         RED.stroke_width(2),
     ))?
     .label("u_ac")
@@ -473,14 +455,13 @@ fn draw_fig7<DB: DrawingBackend>(
 
     let theta_hi = trace
         .theta
-        .iter()
-        .chain(&trace.threshold)
+        .values()
+        .chain(trace.threshold.values())
         .filter(|v| v.is_finite())
-        .fold(0.0f64, |a, &b| a.max(b));
+        .fold(0.0f64, f64::max);
     let threshold = trace
         .threshold
-        .iter()
-        .copied()
+        .values()
         .find(|v| v.is_finite())
         .unwrap_or(1.0);
     // θ spans orders of magnitude; show it up to five thresholds so the crossing is visible.
@@ -502,18 +483,14 @@ fn draw_fig7<DB: DrawingBackend>(
         .draw()?;
     bottom
         .draw_series(LineSeries::new(
-            trace
-                .t
-                .iter()
-                .copied()
-                .zip(trace.theta.iter().map(|v| v.min(y_hi))),
+            trace.theta.points().map(|p| (p.t, p.v.min(y_hi))),
             GREEN.stroke_width(2),
         ))?
         .label("θ")
         .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], GREEN.stroke_width(2)));
     bottom
         .draw_series(LineSeries::new(
-            trace.t.iter().copied().zip(trace.threshold.iter().copied()),
+            trace.threshold.points().map(|p| (p.t, p.v)),
             BLACK.stroke_width(1),
         ))?
         .label("J_th")
@@ -561,36 +538,6 @@ pub fn plot_channel(
     Ok(())
 }
 
-/// The aircraft's attitude, altitude and airspeed over the run.
-#[derive(Clone, Debug, Default)]
-pub struct FlightTrace {
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Bank (deg).
-    pub bank_deg: Vec<f64>,
-    /// Pitch (deg).
-    pub pitch_deg: Vec<f64>,
-    /// Heading (deg).
-    pub heading_deg: Vec<f64>,
-    /// Altitude (m).
-    pub altitude_m: Vec<f64>,
-    /// CAS (m/s).
-    pub cas_mps: Vec<f64>,
-}
-
-impl FlightTrace {
-    /// Appends a cycle.
-    pub fn push(&mut self, record: &CycleRecord) {
-        let p = &record.plant;
-        self.t.push(record.t_s);
-        self.bank_deg.push(p.euler_rad[0].to_degrees());
-        self.pitch_deg.push(p.euler_rad[1].to_degrees());
-        self.heading_deg.push(p.euler_rad[2].to_degrees());
-        self.altitude_m.push(p.altitude_m);
-        self.cas_mps.push(p.calibrated_airspeed_mps);
-    }
-}
-
 fn draw_flight<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -599,9 +546,9 @@ fn draw_flight<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
     let panels = root.split_evenly((5, 1));
-    let t0 = trace.t.first().copied().unwrap_or(0.0);
-    let t1 = trace.t.last().copied().unwrap_or(1.0).max(t0 + 1e-3);
-    let series: [(&str, &Vec<f64>); 5] = [
+    let (t0, t1) = trace.span_s();
+    let t1 = t1.max(t0 + 1e-3);
+    let series: [(&str, &MinMaxSeries); 5] = [
         ("bank (deg)", &trace.bank_deg),
         ("pitch (deg)", &trace.pitch_deg),
         ("heading (deg)", &trace.heading_deg),
@@ -609,7 +556,7 @@ fn draw_flight<DB: DrawingBackend>(
         ("CAS (m/s)", &trace.cas_mps),
     ];
     for (panel, (name, values)) in panels.iter().zip(series) {
-        let (y0, y1) = extent(values.iter().copied());
+        let (y0, y1) = extent(values.values());
         let mut chart = ChartBuilder::on(panel)
             .margin(8)
             .x_label_area_size(22)
@@ -621,7 +568,7 @@ fn draw_flight<DB: DrawingBackend>(
             .label_style(("sans-serif", 12))
             .draw()?;
         chart.draw_series(LineSeries::new(
-            trace.t.iter().copied().zip(values.iter().copied()),
+            values.points().map(|p| (p.t, p.v)),
             BLUE.stroke_width(2),
         ))?;
     }
