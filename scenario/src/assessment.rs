@@ -184,7 +184,7 @@ fn record_transitions(
 }
 
 /// A fault kind's `kind` tag and its other fields, as the scenario writes them.
-pub(crate) fn kind_and_params(kind: impl Serialize) -> (String, serde_json::Value) {
+fn kind_and_params(kind: impl Serialize) -> (String, serde_json::Value) {
     let mut value = serde_json::to_value(kind).unwrap_or(serde_json::Value::Null);
     let kind = value
         .get("kind")
@@ -204,22 +204,37 @@ fn position_sensor_of(channel: SensorChannel) -> Option<Input> {
     }
 }
 
-fn unobserved(fault: &ActuatorFault) -> FaultSummary {
-    let (fault_type, params) = kind_and_params(fault.kind);
-    FaultSummary {
-        actuator: fault.input.name().to_string(),
-        sensor: None,
-        fault_type,
-        params,
-        t_on: fault.t_on_s,
-        t_off: fault.t_off_s,
-        t_detect: None,
-        t_isolate: None,
-        t_identify: None,
-        identified: None,
-        t_cleared: None,
-        t_reintegrated: None,
+impl FaultSummary {
+    /// A scheduled fault of `kind` (its serde form) from `t_on` to `t_off` on an actuator or
+    /// (`actuator` empty) a flight sensor, before the FCC has said anything.
+    pub(crate) fn unobserved(
+        actuator: String,
+        sensor: Option<String>,
+        kind: impl Serialize,
+        t_on: f64,
+        t_off: Option<f64>,
+    ) -> FaultSummary {
+        let (fault_type, params) = kind_and_params(kind);
+        FaultSummary {
+            actuator,
+            sensor,
+            fault_type,
+            params,
+            t_on,
+            t_off,
+            t_detect: None,
+            t_isolate: None,
+            t_identify: None,
+            identified: None,
+            t_cleared: None,
+            t_reintegrated: None,
+        }
     }
+}
+
+fn unobserved(fault: &ActuatorFault) -> FaultSummary {
+    let name = fault.input.name().to_string();
+    FaultSummary::unobserved(name, None, fault.kind, fault.t_on_s, fault.t_off_s)
 }
 
 /// The assessment of a scenario's faults from the FCC's outputs, fed one cycle at a time.

@@ -15,7 +15,7 @@ use fcc::fdd::sensors::{FlightSensor, SensorState, SENSOR_COUNT};
 use fcc::time::Instant;
 use fcc::FccOutputs;
 
-use crate::assessment::{kind_and_params, FalseAlarm, FaultSummary, IdentifiedSummary};
+use crate::assessment::{FalseAlarm, FaultSummary, IdentifiedSummary};
 use crate::faults::{SensorChannel, SensorFault};
 
 /// The flight sensor a scenario's sensor channel names, if it is one.
@@ -28,21 +28,8 @@ pub fn flight_sensor_of(channel: SensorChannel) -> Option<FlightSensor> {
 
 /// The summary entry of a scheduled flight-sensor fault before the FCC has said anything.
 pub fn unobserved(fault: &SensorFault, sensor: FlightSensor) -> FaultSummary {
-    let (kind, params) = kind_and_params(fault.kind);
-    FaultSummary {
-        actuator: String::new(),
-        sensor: Some(sensor.name().to_string()),
-        fault_type: kind,
-        params,
-        t_on: fault.t_on_s,
-        t_off: fault.t_off_s,
-        t_detect: None,
-        t_isolate: None,
-        t_identify: None,
-        identified: None,
-        t_cleared: None,
-        t_reintegrated: None,
-    }
+    let name = Some(sensor.name().to_string());
+    FaultSummary::unobserved(String::new(), name, fault.kind, fault.t_on_s, fault.t_off_s)
 }
 
 /// The flight-sensor part of a fault assessment.

@@ -250,7 +250,7 @@ impl Isolation {
     }
 
     /// Sensor `i`'s status (without its `synthetic` flag, which accommodation sets).
-    pub fn status(&self, i: usize, _verdict: Option<SignalVerdict>) -> SensorStatus {
+    pub fn status(&self, i: usize) -> SensorStatus {
         let t = self.tracks.get(i).copied().unwrap_or_default();
         SensorStatus {
             state: t.state,

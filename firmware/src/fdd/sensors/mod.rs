@@ -415,7 +415,7 @@ impl FlightSensorMonitor {
                 .update(now, &verdicts, &self.relations, &raw, &self.checks);
         }
         self.accommodate(&raw, &usable);
-        self.write_statuses(&verdicts);
+        self.write_statuses();
         &self.readings
     }
 
@@ -460,10 +460,10 @@ impl FlightSensorMonitor {
         self.readings.synthetic = synthetic;
     }
 
-    fn write_statuses(&mut self, verdicts: &[signal::SignalVerdict; SENSOR_COUNT]) {
+    fn write_statuses(&mut self) {
         for (i, status) in self.statuses.iter_mut().enumerate() {
             let synthetic = self.readings.synthetic & 1_u16.checked_shl(i as u32).unwrap_or(0);
-            *status = self.isolation.status(i, verdicts.get(i).copied());
+            *status = self.isolation.status(i);
             status.synthetic = synthetic != 0;
         }
     }

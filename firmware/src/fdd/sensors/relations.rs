@@ -95,11 +95,10 @@ impl Relation {
 
     /// The sensors the relation reads: it is evaluated only while every one is usable.
     pub const fn sensors(self) -> &'static [S] {
-        const ATTITUDE: [S; 3] = [S::Roll, S::Pitch, S::Heading];
         match self {
             Relation::KinematicRoll => &[S::RollRate, S::Roll, S::Pitch, S::Heading],
             Relation::KinematicPitch => &[S::PitchRate, S::Roll, S::Pitch, S::Heading],
-            Relation::KinematicYaw => &[S::YawRate, ATTITUDE[0], ATTITUDE[1], ATTITUDE[2]],
+            Relation::KinematicYaw => &[S::YawRate, S::Roll, S::Pitch, S::Heading],
             Relation::FlightPath => &[
                 S::Pitch,
                 S::Roll,
