@@ -192,7 +192,9 @@ fn lockstep_over_udp_is_bit_identical_to_the_in_process_run() {
         .iter()
         .find(|e| e.input == "aileron_inner_left" && e.state == "failed")
         .expect("isolation on the bus");
-    assert_eq!(Some(failed.t_s), fault.t_isolate);
+    // The same cycle (the bus's time is the cycle times the period, the summary's rounded).
+    let cycle = |t: f64| (t * 100.0).round() as i64;
+    assert_eq!(Some(cycle(failed.t_s)), fault.t_isolate.map(cycle));
     // Every frame was in order and accepted; the whole table crossed once a cycle.
     for t in [&host.timing, &fcc.timing] {
         assert_eq!(

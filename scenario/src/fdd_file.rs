@@ -107,6 +107,9 @@ pub struct ChannelValues {
     pub input: Option<Input>,
     /// Actuator time constant τ (s).
     pub tau_s: Option<f32>,
+    /// How far the real τ may be from it, relative (0.25: ±25 %).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tau_uncertainty: Option<f32>,
     /// Lower position limit (rad, or throttle fraction).
     pub min: Option<f32>,
     /// Upper position limit (rad, or throttle fraction).
@@ -132,6 +135,7 @@ impl ChannelValues {
         ChannelValues {
             input: self.input,
             tau_s: self.tau_s.or(fallback.tau_s),
+            tau_uncertainty: self.tau_uncertainty.or(fallback.tau_uncertainty),
             min: self.min.or(fallback.min),
             max: self.max.or(fallback.max),
             rate_max: self.rate_max.or(fallback.rate_max),
@@ -155,6 +159,9 @@ impl ChannelValues {
                 max: self.max.unwrap_or(standard.actuator.max),
                 rate_max: self.rate_max.unwrap_or(standard.actuator.rate_max),
                 tau_s: self.tau_s.unwrap_or(standard.actuator.tau_s),
+                tau_uncertainty: self
+                    .tau_uncertainty
+                    .unwrap_or(standard.actuator.tau_uncertainty),
             },
             evaluator: self
                 .evaluator
@@ -392,6 +399,7 @@ impl FddFile {
             .map(|c| ChannelValues {
                 input: Some(c.input),
                 tau_s: Some(c.actuator.tau_s),
+                tau_uncertainty: Some(c.actuator.tau_uncertainty),
                 min: Some(c.actuator.min),
                 max: Some(c.actuator.max),
                 rate_max: Some(c.actuator.rate_max),

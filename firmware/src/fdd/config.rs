@@ -84,7 +84,14 @@ pub struct ActuatorModelConfig {
     pub rate_max: f32,
     /// Time constant τ (s).
     pub tau_s: f32,
+    /// How far the real actuator's τ may be from the model's, relative (0.25: ±25 %); the
+    /// residual this explains is not evaluated ([`crate::fdd::residual`]).
+    pub tau_uncertainty: f32,
 }
+
+/// The standard relative uncertainty of an actuator's time constant: the campaigns' box
+/// spans 0.85–1.25 of nominal.
+pub const TAU_UNCERTAINTY: f32 = 0.25;
 
 impl From<&ActuatorSpec> for ActuatorModelConfig {
     fn from(spec: &ActuatorSpec) -> Self {
@@ -93,6 +100,7 @@ impl From<&ActuatorSpec> for ActuatorModelConfig {
             max: spec.max,
             rate_max: spec.rate_max,
             tau_s: spec.tau_s,
+            tau_uncertainty: TAU_UNCERTAINTY,
         }
     }
 }
@@ -188,7 +196,8 @@ impl core::fmt::Display for ConfigError {
             ConfigError::DuplicateChannel(i) => write!(f, "channel {} appears twice", i.name()),
             ConfigError::ActuatorModel(i) => write!(
                 f,
-                "channel {}: the actuator needs min < max and positive rate_max and tau_s",
+                "channel {}: the actuator needs min < max, positive rate_max and tau_s, and \
+                 tau_uncertainty from 0 to 1",
                 i.name()
             ),
             ConfigError::Evaluator(i, e) => write!(f, "channel {}: {e}", i.name()),
@@ -312,7 +321,8 @@ impl ChannelConfig {
             && a.rate_max.is_finite()
             && a.rate_max > 0.0
             && a.tau_s.is_finite()
-            && a.tau_s > 0.0)
+            && a.tau_s > 0.0
+            && (0.0..=1.0).contains(&a.tau_uncertainty))
         {
             return Err(ConfigError::ActuatorModel(input));
         }

@@ -15,7 +15,7 @@ use crate::fdd::config::{ConfigError, EvaluatorConfig, FddConfig, IsolationConfi
 use crate::fdd::decision::{decide, isolate_strong, DecisionVector, Isolation, SignatureMatrix};
 use crate::fdd::evaluation::{Evaluator, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::{IdentifiedFault, Identifier};
-use crate::fdd::residual::ResidualGenerator;
+use crate::fdd::residual::{beyond, ResidualGenerator};
 use crate::fdd::supervision::{samples_in, Supervisor};
 use crate::fdd::MAX_CHANNELS;
 use crate::health::HealthState;
@@ -117,7 +117,7 @@ impl FddSystem {
             let channel = Channel {
                 input: c.input,
                 threshold: c.threshold,
-                generator: ResidualGenerator::new(&spec, ts),
+                generator: ResidualGenerator::new(&spec, c.actuator.tau_uncertainty, ts),
                 evaluator,
                 supervisor: Supervisor::new(
                     samples_in(c.confirmation_s, ts),
@@ -204,8 +204,16 @@ impl FddSystem {
             } else {
                 f32::NAN
             };
-            let (predicted, residual) = channel.generator.observe(usable);
-            let theta = channel.evaluator.update(residual);
+            let (predicted, residual, bound) = channel.generator.observe(usable);
+            // The band the model's uncertainty explains guards the declaration of a fault;
+            // once one is isolated, the judgement that it has gone reads the whole residual,
+            // as strict as before the band existed.
+            let evaluated = if status.state.excluded() {
+                residual
+            } else {
+                beyond(residual, bound)
+            };
+            let theta = channel.evaluator.update(evaluated);
             status.signal_lost = channel.missing_samples > channel.timeout_samples;
             status.decision = decide(theta, channel.threshold) || status.signal_lost;
             status.predicted = predicted;
