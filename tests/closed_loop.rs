@@ -418,6 +418,25 @@ fn check_identification(
 /// 9.2° there (it ran to 30° before the plant modelled it, and control was lost).
 #[test]
 fn fault_matrix_every_input_every_kind_two_conditions() {
+    let cases = matrix_cases();
+    let failures: Vec<String> = on_two_threads(&cases, |&(input, kind, altitude, airspeed)| {
+        matrix_case(input, kind, altitude, airspeed)
+    })
+    .into_iter()
+    .flatten()
+    .collect();
+    // 20 surfaces × 3 kinds and 4 throttles × 2 kinds, at 2 conditions.
+    assert_eq!(cases.len(), 136);
+    assert!(
+        failures.is_empty(),
+        "{} of 136 cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// The fault matrix's cases: every input with each of its kinds, in cruise and at low altitude.
+fn matrix_cases() -> Vec<(Input, &'static str, f64, f64)> {
     let conditions = [(10_000.0, 240.0), (3_000.0, 150.0)];
     let mut cases = Vec::new();
     for (altitude, airspeed) in conditions {
@@ -427,34 +446,68 @@ fn fault_matrix_every_input_every_kind_two_conditions() {
             }
         }
     }
-    let failures: Vec<String> = std::thread::scope(|scope| {
-        let chunks: Vec<_> = cases.chunks(cases.len().div_ceil(2)).collect();
-        let handles: Vec<_> = chunks
-            .into_iter()
-            .map(|chunk| {
-                scope.spawn(move || {
-                    chunk
-                        .iter()
-                        .flat_map(|&(input, kind, altitude, airspeed)| {
-                            matrix_case(input, kind, altitude, airspeed)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
+    cases
+}
+
+/// `f` of every case, in order, the cases split over the machine's two cores.
+fn on_two_threads<C: Sync, R: Send>(cases: &[C], f: impl Fn(&C) -> R + Sync) -> Vec<R> {
+    std::thread::scope(|scope| {
+        let f = &f;
+        let handles: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2))
+            .map(|chunk| scope.spawn(move || chunk.iter().map(f).collect::<Vec<_>>()))
             .collect();
         handles
             .into_iter()
             .flat_map(|h| h.join().unwrap())
             .collect()
+    })
+}
+
+/// Issue 16's measurement, not a check: the fault matrix flown with its fault-free reference,
+/// and per kind the largest bank, pitch and altitude deviation from it over every input and
+/// both conditions, printed as the README's table. Run with
+/// `cargo test -p ftc-tests --release --test closed_loop -- --ignored --nocapture
+/// fault_matrix_deviations`.
+#[test]
+#[ignore]
+fn fault_matrix_deviations_per_kind() {
+    let rows = on_two_threads(&matrix_cases(), |&(input, kind, altitude, airspeed)| {
+        let loaded = matrix_scenario(input, kind, altitude, airspeed);
+        let d = run_scenario(&loaded, &quiet())
+            .unwrap()
+            .summary
+            .max_deviation;
+        (
+            kind,
+            input,
+            altitude,
+            [d.bank_deg, d.pitch_deg, d.altitude_m],
+        )
     });
-    // 20 surfaces × 3 kinds and 4 throttles × 2 kinds, at 2 conditions.
-    assert_eq!(cases.len(), 136);
-    assert!(
-        failures.is_empty(),
-        "{} of 136 cases failed:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    println!("| kind | bank (deg) | pitch (deg) | altitude (m) | largest altitude deviation |");
+    println!("|---|---|---|---|---|");
+    for kind in [
+        "stuck",
+        "runaway",
+        "oscillatory",
+        "throttle_stuck",
+        "flame_out",
+    ] {
+        let of_kind: Vec<_> = rows.iter().filter(|r| r.0 == kind).collect();
+        let worst = |k: usize| {
+            of_kind
+                .iter()
+                .max_by(|a, b| a.3[k].total_cmp(&b.3[k]))
+                .map(|r| (r.3[k], format!("{} at {} m", r.1.name(), r.2)))
+                .unwrap()
+        };
+        let (bank, pitch, altitude) = (worst(0), worst(1), worst(2));
+        println!(
+            "| {kind} | {:.2} | {:.2} | {:.1} | {} |",
+            bank.0, pitch.0, altitude.0, altitude.1
+        );
+    }
 }
 
 /// Issue 16: a slow stabilizer runaway (0.2°/s) passes through the position its model

@@ -38,9 +38,9 @@ pub mod wire;
 
 pub use cycle::{
     encode_cockpit, encode_commands, encode_heartbeat, encode_measurements, encode_monitor,
-    encode_positions, encode_sensors, encode_status, monitored_input, AcceptError, ChannelMonitor,
-    CommandAssembler, CommandCycle, MeasurementAssembler, MeasurementCycle, MessageMask,
-    MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters, StatusReport,
+    encode_orders, encode_positions, encode_sensors, encode_status, monitored_input, AcceptError,
+    ChannelMonitor, CommandAssembler, CommandCycle, MeasurementAssembler, MeasurementCycle,
+    MessageMask, MonitorAssembler, MonitorCycle, MonitorTable, RejectCounters, StatusReport,
 };
 pub use node::{FccNode, FCC_FRAMES, STALE_AFTER_CYCLES};
 pub use sequence::{Continuity, SequenceCounters, SequenceError, SequenceTracker};

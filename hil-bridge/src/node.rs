@@ -12,11 +12,12 @@
 //! 2. [`FccNode::step`]: the FCC's cycle on what arrived, and its [`FCC_FRAMES`] frames:
 //!    8 commands, 2 status, cycle k's 2 monitor frames and its heartbeat.
 
+use fcc::inputs::PerInput;
 use fcc::time::Instant;
 use fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 
 use crate::cycle::{
-    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError,
+    encode_heartbeat, encode_monitor, encode_orders, encode_status, AcceptError,
     MeasurementAssembler, MeasurementCycle, RejectCounters, StatusReport,
 };
 use crate::sequence::SequenceCounters;
@@ -68,7 +69,11 @@ impl FccNode {
             NodeState::Operational
         };
         let mut frames = [Frame::PLACEHOLDER; FCC_FRAMES];
-        let parts = encode_commands(outputs.commands.as_array(), counter)
+        // A passivated actuator is ordered into its damping mode instead of a position.
+        let damped = PerInput::from_fn(|input| {
+            outputs.status.channels[input].is_some_and(|channel| channel.passivated)
+        });
+        let parts = encode_orders(outputs.commands.as_array(), damped.as_array(), counter)
             .into_iter()
             .chain(encode_status(
                 &StatusReport::of(&outputs.status, k as u32),

@@ -29,6 +29,7 @@
 use std::path::Path;
 
 use fcc::fdd::config::{ActuatorModelConfig, IsolationConfig, SignatureFault};
+use fcc::fdd::oscillation::OscillationConfig;
 use fcc::fdd::sensors::{FlightSensor, RelationConfig, SensorMonitorConfig};
 use fcc::fdd::{ChannelConfig, EvaluatorConfig, FddConfig};
 use fcc::inputs::Input;
@@ -216,6 +217,63 @@ pub struct FddFile {
     /// The system-wide monitoring of the flight sensors (absent: the standard one).
     #[serde(default)]
     pub flight_sensors: Option<FlightSensorsFile>,
+    /// The surfaces' oscillatory-failure monitor (absent: the standard one).
+    #[serde(default)]
+    pub oscillation: Option<OscillationFile>,
+}
+
+/// `[oscillation]`: the oscillatory-failure monitor, each key optional over
+/// [`OscillationConfig::standard`] at the file's `ts_s`.
+///
+/// ```toml
+/// [oscillation]
+/// amplitude_rad = 0.002
+/// min_frequency_hz = 0.5
+/// max_frequency_hz = 15.0
+/// half_periods = 5
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OscillationFile {
+    /// False: the energy evaluator alone decides.
+    #[serde(default)]
+    pub enabled: Option<bool>,
+    /// The amplitude threshold (rad).
+    #[serde(default)]
+    pub amplitude_rad: Option<f32>,
+    /// The lowest monitored frequency (Hz).
+    #[serde(default)]
+    pub min_frequency_hz: Option<f32>,
+    /// The highest monitored frequency (Hz).
+    #[serde(default)]
+    pub max_frequency_hz: Option<f32>,
+    /// Counted half periods that make an oscillation.
+    #[serde(default)]
+    pub half_periods: Option<u8>,
+}
+
+impl OscillationFile {
+    fn resolve(&self, ts_s: f32) -> OscillationConfig {
+        let standard = OscillationConfig::standard(ts_s);
+        OscillationConfig {
+            enabled: self.enabled.unwrap_or(standard.enabled),
+            amplitude_rad: self.amplitude_rad.unwrap_or(standard.amplitude_rad),
+            min_frequency_hz: self.min_frequency_hz.unwrap_or(standard.min_frequency_hz),
+            max_frequency_hz: self.max_frequency_hz.unwrap_or(standard.max_frequency_hz),
+            half_periods: self.half_periods.unwrap_or(standard.half_periods),
+        }
+    }
+
+    /// The section that declares `config` in full.
+    fn of(config: &OscillationConfig) -> OscillationFile {
+        OscillationFile {
+            enabled: Some(config.enabled),
+            amplitude_rad: Some(config.amplitude_rad),
+            min_frequency_hz: Some(config.min_frequency_hz),
+            max_frequency_hz: Some(config.max_frequency_hz),
+            half_periods: Some(config.half_periods),
+        }
+    }
 }
 
 /// `[flight_sensors]`: the flight-sensor monitoring, each key optional over
@@ -373,12 +431,14 @@ impl FddFile {
             Some(section) => section.resolve().map_err(invalid)?,
             None => SensorMonitorConfig::standard(),
         };
+        let oscillation = self.oscillation.unwrap_or_default().resolve(self.ts_s);
         let config = FddConfig {
             ts_s: self.ts_s,
             channels,
             isolation,
             signal_timeout_s: self.signal_timeout_s,
             sensors,
+            oscillation,
         };
         config.validate().map_err(|e| invalid(e.to_string()))?;
         Ok(config)
@@ -428,6 +488,7 @@ impl FddFile {
             channel,
             isolation,
             flight_sensors: Some(FlightSensorsFile::of(&config.sensors)),
+            oscillation: Some(OscillationFile::of(&config.oscillation)),
         }
     }
 }

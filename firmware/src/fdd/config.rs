@@ -13,7 +13,7 @@
 //! | bytes | field |
 //! |---|---|
 //! | 0..4 | magic `FDD1` |
-//! | 4..6 | format version (1) |
+//! | 4..6 | format version (2: the oscillatory-failure monitor's section added) |
 //! | 6..8 | reserved, zero |
 //! | 8..12 | payload length L |
 //! | 12..12+L | postcard encoding of [`FddConfig`] |
@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 use crate::fdd::decision::{DecisionVector, SignatureError, SignatureMatrix, MAX_SIGNATURES};
 use crate::fdd::evaluation::{EvaluatorError, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::ID_CAPACITY;
+use crate::fdd::oscillation::{OscillationConfig, OscillationConfigError};
 use crate::fdd::sensors::{SensorConfigError, SensorMonitorConfig};
 use crate::fdd::MAX_CHANNELS;
 use crate::inputs::{ActuatorSpec, Input, InputKind};
@@ -146,6 +147,8 @@ pub struct FddConfig {
     pub signal_timeout_s: f32,
     /// The system-wide monitoring of the flight sensors.
     pub sensors: SensorMonitorConfig,
+    /// The surface channels' oscillatory-failure monitor.
+    pub oscillation: OscillationConfig,
 }
 
 /// Why a configuration was refused. Variants that concern one channel carry its input.
@@ -176,6 +179,8 @@ pub enum ConfigError {
     SignalTimeout,
     /// The flight-sensor monitoring's declaration is invalid.
     Sensors(SensorConfigError),
+    /// The oscillatory-failure monitor's declaration is invalid.
+    Oscillation(OscillationConfigError),
 }
 
 impl core::fmt::Display for ConfigError {
@@ -212,6 +217,7 @@ impl core::fmt::Display for ConfigError {
                 f.write_str("signal_timeout_s must be non-negative and finite")
             }
             ConfigError::Sensors(e) => write!(f, "{e}"),
+            ConfigError::Oscillation(e) => write!(f, "{e}"),
         }
     }
 }
@@ -252,7 +258,7 @@ impl core::fmt::Display for ImageError {
 }
 
 const MAGIC: [u8; 4] = *b"FDD1";
-const VERSION: u16 = 1;
+const VERSION: u16 = 2;
 const HEADER: usize = 12;
 const CRC: crc::Crc<u32> = crc::Crc::<u32>::new(&crc::CRC_32_ISO_HDLC);
 
@@ -364,6 +370,7 @@ impl FddConfig {
             isolation: IsolationConfig::Strong,
             signal_timeout_s: 0.1,
             sensors: SensorMonitorConfig::standard(),
+            oscillation: OscillationConfig::standard(ts_s),
         }
     }
 
@@ -391,6 +398,9 @@ impl FddConfig {
             return Err(ConfigError::SignalTimeout);
         }
         self.sensors.validate().map_err(ConfigError::Sensors)?;
+        self.oscillation
+            .validate(ts)
+            .map_err(ConfigError::Oscillation)?;
         self.signature_matrix().map(|_| ())
     }
 
@@ -531,10 +541,10 @@ mod tests {
         );
         assert_eq!(FddConfig::read_image(&[]), Err(ImageError::Truncated));
         let mut versioned = image.to_vec();
-        versioned[4] = 2;
+        versioned[4] = 1;
         assert_eq!(
             FddConfig::read_image(&versioned),
-            Err(ImageError::Version(2))
+            Err(ImageError::Version(1))
         );
         assert_eq!(
             config.write_image(&mut [0u8; 40]),
@@ -557,7 +567,7 @@ mod tests {
         let len = postcard::to_slice(&config, &mut payload).unwrap().len();
         let mut image = std::vec::Vec::new();
         image.extend_from_slice(b"FDD1");
-        image.extend_from_slice(&1u16.to_le_bytes());
+        image.extend_from_slice(&VERSION.to_le_bytes());
         image.extend_from_slice(&[0, 0]);
         image.extend_from_slice(&(len as u32).to_le_bytes());
         image.extend_from_slice(&payload[..len]);

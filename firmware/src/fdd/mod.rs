@@ -5,12 +5,15 @@
 //! 1. [`residual`]: the input nonlinearity F of eq. (8), the first-order actuator model of
 //!    eq. (7) discretised by zero-order hold, and the residual r = u_ac − G_u ũ of eq. (9);
 //! 2. [`evaluation`]: the evaluation signal θ, as the sliding window of eq. (1–2) or the
-//!    Narendra signal of eq. (3–4);
+//!    Narendra signal of eq. (3–4); beside it, for surfaces, [`oscillation`]: the
+//!    oscillatory-failure monitor, which counts the residual's oscillations;
 //! 3. [`decision`]: i = 1 where θ ≥ J_th (eq. 5–6), and isolation, strong (the vector i itself)
 //!    or weak (matching i against the columns of a fault signature matrix);
 //! 4. [`supervision`]: confirmation, latch and fault-cleared logic around the decision, which
 //!    gives the event times of the source document's Fig. 7;
-//! 5. [`identification`]: the fault's type and size from window statistics (section 2.3).
+//! 5. [`identification`]: the fault's type and size from window statistics (section 2.3);
+//!    a surface identified as oscillating while excluded is *passivated*: the FDD reports the
+//!    actuator's damping mode for the FCC to command, and the channel stays excluded.
 //!
 //! The verdicts are [`crate::health`]'s words, which the controller's reconfiguration reads.
 //!
@@ -20,6 +23,7 @@ pub mod config;
 pub mod decision;
 pub mod evaluation;
 pub mod identification;
+pub mod oscillation;
 pub mod residual;
 pub mod sensors;
 pub mod supervision;

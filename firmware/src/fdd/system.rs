@@ -10,11 +10,16 @@
 //!
 //! A position that is missing (NaN) holds its channel's evaluation. Missing for longer than the
 //! signal timeout, it counts as a fault indication: a silent actuator node is a failed actuator.
+//! So does a surface's oscillation counted by its [`OscillationMonitor`]. A surface identified
+//! as oscillating is passivated (its actuator's damping mode, which the FCC commands): its
+//! identification is kept and it stays excluded, since the damped surface no longer shows
+//! whether the fault has gone.
 
 use crate::fdd::config::{ConfigError, EvaluatorConfig, FddConfig, IsolationConfig};
 use crate::fdd::decision::{decide, isolate_strong, DecisionVector, Isolation, SignatureMatrix};
 use crate::fdd::evaluation::{Evaluator, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::{IdentifiedFault, Identifier};
+use crate::fdd::oscillation::OscillationMonitor;
 use crate::fdd::residual::ResidualGenerator;
 use crate::fdd::supervision::{samples_in, Supervisor};
 use crate::fdd::MAX_CHANNELS;
@@ -55,6 +60,11 @@ pub struct ChannelStatus {
     pub indicated: bool,
     /// The position measurement has been missing for longer than the signal timeout.
     pub signal_lost: bool,
+    /// The oscillatory-failure monitor counts an oscillation (part of the decision).
+    pub oscillating: bool,
+    /// The actuator is to be held in its damping mode: an oscillation identified while
+    /// excluded. Latched for the rest of the flight.
+    pub passivated: bool,
     /// The identified fault, once identification has a result.
     pub identified: Option<IdentifiedFault>,
     /// When the current or last fault was first indicated.
@@ -75,6 +85,7 @@ struct Channel {
     evaluator: Evaluator,
     supervisor: Supervisor,
     identifier: Identifier,
+    oscillation: Option<OscillationMonitor>,
     timeout_samples: u32,
     missing_samples: u32,
     clear_samples: usize,
@@ -128,6 +139,8 @@ impl FddSystem {
                 } else {
                     Identifier::new(window, ts, c.noise_sigma, spec.min, spec.max)
                 },
+                oscillation: (config.oscillation.enabled && c.input.is_surface())
+                    .then(|| OscillationMonitor::new(&config.oscillation, ts)),
                 timeout_samples: samples_in(config.signal_timeout_s, ts),
                 missing_samples: 0,
                 clear_samples: samples_in(c.clear_dwell_s, ts) as usize,
@@ -145,6 +158,8 @@ impl FddSystem {
                 decision: false,
                 indicated: false,
                 signal_lost: false,
+                oscillating: false,
+                passivated: false,
                 identified: None,
                 t_detected: None,
                 t_isolated: None,
@@ -207,7 +222,12 @@ impl FddSystem {
             let (predicted, residual) = channel.generator.observe(usable);
             let theta = channel.evaluator.update(residual);
             status.signal_lost = channel.missing_samples > channel.timeout_samples;
-            status.decision = decide(theta, channel.threshold) || status.signal_lost;
+            status.oscillating = channel
+                .oscillation
+                .as_mut()
+                .is_some_and(|monitor| monitor.update(residual));
+            status.decision =
+                decide(theta, channel.threshold) || status.signal_lost || status.oscillating;
             status.predicted = predicted;
             status.residual = residual;
             status.theta = theta;
@@ -284,7 +304,9 @@ fn supervise(
     positions: &PerInput<f32>,
 ) {
     let at_rest = channel.identifier.at_rest(channel.clear_samples);
-    let transitions = channel.supervisor.update(now, status.indicated, at_rest);
+    // A passivated surface is held excluded with what it was identified as.
+    let indicated = status.indicated || status.passivated;
+    let transitions = channel.supervisor.update(now, indicated, at_rest);
     if transitions.detected {
         channel.identifier.reset();
         status.identified = None;
@@ -292,10 +314,12 @@ fn supervise(
     }
     let state = channel.supervisor.state();
     // Identified too: the window then keeps the latest samples for the test of rest.
-    if matches!(
-        state,
-        HealthState::Detected | HealthState::Isolated | HealthState::Identified
-    ) {
+    if !status.passivated
+        && matches!(
+            state,
+            HealthState::Detected | HealthState::Isolated | HealthState::Identified
+        )
+    {
         let measured = positions[channel.input];
         if let Some(result) = channel.identifier.push(now, measured, status.predicted) {
             status.identified = Some(result);
@@ -305,6 +329,11 @@ fn supervise(
         channel.supervisor.identified();
         status.t_identified = Some(now);
     }
+    status.passivated |= channel.oscillation.is_some()
+        && state == HealthState::Identified
+        && status.identified.is_some_and(|fault| {
+            fault.confident && fault.fault_type == crate::health::FaultType::Oscillatory
+        });
     status.state = channel.supervisor.state();
     status.t_detected = channel.supervisor.t_detected();
     status.t_isolated = channel.supervisor.t_isolated();
@@ -513,6 +542,8 @@ mod tests {
         let s = check_only(&run, Input::SpoilerRight4);
         let fault = s.identified.unwrap();
         assert_eq!(fault.fault_type, FaultType::Oscillatory);
+        // Identified while excluded: passivated, and held identified.
+        assert!(s.passivated && s.state == HealthState::Identified);
         assert!(
             (fault.frequency_hz - 2.0).abs() < 0.3,
             "{}",

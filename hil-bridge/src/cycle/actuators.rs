@@ -2,6 +2,10 @@
 //! to the FCC, ids 310–317), both three inputs a frame in [`fcc::inputs::Input::ALL`] order,
 //! and the [`CommandAssembler`] with which the actuator side collects the commands.
 //!
+//! A command slot carries a position, "no value" (hold), or the order to the actuator's
+//! damping mode ([`RAW_DAMPED`], for a passivated actuator): a reserved raw value, so the
+//! frames of every cycle without a passivated actuator are what they always were.
+//!
 //! [`group_inputs`] is the one statement of which input sits in which frame: the encoders read
 //! through it, the assemblers write through it and [`inputs_of`] answers with it.
 
@@ -9,10 +13,11 @@ use core::ops::Range;
 
 use fcc::inputs::INPUT_COUNT;
 
-use super::scaled::{decode_scaled, encode_scaled};
+use super::scaled::{decode_scaled, encode_scaled, raw_scaled};
 use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
-use crate::wire::{Body, Frame, Message, COMMAND_FRAMES, FEEDBACK_FRAMES, VALUES_PER_FRAME};
+use crate::wire::scaling::RAW_DAMPED;
+use crate::wire::{Body, Frame, Message, Repr, COMMAND_FRAMES, FEEDBACK_FRAMES, VALUES_PER_FRAME};
 
 /// The inputs actuator frame `group` carries, as indices into [`fcc::inputs::Input::ALL`]:
 /// frame k carries inputs 3k, 3k+1 and 3k+2.
@@ -71,7 +76,51 @@ pub(super) fn decode_group(
 
 /// The command frames of one cycle (ids 300–307), `NAN` sent as "no value".
 pub fn encode_commands(commands: &[f32; INPUT_COUNT], counter: u8) -> [Frame; COMMAND_FRAMES] {
-    encode_groups(commands, counter, Message::command)
+    encode_orders(commands, &[false; INPUT_COUNT], counter)
+}
+
+/// The command frames of one cycle with the inputs of `damped` ordered into their damping
+/// mode (their command is not sent); a command that would encode as [`RAW_DAMPED`] (a
+/// position past the range, which no limit allows) saturates one step above it.
+pub fn encode_orders(
+    commands: &[f32; INPUT_COUNT],
+    damped: &[bool; INPUT_COUNT],
+    counter: u8,
+) -> [Frame; COMMAND_FRAMES] {
+    let mut frames = [Frame::full(0, [0; 8]); COMMAND_FRAMES];
+    for (group, frame) in frames.iter_mut().enumerate() {
+        let Some(message) = Message::command(group) else {
+            continue;
+        };
+        let mut carried = [f32::NAN; VALUES_PER_FRAME];
+        let mut orders = [false; VALUES_PER_FRAME];
+        if let (Some(values), Some(damps)) = (
+            commands.get(group_inputs(group)),
+            damped.get(group_inputs(group)),
+        ) {
+            carried.copy_from_slice(values);
+            orders.copy_from_slice(damps);
+        }
+        let mut raw = raw_scaled(message, carried);
+        for (slot, damp) in raw.iter_mut().zip(orders) {
+            if damp {
+                *slot = RAW_DAMPED;
+            } else if *slot == RAW_DAMPED {
+                *slot = RAW_DAMPED.saturating_add(1);
+            }
+        }
+        *frame = Repr::emit_short3(message.spec().id, counter, raw);
+    }
+    frames
+}
+
+/// Marks the inputs of command frame `group` whose slot in `body` is the damping order.
+fn decode_damped(target: &mut [bool; INPUT_COUNT], group: usize, body: &Body) {
+    if let (Some(inputs), Body::Short3(raw)) = (target.get_mut(group_inputs(group)), body) {
+        for (input, &value) in inputs.iter_mut().zip(raw) {
+            *input = value == RAW_DAMPED;
+        }
+    }
 }
 
 /// The actuator position frames of one cycle (ids 310–317).
@@ -85,6 +134,9 @@ pub struct CommandCycle {
     /// Commands, indexed like [`fcc::inputs::Input::ALL`]: the last accepted value of each
     /// frame, `NAN` once the frame is stale (or was never received).
     pub commands: [f32; INPUT_COUNT],
+    /// Inputs ordered into their actuator's damping mode (their command is `NAN`), by the
+    /// last frame received, stale or not.
+    pub damped: [bool; INPUT_COUNT],
     /// Command frames that did not arrive this cycle.
     pub missing: MessageMask,
     /// Command frames that are stale.
@@ -114,6 +166,7 @@ impl CommandAssembler {
     pub fn finish_cycle(&mut self) -> CommandCycle {
         let (missing, stale, _) = self.slots.finish();
         let mut commands = [f32::NAN; INPUT_COUNT];
+        let mut damped = [false; INPUT_COUNT];
         for (group, body) in self.slots.latest.iter().enumerate() {
             if let Some(message) = Message::command(group) {
                 // A missing command holds its last value, as an actuator's electronics would,
@@ -121,10 +174,19 @@ impl CommandAssembler {
                 if !stale.contains(message) {
                     decode_group(&mut commands, group, message, body);
                 }
+                // The damping mode is a latch in the actuator's electronics: a passivated
+                // actuator stays passivated while its frame is missing or stale.
+                decode_damped(&mut damped, group, body);
+            }
+        }
+        for (command, &damp) in commands.iter_mut().zip(&damped) {
+            if damp {
+                *command = f32::NAN;
             }
         }
         CommandCycle {
             commands,
+            damped,
             missing,
             stale,
         }
@@ -187,6 +249,41 @@ mod tests {
         let got = assembler.finish_cycle().commands;
         assert!((got[Input::Rudder.index()] - 50.0f32.to_radians()).abs() <= SURFACE.factor);
         assert!((got[Input::Throttle1.index()] - 1.5).abs() <= THROTTLE.factor);
+    }
+
+    #[test]
+    fn the_damping_order_travels_in_its_slot_and_other_frames_are_unchanged() {
+        let mut commands = [0.01f32; INPUT_COUNT];
+        let mut damped = [false; INPUT_COUNT];
+        damped[Input::AileronInnerRight.index()] = true;
+        commands[Input::Rudder.index()] = -2.0; // past the range: saturates above the order
+        let frames = encode_orders(&commands, &damped, 9);
+        let plain = encode_commands(&commands, 9);
+        // Input 3 is slot 0 of frame 1: raw 0x8001 there, every other frame as before.
+        assert_eq!(&frames[1].data()[2..4], &[0x80, 0x01]);
+        assert_eq!(frames[1].data()[4..], plain[1].data()[4..]);
+        let rudder = Input::Rudder.index();
+        let (frame, slot) = (rudder / 3, 2 + 2 * (rudder % 3));
+        for k in (0..COMMAND_FRAMES).filter(|&k| k != 1) {
+            assert_eq!(frames[k], plain[k], "frame {k}");
+        }
+        // The rudder past the range: −32766, not the order.
+        assert_eq!(
+            &frames[frame].data()[slot..slot + 2],
+            &(-32_766i16).to_be_bytes()
+        );
+        let mut assembler = CommandAssembler::new(3);
+        for frame in &frames {
+            assembler.accept(frame).unwrap();
+        }
+        let cycle = assembler.finish_cycle();
+        assert_eq!(cycle.damped, damped);
+        assert!(cycle.commands[Input::AileronInnerRight.index()].is_nan());
+        assert!((cycle.commands[0] - 0.01).abs() < 3e-5);
+        // The order latches while its frame is missing, then stale.
+        for _ in 0..5 {
+            assert_eq!(assembler.finish_cycle().damped, damped);
+        }
     }
 
     #[test]

@@ -36,7 +36,9 @@ mod scaled;
 mod sensors;
 mod slots;
 
-pub use actuators::{encode_commands, encode_positions, inputs_of, CommandAssembler, CommandCycle};
+pub use actuators::{
+    encode_commands, encode_orders, encode_positions, inputs_of, CommandAssembler, CommandCycle,
+};
 pub use cockpit::{encode_cockpit, NO_PILOT, NO_SELECTION};
 pub use measurements::{
     encode_measurements, MeasurementAssembler, MeasurementCycle, FCC_INPUT_FRAMES,

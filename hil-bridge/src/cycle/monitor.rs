@@ -327,6 +327,8 @@ mod tests {
             decision: true,
             indicated: true,
             signal_lost: false,
+            oscillating: false,
+            passivated: false,
             identified: Some(IdentifiedFault {
                 fault_type: FaultType::Oscillatory,
                 value: 0.035,

@@ -12,14 +12,18 @@ const VALUES: core::ops::Range<usize> = 2..5;
 
 /// The SHORT3 frame of `message` carrying `values` in physical units.
 pub(super) fn encode_scaled(message: Message, counter: u8, values: [f32; 3]) -> Frame {
-    let spec = message.spec();
+    Repr::emit_short3(message.spec().id, counter, raw_scaled(message, values))
+}
+
+/// The raw values `message`'s SHORT3 frame carries for `values` in physical units.
+pub(super) fn raw_scaled(message: Message, values: [f32; 3]) -> [i16; 3] {
     let mut raw = [RAW_MISSING; 3];
-    if let Some(signals) = spec.signals.get(VALUES) {
+    if let Some(signals) = message.spec().signals.get(VALUES) {
         for ((slot, value), signal) in raw.iter_mut().zip(values).zip(signals) {
             *slot = signal.scaling().encode(value);
         }
     }
-    Repr::emit_short3(spec.id, counter, raw)
+    raw
 }
 
 /// The physical values of `message`'s SHORT3 `body`; `NAN` for "no value" and for a body of

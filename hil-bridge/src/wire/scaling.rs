@@ -24,6 +24,12 @@ use fcc::inputs::{Input, InputKind};
 /// The raw value that means "no value" (decodes to `NAN`).
 pub const RAW_MISSING: i16 = i16::MIN;
 
+/// The raw value that, in an actuator *command* slot, orders the actuator into its damping
+/// (bypass) mode instead of a position: −32767, the bottom of the range, which no command
+/// reaches (every limit is at least ten degrees inside the range; the command encoder
+/// saturates one step above it).
+pub const RAW_DAMPED: i16 = i16::MIN + 1;
+
 /// The linear map between a physical value and a signed 16-bit raw value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scaling {

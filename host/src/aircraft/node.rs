@@ -133,6 +133,7 @@ impl AircraftNode {
                 *applied = f64::from(command);
             }
         }
+        self.plant.set_damped(&cycle.damped);
         self.plant.advance(self.period_s, &self.applied);
         self.counter = self.counter.wrapping_add(1);
         cycle

@@ -168,6 +168,7 @@ pub fn evaluate(channel: &ChannelConfig, ts_s: f32, recordings: &[Recording]) ->
         isolation: IsolationConfig::Strong,
         signal_timeout_s: 0.1,
         sensors: fcc::fdd::sensors::SensorMonitorConfig::standard(),
+        oscillation: fcc::fdd::oscillation::OscillationConfig::standard(ts_s),
     };
     let input = channel.input;
     let period_us = (f64::from(ts_s) * 1e6).round() as u64;

@@ -18,6 +18,11 @@
 //!   `fcc::inputs::rudder_travel_limit`), updated once per command period.
 //! - A fault acts from t_on to t_off; afterwards the actuator follows its command again from
 //!   where the fault left it.
+//! - A surface actuator ordered into its damping (bypass) mode ([`ActuatorBank::set_damped`],
+//!   the FCC's passivation of an oscillating actuator) is no longer driven: its servo valve is
+//!   isolated and the surface floats at its hinge-moment zero behind the damping orifices, as a
+//!   disconnected one does, whatever the command. Faults of the servo loop (an oscillation, a
+//!   runaway) stop acting; a mechanical jam still holds the surface.
 
 use super::aircraft::AircraftData;
 use fcc::inputs::{Input, ACTUATORS, INPUT_COUNT, SURFACE_COUNT};
@@ -44,6 +49,7 @@ pub struct ActuatorBank {
     position: [f64; INPUT_COUNT],
     effective: [f64; INPUT_COUNT],
     flamed_out: [bool; 4],
+    damped: [bool; INPUT_COUNT],
     efficiency: [f64; INPUT_COUNT],
     surface_gain: [f64; INPUT_COUNT],
     /// Position limits (min, max) and rate limit per second of each input, from
@@ -97,6 +103,7 @@ impl ActuatorBank {
             position: *positions,
             effective: *positions,
             flamed_out: [false; 4],
+            damped: [false; INPUT_COUNT],
             efficiency: [1.0; INPUT_COUNT],
             surface_gain,
             limits: core::array::from_fn(|i| limits(Input::ALL[i])),
@@ -135,6 +142,19 @@ impl ActuatorBank {
         if let Some(slot) = self.limits.get_mut(Input::Rudder.index()) {
             *slot = (f64::from(min), f64::from(max));
         }
+    }
+
+    /// Orders the surface actuators of `damped` into their damping mode and the others out of
+    /// it (throttles have none and ignore the order).
+    pub fn set_damped(&mut self, damped: &[bool; INPUT_COUNT]) {
+        for (slot, (&order, input)) in self.damped.iter_mut().zip(damped.iter().zip(Input::ALL)) {
+            *slot = order && input.is_surface();
+        }
+    }
+
+    /// Which actuators are in their damping mode.
+    pub fn damped(&self) -> &[bool; INPUT_COUNT] {
+        &self.damped
     }
 
     /// The position limits (min, max) of every input now.
@@ -230,6 +250,19 @@ impl ActuatorBank {
         let mut position = state;
         self.flamed_out = [false; 4];
         for (i, k) in governing.iter().enumerate() {
+            let jammed = k.and_then(|k| self.faults.get(k)).is_some_and(|f| {
+                matches!(
+                    f.kind,
+                    ActuatorFaultKind::StuckCurrent | ActuatorFaultKind::StuckAt { .. }
+                )
+            });
+            if self.damped.get(i).copied().unwrap_or(false) && !jammed {
+                let from = self.position[i];
+                let x = self.floating(i, from, step_s, alpha_rad, beta_rad);
+                state[i] = x;
+                position[i] = x;
+                continue;
+            }
             let Some(k) = *k else {
                 continue;
             };
@@ -277,10 +310,9 @@ impl ActuatorBank {
         alpha_rad: f64,
         beta_rad: f64,
     ) -> (f64, f64, bool) {
-        let (Some(fault), Some(rt), Some(&input), Some(&x0), Some(&pos_prev), Some(&(min, max))) = (
+        let (Some(fault), Some(rt), Some(&x0), Some(&pos_prev), Some(&(min, max))) = (
             self.faults.get(k),
             self.runtime.get(k),
-            Input::ALL.get(i),
             self.state.get(i),
             self.position.get(i),
             self.limits.get(i),
@@ -313,14 +345,7 @@ impl ActuatorBank {
                 (healthy, position, false)
             }
             ActuatorFaultKind::Disconnected => {
-                let angle = if input == Input::Rudder {
-                    beta_rad
-                } else {
-                    alpha_rad
-                };
-                let target = self.float_per_alpha.get(i).copied().unwrap_or(0.0) * angle;
-                let x =
-                    x0 + (1.0 - libm::exp(-step_s / FLOAT_TAU_S)) * (target.clamp(min, max) - x0);
+                let x = self.floating(i, x0, step_s, alpha_rad, beta_rad);
                 (x, x, false)
             }
             ActuatorFaultKind::FlameOut => {
@@ -334,6 +359,22 @@ impl ActuatorBank {
                 (x, x, false)
             }
         }
+    }
+
+    /// Surface `i`'s position at the end of a step of `step_s` when nothing drives it: from
+    /// `x0` at the step's start towards its float angle (hinge-moment zero at the aircraft's
+    /// α, β for the rudder) with the damping lag [`FLOAT_TAU_S`].
+    fn floating(&self, i: usize, x0: f64, step_s: f64, alpha_rad: f64, beta_rad: f64) -> f64 {
+        let (Some(&input), Some(&(min, max))) = (Input::ALL.get(i), self.limits.get(i)) else {
+            return x0;
+        };
+        let angle = if input == Input::Rudder {
+            beta_rad
+        } else {
+            alpha_rad
+        };
+        let target = self.float_per_alpha.get(i).copied().unwrap_or(0.0) * angle;
+        x0 + (1.0 - libm::exp(-step_s / FLOAT_TAU_S)) * (target.clamp(min, max) - x0)
     }
 
     /// Add `fault` at the end of the schedule. The fault must have been checked.
@@ -621,6 +662,61 @@ mod tests {
                 b.positions()[i]
             );
         }
+    }
+
+    #[test]
+    fn a_damped_actuator_floats_its_oscillation_gone_but_a_jam_still_holds() {
+        let i = Input::AileronOuterLeft.index();
+        let j = Input::ElevatorRight.index();
+        let oscillation = ActuatorFaultKind::Oscillatory {
+            mode: OscillationMode::Liquid,
+            amplitude: 0.02,
+            frequency_hz: 2.0,
+        };
+        let mut b = bank(vec![
+            ActuatorFault {
+                input: Input::AileronOuterLeft,
+                kind: oscillation,
+                t_on_s: 0.0,
+                t_off_s: None,
+            },
+            ActuatorFault {
+                input: Input::ElevatorRight,
+                kind: ActuatorFaultKind::StuckAt { position: 0.05 },
+                t_on_s: 0.0,
+                t_off_s: None,
+            },
+        ]);
+        let mut u = [0.0; 24];
+        u[i] = 0.1;
+        u[20..].fill(0.5);
+        let t = run(&mut b, 0.0, 100, |_| u);
+        let mut damped = [false; 24];
+        damped[i] = true;
+        damped[j] = true;
+        damped[Input::Throttle1.index()] = true;
+        b.set_damped(&damped);
+        assert!(
+            !b.damped()[Input::Throttle1.index()],
+            "an engine has no damping mode"
+        );
+        // 3 s = 10 float lags: at the data file's float angle per rad of α = 0.05, whatever
+        // the command and the oscillation, which no longer moves it.
+        let float = b.float_per_alpha[i] * 0.05;
+        assert!(float.abs() > 1e-3);
+        let t = run(&mut b, t, 300, |_| u);
+        let mut worst = 0.0f64;
+        let mut t = t;
+        for _ in 0..100 {
+            t = run(&mut b, t, 1, |_| u);
+            worst = worst.max((b.positions()[i] - float).abs());
+        }
+        assert!(worst < 1e-5, "{worst}");
+        assert_eq!(b.positions()[j], 0.05, "the jam holds");
+        // Out of the damping mode the servo drives it again, oscillation and all.
+        b.set_damped(&[false; 24]);
+        let _ = run(&mut b, t, 300, |_| u);
+        assert!((b.positions()[i] - 0.1).abs() < 0.02 + 1e-6);
     }
 
     #[test]

@@ -443,6 +443,17 @@ impl Plant {
         }
     }
 
+    /// Orders the surface actuators of `damped` into their damping mode, the others out of it
+    /// ([`ActuatorBank::set_damped`]).
+    pub fn set_damped(&mut self, damped: &[bool; INPUT_COUNT]) {
+        self.actuators.set_damped(damped);
+    }
+
+    /// Which actuators are in their damping mode.
+    pub fn damped(&self) -> &[bool; INPUT_COUNT] {
+        self.actuators.damped()
+    }
+
     /// Advance by `dt_total_s` (rounded to whole plant steps) with `commands` held.
     pub fn advance(&mut self, dt_total_s: f64, commands: &[f64; INPUT_COUNT]) {
         let steps = libm::round(dt_total_s / self.step_s).max(0.0) as u64;

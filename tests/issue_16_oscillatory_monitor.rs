@@ -1,0 +1,139 @@
+//! Issue 16 item 2: oscillations were found only by the energy evaluator, so one too small for
+//! its threshold went unseen whatever its frequency, and a liquid oscillatory failure kept
+//! shaking the aircraft after exclusion since nothing passivated the actuator. The
+//! oscillatory-failure monitor counts the residual's oscillations: one below the energy
+//! evaluator's threshold is detected within 3 periods from 0.5 to 15 Hz in closed loop, and an
+//! oscillating surface is passivated once identified: its actuator goes to its damping mode
+//! and the surface stops shaking.
+
+use std::path::Path;
+
+use fcc::inputs::Input;
+use ftc_host::sim::{run_scenario, RunOptions};
+use ftc_scenario::from_text;
+
+const T_ON_S: f64 = 4.0;
+
+fn scenario(name: &str, input: Input, amplitude: f64, hz: f64, seconds: f64) -> String {
+    format!(
+        "name = \"{name}\"\nseed = 11\nduration_s = {seconds}\n[initial]\naltitude_m = 3000.0\n\
+         airspeed_mps = 150.0\n[environment]\nturbulence = \"light\"\n\
+         [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 10.0\n\
+         [[actuator_fault]]\ninput = \"{}\"\nkind = \"oscillatory\"\nmode = \"liquid\"\n\
+         amplitude = {amplitude}\nfrequency_hz = {hz}\nt_on_s = {T_ON_S}\n",
+        input.name()
+    )
+}
+
+/// 0.003 rad (0.17°): its mean square over the energy evaluator's 0.5 s window, 2.3·10⁻⁶ rad²·s,
+/// is below the 4·10⁻⁶ threshold, so the counter alone can find it; the samples nearest its
+/// crests (within cos(π·15/100) = 0.89 at 15 Hz) clear the monitor's 0.1° by three σ of noise.
+#[test]
+fn an_oscillation_below_the_energy_threshold_is_detected_within_three_periods() {
+    let failures: Vec<String> = std::thread::scope(|scope| {
+        let handles: Vec<_> = [0.5, 2.0, 8.0, 15.0]
+            .into_iter()
+            .map(|hz| {
+                scope.spawn(move || {
+                    let seconds = T_ON_S + 3.0 / hz + 2.0;
+                    let text = scenario("ofc-small", Input::AileronOuterLeft, 0.003, hz, seconds);
+                    let loaded = from_text(&text, "ofc-small").unwrap();
+                    let options = RunOptions {
+                        skip_reference: true,
+                        ..RunOptions::default()
+                    };
+                    let s = run_scenario(&loaded, &options).unwrap().summary;
+                    let f = &s.faults[0];
+                    let periods = f.t_detect.map(|t| (t - f.t_on) * hz);
+                    println!("{hz} Hz: detected after {periods:?} periods");
+                    let mut failures = Vec::new();
+                    if periods.is_none_or(|p| p > 3.0) {
+                        failures.push(format!("{hz} Hz: detected after {periods:?} periods"));
+                    }
+                    if f.t_isolate.is_none() {
+                        failures.push(format!("{hz} Hz: not isolated"));
+                    }
+                    if !s.false_alarms.is_empty() {
+                        failures.push(format!("{hz} Hz: {:?}", s.false_alarms));
+                    }
+                    failures
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The log's columns `names`, as numbers, with the time.
+fn columns(log: &Path, names: &[&str]) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at: Vec<usize> = std::iter::once("t")
+        .chain(names.iter().copied())
+        .map(|n| header.iter().position(|h| *h == n).unwrap())
+        .collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    at.iter()
+        .map(|&k| rows.iter().map(|r| r[k].parse().unwrap()).collect())
+        .collect()
+}
+
+/// The RMS of `values` about their moving mean over one period of the 2 Hz fault (50 samples
+/// at 100 Hz): the shaking, without the slow motion of the flight.
+fn shaking(values: impl Iterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = values.collect();
+    let period = 50;
+    let deviations: Vec<f64> = v
+        .windows(period + 1)
+        .map(|w| w[period / 2] - w.iter().sum::<f64>() / w.len() as f64)
+        .collect();
+    (deviations.iter().map(|d| d * d).sum::<f64>() / deviations.len() as f64).sqrt()
+}
+
+/// A liquid 2° oscillation of an elevator at 2 Hz: identified, then passivated; from a second
+/// after identification the surface no longer shakes (its RMS about its moving mean a
+/// twentieth of what it was: what is left is its float angle following α in the turbulence)
+/// and neither does the pitch rate (a tenth of what it was).
+#[test]
+fn a_passivated_elevator_stops_shaking_the_aircraft() {
+    let text = scenario("ofc-passivation", Input::ElevatorLeft, 0.035, 2.0, 14.0);
+    let loaded = from_text(&text, "ofc-passivation").unwrap();
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("issue-16-ofc-passivation");
+    let options = RunOptions {
+        skip_reference: true,
+        out: Some(out.clone()),
+        ..RunOptions::default()
+    };
+    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let f = &s.faults[0];
+    let identified = f.t_identify.expect("identified");
+    assert_eq!(f.identified.as_ref().unwrap().fault_type, "oscillatory");
+    assert!(f.t_cleared.is_none(), "a passivated surface stays excluded");
+    let c = columns(&out.join("log.csv"), &["elevator_left.u_ac", "q_deg_s"]);
+    let window = |from: f64, to: f64, column: usize| {
+        c[0].iter()
+            .zip(&c[column])
+            .filter(move |(t, _)| (from..to).contains(*t))
+            .map(|(_, v)| *v)
+    };
+    let before = shaking(window(T_ON_S + 0.5, identified, 1)).to_degrees();
+    let after = shaking(window(identified + 1.0, 14.0, 1)).to_degrees();
+    assert!(before > 1.0, "{before} deg while it shook");
+    assert!(
+        after < before / 20.0,
+        "{after} deg after passivation, {before} before"
+    );
+    println!("elevator shaking {before:.3} deg, then {after:.4} deg");
+    let q_shaking = shaking(window(T_ON_S + 0.5, identified, 2));
+    let q_after = shaking(window(identified + 2.0, 14.0, 2));
+    println!("pitch rate shaking {q_shaking:.4} deg/s, then {q_after:.4} deg/s");
+    assert!(
+        q_after < 0.1 * q_shaking,
+        "pitch rate spread {q_after} deg/s after, {q_shaking} before"
+    );
+}
