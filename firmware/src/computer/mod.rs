@@ -22,7 +22,9 @@ pub mod config;
 mod validation;
 
 use crate::control::autopilot::{AircraftState, FlightLoops, PilotInputs, StabilizerTrim};
-use crate::control::distribution::{Allocation, ControlDistribution, DistributionConfig};
+use crate::control::distribution::{
+    Allocation, ControlDistribution, DistributionConfig, InputRole,
+};
 use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition};
 use crate::control::ndi::RateController;
 use crate::control::reconfiguration::{self, ChannelHealth, FaultEstimate, Reconfiguration, Stage};
@@ -57,6 +59,9 @@ pub struct FlightControlComputer {
     output: FccOutputs,
     /// True once a cycle has run the loops: the first takes over from the positions measured.
     engaged: bool,
+    /// The NDI's integral at the last cycle with every channel healthy and nominal: what it
+    /// held before a fault, for the hand-over to the feed-forward.
+    fault_free_integral: [f32; 3],
 }
 
 /// What the control steps of one cycle decided, before it is committed.
@@ -70,12 +75,16 @@ struct Control {
 }
 
 fn health_of(status: &fdd::ChannelStatus) -> ChannelHealth {
+    let oscillation_identified = status
+        .identified
+        .is_some_and(|f| f.fault_type == crate::health::FaultType::Oscillatory);
     ChannelHealth {
         state: status.state,
         fault: status.identified.map(|f| FaultEstimate {
             fault_type: f.fault_type,
             value: f.value,
         }),
+        shaking: !status.passivated && (status.oscillating || oscillation_identified),
     }
 }
 
@@ -137,6 +146,7 @@ impl FlightControlComputer {
                 status,
             },
             engaged: false,
+            fault_free_integral: [0.0; 3],
         })
     }
 
@@ -216,12 +226,13 @@ impl FlightControlComputer {
             self.engaged = true;
         }
         let previous = *self.distribution.previous();
-        let demand = self.demand(condition, pilot, &previous);
         let trim = self.stabilizer_trim(condition, &previous);
         let b = Effectiveness::at(condition);
         let roles = self
             .reconfiguration
             .roles(now, &self.inputs.good.positions, trim);
+        self.hand_over_integral(now, &b, &roles, &previous);
+        let demand = self.demand(condition, pilot, &previous);
         let Allocation {
             commands,
             unmet,
@@ -236,6 +247,55 @@ impl FlightControlComputer {
             passes,
             saturated,
             degraded: !solved,
+        }
+    }
+
+    /// The NDI's integral hands over to the feed-forward what it absorbed of the moment of a
+    /// surface excluded this cycle, whose measured position the distribution now compensates
+    /// (the moment between where it is and the `previous` command the distribution had
+    /// counted on), so the two do not count it twice ([`RateController::hand_over`]).
+    fn hand_over_integral(
+        &mut self,
+        now: Instant,
+        b: &Effectiveness,
+        roles: &PerInput<InputRole>,
+        previous: &PerInput<f32>,
+    ) {
+        let fault_free = self.reconfiguration.overall() == Stage::Nominal
+            && self.output.status.channels.iter().flatten().all(|c| {
+                matches!(
+                    c.state,
+                    crate::health::HealthState::Healthy | crate::health::HealthState::Cleared
+                )
+            });
+        if fault_free {
+            self.fault_free_integral = self.ndi.integral_rad_s2();
+            return;
+        }
+        let mut unexpected = PerInput::splat(0.0_f32);
+        let mut any = false;
+        let lanes = unexpected
+            .iter_mut()
+            .zip(self.reconfiguration.channels().iter().zip(roles.iter()))
+            .zip(previous.iter());
+        for ((delta, (channel, role)), &counted) in lanes {
+            if let (
+                Some(at),
+                InputRole::Fixed {
+                    position: Some(p), ..
+                },
+            ) = (channel.excluded_at, role)
+            {
+                if at == now && channel.stage == Stage::Excluded && counted.is_finite() {
+                    *delta = p - counted;
+                    any = true;
+                }
+            }
+        }
+        if any {
+            let [roll, pitch, yaw, _] = b.to_physical(b.apply(&unexpected));
+            self.ndi
+                .hand_over(self.fault_free_integral, [roll, pitch, yaw]);
         }
     }
 

@@ -141,6 +141,23 @@ impl RateController {
         self.integral
     }
 
+    /// Hands over to the feed-forward path what the integral absorbed of a fault's moment
+    /// (issue 16): once the distribution compensates the moment `fed_forward_nm` (N·m) of an
+    /// excluded surface where it is, the integral would count the same moment a second time.
+    /// On each axis the integral's change since `fault_free` (its value at the last cycle
+    /// without a fault) that opposes the fed-forward acceleration I⁻¹·M is removed, at most
+    /// that acceleration: what it absorbed of the fault, never the model mismatch it held
+    /// before, nor more than the feed-forward now supplies.
+    pub fn hand_over(&mut self, fault_free: [f32; 3], fed_forward_nm: [f32; 3]) {
+        let fed = self.config.inertia.acceleration([0.0; 3], fed_forward_nm);
+        for ((integral, before), fed) in self.integral.iter_mut().zip(fault_free).zip(fed) {
+            let absorbed = *integral - before;
+            if absorbed * fed < 0.0 && absorbed.is_finite() && fed.is_finite() {
+                *integral -= absorbed.signum() * absorbed.abs().min(fed.abs());
+            }
+        }
+    }
+
     /// One cycle: the moments M_c (N·m) that make the body rates `rates` (measured, before
     /// the structural filters) follow `rate_command` (rad/s). `unmet_nm` is the part of last
     /// cycle's roll, pitch and yaw demand the distribution could not produce: an axis whose
@@ -299,6 +316,29 @@ mod tests {
             );
         }
         assert!(trace[4000][1].abs() < 0.5 * expected);
+    }
+
+    #[test]
+    fn the_hand_over_removes_what_the_integral_absorbed_of_a_fed_forward_moment() {
+        let Ok(mut controller) = RateController::new(NdiConfig::default(), 0.01) else {
+            panic!("the default design is valid");
+        };
+        let iyy = INERTIA_747.iyy;
+        // Before the fault the pitch integral held 0.02 rad/s² of model mismatch; the fault's
+        // +3·10⁵ N·m pushed it to 0.02 − 0.05 (it opposes the moment).
+        controller.integral = [0.01, 0.02 - 0.05, 0.0];
+        // Fed forward: 1·10⁵ N·m of pitch (less than absorbed) and a roll moment the roll
+        // integral did not absorb (its change has the moment's sign).
+        let roll = 2.0e5;
+        controller.hand_over([0.0, 0.02, 0.0], [roll, 1.0e5, 0.0]);
+        let [p, q, r] = controller.integral;
+        assert!((q - (0.02 - 0.05 + 1.0e5 / iyy)).abs() < 1e-6, "{q}");
+        assert_eq!(p, 0.01);
+        assert_eq!(r, 0.0);
+        // A feed-forward larger than what was absorbed gives back the fault-free value, no
+        // more.
+        controller.hand_over([0.0, 0.02, 0.0], [0.0, 1.0e8, 0.0]);
+        assert!((controller.integral[1] - 0.02).abs() < 1e-7);
     }
 
     #[test]

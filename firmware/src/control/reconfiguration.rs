@@ -5,14 +5,18 @@
 //!
 //! 1. **Excluded** as soon as the fault is isolated: the device gets its neutral command
 //!    (u = 0, spoilers flat, throttle idle) and its column leaves the distribution, which
-//!    re-solves the demand over the remaining devices.
+//!    re-solves the demand over the remaining devices. A surface's measured position enters
+//!    the distribution at once as a known disturbance: the moment B_i·δ it makes where it is
+//!    is subtracted from the demand, so the others cancel it from the first cycle, whatever
+//!    identification later says (issue 16). Not while the position shakes (the oscillatory
+//!    monitor counts, or an oscillation is identified and not yet passivated): it has no mean
+//!    moment to cancel, and the healthy surfaces are not made to shake against it.
 //! 2. **Compensated** once the fault is identified: the identified value is a measured
-//!    disturbance in the feed-forward path. A surface stuck at δ makes the moment B_i·δ, which
-//!    is subtracted from the demand so the others cancel it; a runaway surface's moment is
-//!    taken at its measured position, as is that of a runaway that came to rest and of a
-//!    disconnected (floating) surface; a loss of efficiency k re-admits the device with its
-//!    column scaled by k (blended in over the ramp); an oscillation has no mean moment to
-//!    cancel and stays excluded. A stuck throttle lever is a stuck input: its engine's thrust
+//!    disturbance in the feed-forward path. A surface stuck at δ makes the moment B_i·δ at the
+//!    identified δ (noise-free, within 0.1° of what stage 1 compensated); a runaway surface's
+//!    moment is taken at its measured position, as is that of a runaway that came to rest,
+//!    of a disconnected (floating) surface and of a passivated one; a loss of efficiency k
+//!    re-admits the device with its column scaled by k (blended in over the ramp). A stuck throttle lever is a stuck input: its engine's thrust
 //!    at the N1 it holds is compensated. A failed engine stays excluded: its remaining thrust
 //!    is reported but not counted on (the controller's linear thrust model gives none at the
 //!    idle it is commanded to, as a windmilling engine gives none), so the remaining engines
@@ -48,6 +52,8 @@ pub struct ChannelHealth {
     pub state: HealthState,
     /// The identified fault, when there is one.
     pub fault: Option<FaultEstimate>,
+    /// The measured position shakes: an oscillation counted or identified, not passivated.
+    pub shaking: bool,
 }
 
 /// The reconfiguration stage of one input.
@@ -133,6 +139,7 @@ pub struct Reconfiguration {
     normal_delay_us: u64,
     ramp_us: u64,
     channels: PerInput<ChannelReconfiguration>,
+    shaking: PerInput<bool>,
 }
 
 fn micros(seconds: f32) -> u64 {
@@ -162,6 +169,7 @@ impl Reconfiguration {
             normal_delay_us: micros(config.normal_delay_s),
             ramp_us: micros(config.ramp_s).max(1),
             channels: PerInput::splat(ChannelReconfiguration::default()),
+            shaking: PerInput::splat(false),
         })
     }
 
@@ -182,6 +190,9 @@ impl Reconfiguration {
     /// Advances every input's stage at `now` from the monitoring's verdicts.
     pub fn update(&mut self, now: Instant, health: &PerInput<ChannelHealth>) {
         let (delay, ramp) = (self.normal_delay_us, self.ramp_us);
+        for (shaking, h) in self.shaking.iter_mut().zip(health) {
+            *shaking = h.shaking;
+        }
         for (channel, h) in self.channels.iter_mut().zip(health) {
             let faulty = h.state.excluded();
             let gone = matches!(h.state, HealthState::Cleared | HealthState::Healthy);
@@ -235,8 +246,8 @@ impl Reconfiguration {
     }
 
     /// The distribution's role for every input at `now`. `measured` are the actuator positions
-    /// (for a runaway's moment); `stabilizer_trim` is the trim command a nominal stabilizer
-    /// holds.
+    /// (the moment of an excluded surface, of a runaway); `stabilizer_trim` is the trim command
+    /// a nominal stabilizer holds.
     pub fn roles(
         &self,
         now: Instant,
@@ -246,13 +257,15 @@ impl Reconfiguration {
         let mut roles = PerInput::splat(InputRole::NOMINAL);
         let lanes = roles
             .iter_mut()
-            .zip(self.channels.iter())
+            .zip(self.channels.iter().zip(self.shaking.iter()))
             .zip(Input::ALL.iter().zip(measured.iter()).zip(ACTUATORS.iter()));
-        for ((role, channel), ((input, position), spec)) in lanes {
+        for ((role, (channel, &shaking)), ((input, position), spec)) in lanes {
             let command = neutral(*input);
+            // An excluded surface makes its moment where it is, unless it shakes.
+            let known = input.is_surface() && position.is_finite() && !shaking;
             let excluded = InputRole::Fixed {
                 command,
-                position: None,
+                position: known.then(|| position.clamp(spec.min, spec.max)),
             };
             let ramp = |since: Option<Instant>| -> f32 {
                 let elapsed = now.micros_since(since.unwrap_or(now));
@@ -282,15 +295,6 @@ impl Reconfiguration {
                     }) => InputRole::Fixed {
                         command,
                         position: Some(value.clamp(spec.min, spec.max)),
-                    },
-                    // A surface that runs, ran into rest or floats makes its moment where it is.
-                    Some(FaultEstimate {
-                        fault_type:
-                            FaultType::Runaway | FaultType::RunawayThenStuck | FaultType::Disconnected,
-                        ..
-                    }) if position.is_finite() => InputRole::Fixed {
-                        command,
-                        position: Some(position.clamp(spec.min, spec.max)),
                     },
                     Some(FaultEstimate {
                         fault_type: FaultType::LossOfEfficiency,
@@ -325,7 +329,11 @@ mod tests {
         fault: Option<FaultEstimate>,
     ) -> PerInput<ChannelHealth> {
         let mut h = PerInput::splat(ChannelHealth::default());
-        h[input] = ChannelHealth { state, fault };
+        h[input] = ChannelHealth {
+            state,
+            fault,
+            shaking: false,
+        };
         h
     }
 
@@ -334,6 +342,7 @@ mod tests {
             normal_delay_us: 0,
             ramp_us: 0,
             channels: PerInput::splat(ChannelReconfiguration::default()),
+            shaking: PerInput::splat(false),
         })
     }
 
@@ -349,8 +358,31 @@ mod tests {
         r.update(at(1.0), &health(input, HealthState::Detected, None));
         assert_eq!(r.channels()[input].stage, Stage::Nominal);
         r.update(at(1.1), &health(input, HealthState::Isolated, None));
+        // Stage 1: the moment it makes where it is measured, at once.
+        let mut measured = nothing;
+        measured[input] = 0.07;
         assert_eq!(
-            r.roles(at(1.1), &nothing, 0.0)[input],
+            r.roles(at(1.1), &measured, 0.0)[input],
+            InputRole::Fixed {
+                command: 0.0,
+                position: Some(0.07)
+            }
+        );
+        // Not while it shakes, nor without a measurement.
+        let mut shaking = health(input, HealthState::Isolated, None);
+        shaking[input].shaking = true;
+        r.update(at(1.2), &shaking);
+        assert_eq!(
+            r.roles(at(1.2), &measured, 0.0)[input],
+            InputRole::Fixed {
+                command: 0.0,
+                position: None
+            }
+        );
+        r.update(at(1.3), &health(input, HealthState::Isolated, None));
+        measured[input] = f32::NAN;
+        assert_eq!(
+            r.roles(at(1.3), &measured, 0.0)[input],
             InputRole::Fixed {
                 command: 0.0,
                 position: None
@@ -467,6 +499,7 @@ mod tests {
                 fault_type: FaultType::Stuck,
                 value: -0.12,
             }),
+            shaking: false,
         };
         h[Input::ElevatorLeft] = ChannelHealth {
             state: HealthState::Identified,
@@ -474,6 +507,7 @@ mod tests {
                 fault_type: FaultType::LossOfEfficiency,
                 value: 0.5,
             }),
+            shaking: false,
         };
         let mut out = dist.allocate(&d, &b, &r.roles(at(0.0), &PerInput::splat(0.0), 0.0));
         for k in 0..400 {
