@@ -19,6 +19,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::campaign::record::RunRecord;
+use crate::campaign::spec::DrawnKind;
 
 /// Order statistics of a sample (nearest rank).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -90,6 +91,8 @@ pub struct IdentificationStats {
     pub right_type: usize,
     /// |identified − true| of those (units of the kind's parameter).
     pub abs_error: Distribution,
+    /// |identified − true| / |true| of those with a true value off zero.
+    pub relative_error: Distribution,
 }
 
 /// Largest deviations and loss of control.
@@ -132,6 +135,10 @@ pub struct Metrics {
     pub isolation_correct_rate: f64,
     /// Identification per fault kind.
     pub identification: BTreeMap<String, IdentificationStats>,
+    /// The identification confusion matrix: per true kind, the faulty runs by what
+    /// identification found (its type; `none` detected but not identified, `missed` not
+    /// detected).
+    pub confusion: BTreeMap<String, BTreeMap<String, usize>>,
     /// The fault matrix, by input then kind.
     pub faults: Vec<FaultCell>,
     /// Control performance.
@@ -169,33 +176,8 @@ pub fn compute(records: &[RunRecord]) -> Metrics {
         .filter(|r| r.t_detect.is_some())
         .collect();
     let correct = |r: &RunRecord| r.t_isolate.is_some() && !r.wrong_isolation;
-    let mut identification = BTreeMap::new();
-    for r in &detected {
-        let Some(kind) = r.kind() else { continue };
-        let entry = identification
-            .entry(kind.name().to_string())
-            .or_insert_with(|| (0usize, 0usize, Vec::new()));
-        entry.0 += 1;
-        if r.identified_type == RunRecord::expected_identification(kind) {
-            entry.1 += 1;
-            if let (Some(found), Some(truth)) = (r.identified_value, r.true_value) {
-                entry.2.push((found - truth).abs());
-            }
-        }
-    }
-    let identification = identification
-        .into_iter()
-        .map(|(k, (detected, right_type, errors))| {
-            (
-                k,
-                IdentificationStats {
-                    detected,
-                    right_type,
-                    abs_error: Distribution::of(errors),
-                },
-            )
-        })
-        .collect();
+    let identification = identification_of(&detected);
+    let confusion = confusion_of(&faulty);
     let mut cells: BTreeMap<(usize, String), Vec<&RunRecord>> = BTreeMap::new();
     for r in &faulty {
         if let Some(f) = r.case.fault {
@@ -292,9 +274,68 @@ pub fn compute(records: &[RunRecord]) -> Metrics {
             detected.len(),
         ),
         identification,
+        confusion,
         faults,
         control,
     }
+}
+
+/// Per fault kind of the `detected` runs: how many were identified with the right type, and
+/// the absolute and relative errors of their size.
+fn identification_of(detected: &[&RunRecord]) -> BTreeMap<String, IdentificationStats> {
+    let mut by_kind: BTreeMap<String, (usize, usize, Vec<f64>, Vec<f64>)> = BTreeMap::new();
+    for r in detected {
+        let Some(kind) = r.kind() else { continue };
+        let entry = by_kind.entry(kind.name().to_string()).or_default();
+        entry.0 += 1;
+        // A runaway that reached its stop is one too, with the rate it ran at.
+        let right = r.identified_type == RunRecord::expected_identification(kind)
+            || (kind == DrawnKind::Runaway && r.identified_type == "runaway_then_stuck");
+        if right {
+            entry.1 += 1;
+            if let (Some(found), Some(truth)) = (r.identified_value, r.true_value) {
+                entry.2.push((found - truth).abs());
+                if truth.abs() > 1e-12 {
+                    entry.3.push(((found - truth) / truth).abs());
+                }
+            }
+        }
+    }
+    by_kind
+        .into_iter()
+        .map(|(k, (detected, right_type, errors, relative))| {
+            (
+                k,
+                IdentificationStats {
+                    detected,
+                    right_type,
+                    abs_error: Distribution::of(errors),
+                    relative_error: Distribution::of(relative),
+                },
+            )
+        })
+        .collect()
+}
+
+/// The confusion matrix of the `faulty` runs: true kind × what identification found.
+fn confusion_of(faulty: &[&RunRecord]) -> BTreeMap<String, BTreeMap<String, usize>> {
+    let mut matrix: BTreeMap<String, BTreeMap<String, usize>> = BTreeMap::new();
+    for r in faulty {
+        let Some(kind) = r.kind() else { continue };
+        let found = if r.t_detect.is_none() {
+            "missed"
+        } else if r.identified_type.is_empty() {
+            "none"
+        } else {
+            r.identified_type.as_str()
+        };
+        *matrix
+            .entry(kind.name().to_string())
+            .or_default()
+            .entry(found.to_string())
+            .or_default() += 1;
+    }
+    matrix
 }
 
 #[cfg(test)]
@@ -311,5 +352,43 @@ mod tests {
         assert_eq!(d.p99, Some(10.0));
         assert_eq!(d.mean, Some(5.5));
         assert_eq!(Distribution::of(Vec::new()).mean, None);
+    }
+
+    #[test]
+    fn the_confusion_matrix_counts_each_faulty_run_once_by_what_was_found() {
+        let text = include_str!("../../../campaigns/smoke.toml");
+        let campaign =
+            crate::campaign::draw::Campaign::parse(text, "smoke", std::path::Path::new("."))
+                .unwrap();
+        // Three faulty cases of one kind: identified right (10 % off), wrong, missed.
+        let faulty: Vec<_> = (0..200)
+            .map(|k| campaign.case(k))
+            .filter(|c| c.fault.is_some_and(|f| f.kind == DrawnKind::StuckAt))
+            .take(3)
+            .collect();
+        assert_eq!(faulty.len(), 3);
+        let record = |case: &crate::campaign::draw::RunCase, found: &str, t_detect| {
+            let mut r = RunRecord::failed(case.clone(), 0, String::new());
+            r.t_detect = t_detect;
+            r.identified_type = found.to_string();
+            r.identified_value = Some(0.011);
+            r.true_value = Some(0.01);
+            r
+        };
+        let records = [
+            record(&faulty[0], "stuck", Some(1.0)),
+            record(&faulty[1], "runaway", Some(1.0)),
+            record(&faulty[2], "", None),
+        ];
+        let m = compute(&records);
+        let row = &m.confusion["stuck_at"];
+        assert_eq!(row["stuck"], 1);
+        assert_eq!(row["runaway"], 1);
+        assert_eq!(row["missed"], 1);
+        assert_eq!(row.values().sum::<usize>(), 3);
+        let id = &m.identification["stuck_at"];
+        assert_eq!((id.detected, id.right_type), (2, 1));
+        assert!((id.abs_error.max.unwrap() - 0.001).abs() < 1e-12);
+        assert!((id.relative_error.max.unwrap() - 0.1).abs() < 1e-9);
     }
 }

@@ -1,6 +1,8 @@
-//! The campaign report: `report.md` (the summary table and the fault matrix) and the plots,
-//! each as PNG and SVG: the detection delay histogram and the fault-matrix heat map (share of
-//! faults detected per input and kind); `ftc tune` adds the Pareto front.
+//! The campaign report: `report.md` (the summary table, the identification's confusion matrix
+//! and size-error distributions, and the fault matrix) and the plots, each as PNG and SVG: the
+//! detection delay histogram, the fault-matrix heat map (share of faults detected per input
+//! and kind) and, with oscillatory failures, their detection delay in periods against
+//! frequency; `ftc tune` adds the Pareto front.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -11,6 +13,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::campaign::metrics::{Distribution, Metrics};
 use crate::campaign::record::RunRecord;
+use crate::campaign::spec::DrawnKind;
 use crate::plots::ensure_font;
 
 fn seconds(v: Option<f64>) -> String {
@@ -94,6 +97,8 @@ pub fn markdown(metrics: &Metrics) -> String {
             id.abs_error.max.map_or("-".into(), |v| format!("{v:.4}"))
         );
     }
+    s += &confusion_table(m);
+    s += &error_table(m);
     let _ = writeln!(
         s,
         "\n| input | fault | runs | detected | isolated right | mean delay (s) | min. detectable | largest missed |\n|---|---|---|---|---|---|---|---|"
@@ -116,6 +121,60 @@ pub fn markdown(metrics: &Metrics) -> String {
     s
 }
 
+/// The identification confusion matrix: a row per true kind, a column per type found.
+fn confusion_table(m: &Metrics) -> String {
+    let mut columns: Vec<&str> = m
+        .confusion
+        .values()
+        .flat_map(|row| row.keys().map(String::as_str))
+        .collect();
+    columns.sort_unstable();
+    columns.dedup();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\n| true kind \\ identified | {} |\n|---|{}",
+        columns.join(" | "),
+        "---|".repeat(columns.len())
+    );
+    for (kind, row) in &m.confusion {
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|c| row.get(*c).copied().unwrap_or(0).to_string())
+            .collect();
+        let _ = writeln!(s, "| {kind} | {} |", cells.join(" | "));
+    }
+    s
+}
+
+/// The distribution of the size error per kind, of the faults identified with the right type:
+/// absolute in the kind's units, relative to the true size.
+fn error_table(m: &Metrics) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\n| size error | n | mean | median | p90 | max | median relative | p90 relative | max relative |\n|---|---|---|---|---|---|---|---|---|"
+    );
+    let value = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.5}"));
+    let percent = |v: Option<f64>| v.map_or("-".into(), |v| format!("{:.2} %", 100.0 * v));
+    for (kind, id) in &m.identification {
+        let (a, r) = (&id.abs_error, &id.relative_error);
+        let _ = writeln!(
+            s,
+            "| {kind} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            a.count,
+            value(a.mean),
+            value(a.p50),
+            value(a.p90),
+            value(a.max),
+            percent(r.p50),
+            percent(r.p90),
+            percent(r.max)
+        );
+    }
+    s
+}
+
 /// Writes the report and its plots to `dir`.
 pub fn write(dir: &Path, metrics: &Metrics, records: &[RunRecord]) -> anyhow::Result<()> {
     ftc_scenario::output::write(&dir.join("report.md"), markdown(metrics))?;
@@ -125,7 +184,25 @@ pub fn write(dir: &Path, metrics: &Metrics, records: &[RunRecord]) -> anyhow::Re
         .collect();
     both(dir, "detection_delay", &Histogram(&delays))?;
     both(dir, "fault_matrix", &HeatMap(metrics))?;
+    let periods = oscillation_periods(records);
+    if !periods.is_empty() {
+        both(dir, "oscillation_detection_periods", &Periods(&periods))?;
+    }
     Ok(())
+}
+
+/// Each detected oscillatory failure's frequency (Hz), its detection delay in periods, and
+/// whether it was a spoiler's (held against its lower stop, it shows half-waves only).
+pub fn oscillation_periods(records: &[RunRecord]) -> Vec<(f64, f64, bool)> {
+    records
+        .iter()
+        .filter_map(|r| {
+            let f = r.case.fault?;
+            let spoiler = f.input.kind() == fcc::inputs::InputKind::Spoiler;
+            let periods = (r.t_detect? - f.onset_s) * f.frequency_hz;
+            (f.kind == DrawnKind::Oscillatory).then_some((f.frequency_hz, periods, spoiler))
+        })
+        .collect()
 }
 
 /// What drawing on a backend returns.
@@ -142,6 +219,14 @@ struct Histogram<'a>(&'a [f64]);
 impl Plot for Histogram<'_> {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Drawn<DB> {
         histogram(area, self.0)
+    }
+}
+
+struct Periods<'a>(&'a [(f64, f64, bool)]);
+
+impl Plot for Periods<'_> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Drawn<DB> {
+        periods(area, self.0)
     }
 }
 
@@ -203,6 +288,66 @@ fn histogram<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, delays: &[f64]) 
         let x0 = k as f64 * width;
         Rectangle::new([(x0, 0), (x0 + width, n)], BLUE.mix(0.6).filled())
     }))?;
+    Ok(())
+}
+
+/// Detection delay in periods against frequency, on a logarithmic frequency axis, with the
+/// bar of three periods; spoilers in orange.
+fn periods<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    points: &[(f64, f64, bool)],
+) -> Drawn<DB> {
+    area.fill(&WHITE)?;
+    let (low, high) = points.iter().fold((f64::INFINITY, 0.0f64), |(l, h), p| {
+        (l.min(p.0), h.max(p.0))
+    });
+    let top = points.iter().map(|p| p.1).fold(3.5f64, f64::max) * 1.1;
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            format!(
+                "Oscillatory failures: detection delay in periods ({} detected)",
+                points.len()
+            ),
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d((0.8 * low..1.25 * high).log_scale(), 0.0..top)?;
+    chart
+        .configure_mesh()
+        .x_desc("oscillation frequency (Hz)")
+        .y_desc("periods from onset to first indication")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    chart.draw_series(LineSeries::new(
+        [(0.8 * low, 3.0), (1.25 * high, 3.0)],
+        RED.stroke_width(2),
+    ))?;
+    for (spoilers, colour, label) in [
+        (false, BLUE, "ailerons, elevators, stabilizer, rudder"),
+        (
+            true,
+            RGBColor(230, 120, 0),
+            "spoilers (half-waves at their stop)",
+        ),
+    ] {
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .filter(|p| p.2 == spoilers)
+                    .map(|&(f, n, _)| Circle::new((f, n), 3, colour.mix(0.6).filled())),
+            )?
+            .label(label)
+            .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()?;
     Ok(())
 }
 
