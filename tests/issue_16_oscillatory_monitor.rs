@@ -11,13 +11,21 @@ use std::path::Path;
 use fcc::inputs::Input;
 use ftc_host::sim::{run_scenario, RunOptions};
 use ftc_scenario::from_text;
+use ftc_tests::FLIGHT_CONDITIONS as CONDITIONS;
 
 const T_ON_S: f64 = 4.0;
 
-fn scenario(name: &str, input: Input, amplitude: f64, hz: f64, seconds: f64) -> String {
+fn scenario(
+    name: &str,
+    initial: &str,
+    input: Input,
+    amplitude: f64,
+    hz: f64,
+    seconds: f64,
+) -> String {
     format!(
-        "name = \"{name}\"\nseed = 11\nduration_s = {seconds}\n[initial]\naltitude_m = 3000.0\n\
-         airspeed_mps = 150.0\n[environment]\nturbulence = \"light\"\n\
+        "name = \"{name}\"\nseed = 11\nduration_s = {seconds}\n[initial]\n{initial}\n\
+         [environment]\nturbulence = \"light\"\n\
          [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 10.0\n\
          [[actuator_fault]]\ninput = \"{}\"\nkind = \"oscillatory\"\nmode = \"liquid\"\n\
          amplitude = {amplitude}\nfrequency_hz = {hz}\nt_on_s = {T_ON_S}\n",
@@ -28,35 +36,22 @@ fn scenario(name: &str, input: Input, amplitude: f64, hz: f64, seconds: f64) -> 
 /// 0.003 rad (0.17°): its mean square over the energy evaluator's 0.5 s window, 2.3·10⁻⁶ rad²·s,
 /// is below the 4·10⁻⁶ threshold, so the counter alone can find it; the samples nearest its
 /// crests (within cos(π·15/100) = 0.89 at 15 Hz) clear the monitor's 0.1° by three σ of noise.
+/// At 0.5, 2, 8 and 15 Hz, at three flight conditions.
 #[test]
 fn an_oscillation_below_the_energy_threshold_is_detected_within_three_periods() {
+    let cases: Vec<(f64, &str, &str)> = [0.5, 2.0, 8.0, 15.0]
+        .into_iter()
+        .flat_map(|hz| CONDITIONS.iter().map(move |&(c, initial)| (hz, c, initial)))
+        .collect();
     let failures: Vec<String> = std::thread::scope(|scope| {
-        let handles: Vec<_> = [0.5, 2.0, 8.0, 15.0]
-            .into_iter()
-            .map(|hz| {
+        let handles: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2))
+            .map(|chunk| {
                 scope.spawn(move || {
-                    let seconds = T_ON_S + 3.0 / hz + 2.0;
-                    let text = scenario("ofc-small", Input::AileronOuterLeft, 0.003, hz, seconds);
-                    let loaded = from_text(&text, "ofc-small").unwrap();
-                    let options = RunOptions {
-                        skip_reference: true,
-                        ..RunOptions::default()
-                    };
-                    let s = run_scenario(&loaded, &options).unwrap().summary;
-                    let f = &s.faults[0];
-                    let periods = f.t_detect.map(|t| (t - f.t_on) * hz);
-                    println!("{hz} Hz: detected after {periods:?} periods");
-                    let mut failures = Vec::new();
-                    if periods.is_none_or(|p| p > 3.0) {
-                        failures.push(format!("{hz} Hz: detected after {periods:?} periods"));
-                    }
-                    if f.t_isolate.is_none() {
-                        failures.push(format!("{hz} Hz: not isolated"));
-                    }
-                    if !s.false_alarms.is_empty() {
-                        failures.push(format!("{hz} Hz: {:?}", s.false_alarms));
-                    }
-                    failures
+                    chunk
+                        .iter()
+                        .flat_map(|&(hz, condition, initial)| small(hz, condition, initial))
+                        .collect::<Vec<_>>()
                 })
             })
             .collect();
@@ -66,6 +61,40 @@ fn an_oscillation_below_the_energy_threshold_is_detected_within_three_periods() 
             .collect()
     });
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// One flight of the small oscillation at `hz` and `condition`: what failed, if anything.
+fn small(hz: f64, condition: &str, initial: &str) -> Vec<String> {
+    let seconds = T_ON_S + 3.0 / hz + 2.0;
+    let text = scenario(
+        "ofc-small",
+        initial,
+        Input::AileronOuterLeft,
+        0.003,
+        hz,
+        seconds,
+    );
+    let loaded = from_text(&text, "ofc-small").unwrap();
+    let options = RunOptions {
+        skip_reference: true,
+        ..RunOptions::default()
+    };
+    let s = run_scenario(&loaded, &options).unwrap().summary;
+    let f = &s.faults[0];
+    let periods = f.t_detect.map(|t| (t - f.t_on) * hz);
+    println!("{condition}, {hz} Hz: detected after {periods:?} periods");
+    let case = format!("{condition}, {hz} Hz");
+    let mut failures = Vec::new();
+    if periods.is_none_or(|p| p > 3.0) {
+        failures.push(format!("{case}: detected after {periods:?} periods"));
+    }
+    if f.t_isolate.is_none() {
+        failures.push(format!("{case}: not isolated"));
+    }
+    if !s.false_alarms.is_empty() {
+        failures.push(format!("{case}: {:?}", s.false_alarms));
+    }
+    failures
 }
 
 /// The log's columns `names`, as numbers, with the time.
@@ -101,7 +130,15 @@ fn shaking(values: impl Iterator<Item = f64>) -> f64 {
 /// and neither does the pitch rate (a tenth of what it was).
 #[test]
 fn a_passivated_elevator_stops_shaking_the_aircraft() {
-    let text = scenario("ofc-passivation", Input::ElevatorLeft, 0.035, 2.0, 14.0);
+    let initial = "altitude_m = 3000.0\nairspeed_mps = 150.0";
+    let text = scenario(
+        "ofc-passivation",
+        initial,
+        Input::ElevatorLeft,
+        0.035,
+        2.0,
+        14.0,
+    );
     let loaded = from_text(&text, "ofc-passivation").unwrap();
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("issue-16-ofc-passivation");
     let options = RunOptions {
