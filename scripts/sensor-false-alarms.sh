@@ -50,7 +50,7 @@ done
 pids=()
 for entry in "${conditions[@]}"; do
   name="${entry%%|*}"
-  timeout $((${hours%.*} * 600 + 600)) target/release/ftc run "$work/$name.toml" --out "$work/out-$name" \
+  timeout $((${hours%.*} * 600 + 900)) target/release/ftc run "$work/$name.toml" --out "$work/out-$name" \
     >"$work/$name.txt" 2>&1 &
   pids+=($!)
   # Two at a time on this machine's two cores.

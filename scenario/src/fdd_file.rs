@@ -29,6 +29,7 @@
 use std::path::Path;
 
 use fcc::fdd::config::{ActuatorModelConfig, IsolationConfig, SignatureFault};
+use fcc::fdd::damage::DamageConfig;
 use fcc::fdd::oscillation::OscillationConfig;
 use fcc::fdd::sensors::{FlightSensor, RelationConfig, SensorMonitorConfig};
 use fcc::fdd::{ChannelConfig, EvaluatorConfig, FddConfig};
@@ -227,6 +228,16 @@ pub struct FddFile {
     /// The surfaces' oscillatory-failure monitor (absent: the standard one).
     #[serde(default)]
     pub oscillation: Option<OscillationFile>,
+    /// The system-wide monitoring of the surfaces' effectiveness (absent: the standard one),
+    /// each key optional over [`DamageConfig::standard`]:
+    ///
+    /// ```toml
+    /// [surface_damage]
+    /// factor_threshold = 0.6
+    /// window_s = 5.0
+    /// ```
+    #[serde(default)]
+    pub surface_damage: Option<DamageConfig>,
 }
 
 /// `[oscillation]`: the oscillatory-failure monitor, each key optional over
@@ -446,6 +457,7 @@ impl FddFile {
             signal_timeout_s: self.signal_timeout_s,
             sensors,
             oscillation,
+            damage: self.surface_damage.unwrap_or_default(),
         };
         config.validate().map_err(|e| invalid(e.to_string()))?;
         Ok(config)
@@ -497,6 +509,7 @@ impl FddFile {
             isolation,
             flight_sensors: Some(FlightSensorsFile::of(&config.sensors)),
             oscillation: Some(OscillationFile::of(&config.oscillation)),
+            surface_damage: Some(config.damage),
         }
     }
 }

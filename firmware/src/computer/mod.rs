@@ -29,8 +29,10 @@ use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition}
 use crate::control::ndi::RateController;
 use crate::control::reconfiguration::{self, ChannelHealth, FaultEstimate, Reconfiguration, Stage};
 use crate::control::VirtualCommands;
+use crate::fdd::damage::{self, DamageInputs, DamageMonitor, SurfaceGroup};
 use crate::fdd::sensors::FlightSensorMonitor;
 use crate::fdd::{self, FddSystem};
+use crate::health::{FaultType, HealthState};
 use crate::inputs::{mean_over, Input, PerInput};
 use crate::io::{FccInputs, FccOutputs, FccStatus, InputQuality};
 use crate::time::Instant;
@@ -43,6 +45,9 @@ use validation::InputValidation;
 /// residual would grow. It costs 4 % of the travel at cruise (8.8° of 9.2°).
 pub const TRAVEL_CAS_MARGIN_MPS: f32 = 3.0;
 
+/// The bits of [`InputQuality::synthetic`] of the three rate gyros.
+const RATE_SENSORS: u16 = 0b111;
+
 /// The flight control computer.
 #[derive(Clone, Debug)]
 pub struct FlightControlComputer {
@@ -50,6 +55,7 @@ pub struct FlightControlComputer {
     max_stale_cycles: u32,
     fdd: FddSystem,
     sensors: FlightSensorMonitor,
+    damage: DamageMonitor,
     ndi: RateController,
     distribution: ControlDistribution,
     reconfiguration: Reconfiguration,
@@ -101,6 +107,8 @@ impl FlightControlComputer {
         let fdd = FddSystem::new(&config.fdd).map_err(FccConfigError::Fdd)?;
         let sensors = FlightSensorMonitor::new(&config.fdd.sensors, ts_s)
             .map_err(|e| FccConfigError::Fdd(fdd::ConfigError::Sensors(e)))?;
+        let damage = DamageMonitor::new(&config.fdd.damage, ts_s)
+            .map_err(|e| FccConfigError::Fdd(fdd::ConfigError::Damage(e)))?;
         let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
         let neutral = PerInput::from_fn(reconfiguration::neutral);
         let distribution = ControlDistribution::new(
@@ -135,6 +143,7 @@ impl FlightControlComputer {
             max_stale_cycles: config.max_stale_cycles,
             fdd,
             sensors,
+            damage,
             ndi,
             distribution,
             reconfiguration,
@@ -160,13 +169,23 @@ impl FlightControlComputer {
         &self.output
     }
 
+    /// The surface-damage monitor: its estimates per group, beyond the verdicts the channels
+    /// carry.
+    pub fn damage(&self) -> &DamageMonitor {
+        &self.damage
+    }
+
     /// Runs one cycle at `now`.
     pub fn step(&mut self, now: Instant, inputs: &FccInputs) -> &FccOutputs {
         let readings = *self.sensors.update(now, &inputs.measurements);
         self.inputs.update(inputs, &readings);
         self.narrow_travel();
-        self.monitor(now, &inputs.measurements.actuator_positions);
-        let control = self.control(now, &inputs.pilot);
+        let air = self.inputs.good.air;
+        let model = FlightCondition::from_air_data(air.mach, air.altitude, air.tas)
+            .ok()
+            .map(|condition| (condition, Effectiveness::at(&condition)));
+        self.monitor(now, &inputs.measurements.actuator_positions, model.as_ref());
+        let control = self.control(now, model.as_ref(), &inputs.pilot);
         self.commit(now, control)
     }
 
@@ -182,8 +201,14 @@ impl FlightControlComputer {
     }
 
     /// Fault monitoring, phase 1, on the raw positions (a missing one is the FDD's to judge),
-    /// and the reconfiguration from its verdicts.
-    fn monitor(&mut self, now: Instant, positions: &PerInput<f32>) {
+    /// the surface-damage monitoring at the flight condition, and the reconfiguration from
+    /// their verdicts.
+    fn monitor(
+        &mut self,
+        now: Instant,
+        positions: &PerInput<f32>,
+        model: Option<&(FlightCondition, Effectiveness)>,
+    ) {
         let statuses = self.fdd.observe(now, positions);
         let mut health = PerInput::splat(ChannelHealth::default());
         // The outputs are written where they live: built whole and moved, they cost three
@@ -194,17 +219,77 @@ impl FlightControlComputer {
             health[status.input] = health_of(status);
             channels[status.input] = Some(*status);
         }
+        self.watch_damage(now, model, &mut health);
         self.reconfiguration.update(now, &health);
+    }
+
+    /// The surface-damage monitor on the validated rates, vanes and positions. A group it
+    /// finds damaged speaks through its inputs' channels (state, identified loss of efficiency
+    /// and event times), where the component-level channel has found nothing: one verdict
+    /// per input, on the bus and in every display. It holds while the rates are estimates.
+    fn watch_damage(
+        &mut self,
+        now: Instant,
+        model: Option<&(FlightCondition, Effectiveness)>,
+        health: &mut PerInput<ChannelHealth>,
+    ) {
+        let rates_measured = self.inputs.quality.synthetic & RATE_SENSORS == 0;
+        let Some((condition, effectiveness)) = model.filter(|_| rates_measured) else {
+            self.damage.hold();
+            return;
+        };
+        let faulty = PerInput::from_fn(|input| health[input].state != HealthState::Healthy);
+        let good = &self.inputs.good;
+        self.damage.update(
+            now,
+            &DamageInputs {
+                condition,
+                effectiveness,
+                alpha_rad: good.air.alpha,
+                beta_rad: good.air.beta,
+                rates_rad_s: good.rates,
+                positions: &good.positions,
+                faulty: &faulty,
+                travel: self.distribution.travel_limits(),
+            },
+        );
+        let channels = &mut self.output.status.channels;
+        for input in Input::ALL {
+            if faulty[input] {
+                continue;
+            }
+            let Some(group) =
+                SurfaceGroup::of(input).and_then(|g| self.damage.groups().get(g.index()))
+            else {
+                continue;
+            };
+            if let Some(status) = channels[input].as_mut() {
+                damage::speak_through(status, group);
+            }
+            if let Some(factor) = group.identified {
+                health[input] = ChannelHealth {
+                    state: HealthState::Identified,
+                    fault: Some(FaultEstimate {
+                        fault_type: FaultType::LossOfEfficiency,
+                        value: factor,
+                    }),
+                    shaking: false,
+                };
+            }
+        }
     }
 
     /// The cycle's commands: flown from the validated inputs, or last cycle's held when data
     /// is stale or the flight condition cannot be computed.
-    fn control(&mut self, now: Instant, pilot: &PilotInputs) -> Control {
-        let air = self.inputs.good.air;
-        let condition = FlightCondition::from_air_data(air.mach, air.altitude, air.tas);
-        match condition {
-            Ok(condition) if !self.inputs.stale(self.max_stale_cycles) => {
-                self.fly(now, &condition, pilot)
+    fn control(
+        &mut self,
+        now: Instant,
+        model: Option<&(FlightCondition, Effectiveness)>,
+        pilot: &PilotInputs,
+    ) -> Control {
+        match model {
+            Some((condition, b)) if !self.inputs.stale(self.max_stale_cycles) => {
+                self.fly(now, condition, b, pilot)
             }
             _ => Control {
                 commands: self.output.commands,
@@ -218,7 +303,13 @@ impl FlightControlComputer {
     }
 
     /// The loops, the NDI, the stabilizer trim and the distribution at `condition`.
-    fn fly(&mut self, now: Instant, condition: &FlightCondition, pilot: &PilotInputs) -> Control {
+    fn fly(
+        &mut self,
+        now: Instant,
+        condition: &FlightCondition,
+        b: &Effectiveness,
+        pilot: &PilotInputs,
+    ) -> Control {
         if !self.engaged {
             // Bumpless engagement on a flying aircraft: the rate limits and the autothrottle
             // start from the measured positions (N1 for the engines).
@@ -227,11 +318,10 @@ impl FlightControlComputer {
         }
         let previous = *self.distribution.previous();
         let trim = self.stabilizer_trim(condition, &previous);
-        let b = Effectiveness::at(condition);
         let roles = self
             .reconfiguration
             .roles(now, &self.inputs.good.positions, trim);
-        self.hand_over_integral(now, &b, &roles, &previous);
+        self.hand_over_integral(now, b, &roles, &previous);
         let demand = self.demand(condition, pilot, &previous);
         let Allocation {
             commands,
@@ -239,7 +329,7 @@ impl FlightControlComputer {
             saturated,
             passes,
             solved,
-        } = self.distribution.allocate(&demand, &b, &roles);
+        } = self.distribution.allocate(&demand, b, &roles);
         Control {
             commands,
             demand,

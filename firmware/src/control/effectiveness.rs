@@ -19,8 +19,8 @@
 //!
 //! | input | Cl | Cm | Cn | reasoning |
 //! |---|---|---|---|---|
-//! | outer aileron L/R | ±0.4·Clδa/2 | 0 | 0 | Clδa (0.0638 / 0.0682 per rad) is for all four ailerons moving δ antisymmetrically, so per surface Clδa/2 split 40 % outer, 60 % inner: the outer panel has the longer arm but the smaller chord, and the 747's inboard ailerons are its high-speed roll surfaces |
-//! | inner aileron L/R | ±0.6·Clδa/2 | 0 | 0 | as above; adverse yaw (Cnδa) is left out, the yaw loop absorbs it |
+//! | outer aileron L/R | ±0.4·Clδa/2 | 0 | 0 | Clδa (0.0638 / 0.0682 per rad) is for all four ailerons moving δ antisymmetrically, so per surface Clδa/2 split 40 % outer, 60 % inner: a design choice of the allocation, which so makes the 747's inboard ailerons, its high-speed roll surfaces, carry the roll; by area × arm the outboard ones make 60 % (the damage monitor's physical split, [`crate::fdd::damage::signature`]) |
+//! | inner aileron L/R | ±0.6·Clδa/2 | 0 | 0 | as above; adverse yaw (Cnδa, [`Derivatives::cn_da`]) is left out of B, the yaw loop absorbs it; the damage monitor's signatures have it |
 //! | spoiler L/R (each of 6) | ∓0.006 | 0 | ∓0.0008 | estimate: one wing's six panels at 45° give ΔCl ≈ 0.028, about what all ailerons give at 20° (0.022), as on transports whose spoilers provide half the roll at speed; a raised panel also adds drag on its side, hence the small yaw towards it; pitch from spoilers is left out |
 //! | elevator L/R | 0 | Cmδe/2 | 0 | Cmδe (−1.30 / −1.20) is for both elevators |
 //! | stabilizer | 0 | Cm_ih | 0 | −2.75 / −3.21 per rad; trim only, moved slowly outside the fast allocation |
@@ -155,6 +155,8 @@ pub struct Derivatives {
     pub cn_r: f32,
     /// Cl_δa, all four ailerons together.
     pub cl_da: f32,
+    /// Cn_δa, all four ailerons together: a small proverse yaw (not in B).
+    pub cn_da: f32,
     /// Cm_δe, both elevators together.
     pub cm_de: f32,
     /// Cm of the stabilizer.
@@ -175,6 +177,7 @@ pub const DERIVATIVES_M065: Derivatives = Derivatives {
     cn_beta: 0.15,
     cn_r: -0.25,
     cl_da: 0.0638,
+    cn_da: 0.006,
     cm_de: -1.30,
     cm_ih: -2.75,
     cn_dr: -0.089,
@@ -191,6 +194,7 @@ pub const DERIVATIVES_M090: Derivatives = Derivatives {
     cn_beta: 0.20,
     cn_r: -0.31,
     cl_da: 0.0682,
+    cn_da: 0.004,
     cm_de: -1.20,
     cm_ih: -3.21,
     cn_dr: -0.078,
@@ -199,7 +203,8 @@ pub const DERIVATIVES_M090: Derivatives = Derivatives {
 
 const SPOILER_CL: f32 = 0.006;
 const SPOILER_CN: f32 = 0.0008;
-const OUTER_AILERON_SHARE: f32 = 0.4;
+/// The outboard ailerons' share of Clδa in B (the module table).
+pub const OUTER_AILERON_SHARE: f32 = 0.4;
 
 fn lerp(a: f32, b: f32, t: f32) -> f32 {
     a + (b - a) * t
@@ -220,6 +225,7 @@ impl Derivatives {
             cn_beta: lerp(a.cn_beta, b.cn_beta, t),
             cn_r: lerp(a.cn_r, b.cn_r, t),
             cl_da: lerp(a.cl_da, b.cl_da, t),
+            cn_da: lerp(a.cn_da, b.cn_da, t),
             cm_de: lerp(a.cm_de, b.cm_de, t),
             cm_ih: lerp(a.cm_ih, b.cm_ih, t),
             cn_dr: lerp(a.cn_dr, b.cn_dr, t),

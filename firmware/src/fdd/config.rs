@@ -21,6 +21,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::fdd::damage::{DamageConfig, DamageConfigError};
 use crate::fdd::decision::{DecisionVector, SignatureError, SignatureMatrix, MAX_SIGNATURES};
 use crate::fdd::evaluation::{EvaluatorError, NarendraEvaluator, SlidingWindowEvaluator};
 use crate::fdd::identification::ID_CAPACITY;
@@ -157,6 +158,8 @@ pub struct FddConfig {
     pub sensors: SensorMonitorConfig,
     /// The surface channels' oscillatory-failure monitor.
     pub oscillation: OscillationConfig,
+    /// The system-wide monitoring of the surfaces' effectiveness.
+    pub damage: DamageConfig,
 }
 
 /// Why a configuration was refused. Variants that concern one channel carry its input.
@@ -189,6 +192,8 @@ pub enum ConfigError {
     Sensors(SensorConfigError),
     /// The oscillatory-failure monitor's declaration is invalid.
     Oscillation(OscillationConfigError),
+    /// The surface-damage monitoring's declaration is invalid.
+    Damage(DamageConfigError),
 }
 
 impl core::fmt::Display for ConfigError {
@@ -227,6 +232,7 @@ impl core::fmt::Display for ConfigError {
             }
             ConfigError::Sensors(e) => write!(f, "{e}"),
             ConfigError::Oscillation(e) => write!(f, "{e}"),
+            ConfigError::Damage(e) => write!(f, "{e}"),
         }
     }
 }
@@ -381,6 +387,7 @@ impl FddConfig {
             signal_timeout_s: 0.1,
             sensors: SensorMonitorConfig::standard(),
             oscillation: OscillationConfig::standard(ts_s),
+            damage: DamageConfig::standard(),
         }
     }
 
@@ -411,6 +418,7 @@ impl FddConfig {
         self.oscillation
             .validate(ts)
             .map_err(ConfigError::Oscillation)?;
+        self.damage.validate(ts).map_err(ConfigError::Damage)?;
         self.signature_matrix().map(|_| ())
     }
 

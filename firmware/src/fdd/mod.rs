@@ -20,6 +20,7 @@
 //! [`config`] declares the whole bank from one value, and [`system`] builds and runs it.
 
 pub mod config;
+pub mod damage;
 pub mod decision;
 pub mod evaluation;
 pub mod identification;

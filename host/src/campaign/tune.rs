@@ -169,6 +169,7 @@ pub fn evaluate(channel: &ChannelConfig, ts_s: f32, recordings: &[Recording]) ->
         signal_timeout_s: 0.1,
         sensors: fcc::fdd::sensors::SensorMonitorConfig::standard(),
         oscillation: fcc::fdd::oscillation::OscillationConfig::standard(ts_s),
+        damage: fcc::fdd::damage::DamageConfig::standard(),
     };
     let input = channel.input;
     let period_us = (f64::from(ts_s) * 1e6).round() as u64;
