@@ -1,6 +1,7 @@
 //! The command line and the files of a HIL session, shared by both binaries (`fcc-hil` here,
 //! `ftc hil` in the host): the bus, mode and budget arguments mapped onto
-//! `hil_bridge::runtime` (which knows no argument parser), opening the bus the arguments name,
+//! `hil_bridge::runtime` (which knows no argument parser), opening the bus the arguments name
+//! (with the UDP link's session key from a file or the environment, never the command line),
 //! reading a budget file, writing a report whole, the exit code of a budget exceeded.
 
 use std::net::ToSocketAddrs;
@@ -13,6 +14,11 @@ use hil_bridge::runtime::report::{Budget, BudgetFile};
 use hil_bridge::runtime::Mode;
 use hil_bridge::transport::socketcan::SocketCanTransport;
 use hil_bridge::transport::udp::UdpTransport;
+use hil_bridge::wire::sealed::{LinkKey, Sender};
+
+/// The environment variable that holds the UDP link's session key (hex) when no
+/// `--link-key-file` is given.
+pub const LINK_KEY_ENV: &str = "FTC_LINK_KEY";
 
 /// Exit code of a session that exceeded its timing budget (its report is written first).
 pub const EXIT_BUDGET_EXCEEDED: u8 = 3;
@@ -86,6 +92,34 @@ pub struct BusArgs {
     /// UDP: this side's address and the peer's (for example 127.0.0.1:47001 127.0.0.1:47002).
     #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"])]
     pub udp: Option<Vec<String>>,
+    /// UDP: a file holding the session key both ends share, 16 to 64 bytes in hex (else the
+    /// FTC_LINK_KEY environment variable; with neither the link is unauthenticated).
+    #[arg(long, value_name = "PATH", requires = "udp")]
+    pub link_key_file: Option<PathBuf>,
+}
+
+/// The session key in `text`: 32 to 128 hex digits, surrounding white space ignored.
+fn parse_link_key(text: &str, origin: &str) -> Result<LinkKey, InputError> {
+    let bytes = hex::decode(text.trim())
+        .map_err(|e| InputError::new(format!("{origin}: the link key is not hex: {e}")))?;
+    LinkKey::new(&bytes).map_err(|e| InputError::new(format!("{origin}: {e}")))
+}
+
+/// The UDP link's session key: from `--link-key-file`, else from [`LINK_KEY_ENV`], else none.
+pub fn link_key(bus: &BusArgs) -> Result<Option<LinkKey>, InputError> {
+    if let Some(path) = &bus.link_key_file {
+        let origin = format!("--link-key-file {}", path.display());
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| InputError::new(format!("{origin}: cannot read: {e}")))?;
+        return parse_link_key(&text, &origin).map(Some);
+    }
+    match std::env::var(LINK_KEY_ENV) {
+        Ok(text) => parse_link_key(&text, LINK_KEY_ENV).map(Some),
+        Err(std::env::VarError::NotPresent) => Ok(None),
+        Err(std::env::VarError::NotUnicode(_)) => Err(InputError::new(format!(
+            "{LINK_KEY_ENV}: the link key is not hex"
+        ))),
+    }
 }
 
 impl BusArgs {
@@ -108,8 +142,13 @@ impl BusArgs {
     }
 }
 
-/// Runs `session` on the bus the arguments name, generic over the port type.
-pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> anyhow::Result<R> {
+/// Runs `session` on the bus the arguments name, generic over the port type; over UDP with a
+/// session key this side seals its datagrams as `sender`.
+pub fn with_bus<R>(
+    bus: &BusArgs,
+    sender: Sender,
+    session: impl SessionOnBus<Output = R>,
+) -> anyhow::Result<R> {
     match (&bus.can, &bus.udp) {
         (Some(iface), _) => {
             let port = SocketCanTransport::open(iface)
@@ -128,11 +167,47 @@ pub fn with_bus<R>(bus: &BusArgs, session: impl SessionOnBus<Output = R>) -> any
                     .into());
                 }
             }
+            let key = link_key(bus)?;
             let port = UdpTransport::bind(local.as_str(), peer.as_str())
                 .map_err(|e| anyhow::anyhow!("cannot bind UDP {local} -> {peer}: {e}"))?;
-            session.run(port)
+            match key {
+                Some(key) => session.run(port.with_key(key, sender)),
+                None => {
+                    eprintln!(
+                        "warning: UDP link {local} -> {peer} is unauthenticated (no --link-key-file \
+                         or {LINK_KEY_ENV}): anyone who can send with the peer's address can \
+                         replay or forge its frames"
+                    );
+                    session.run(port)
+                }
+            }
         }
         (None, None) => Err(InputError::new("give --can IFACE or --udp LOCAL PEER").into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_key_is_16_to_64_bytes_of_hex_and_an_error_names_its_origin() {
+        let key = parse_link_key("  00112233445566778899aabbccddeeff\n", "k").unwrap();
+        assert_eq!(
+            key,
+            LinkKey::new(&hex::decode("00112233445566778899aabbccddeeff").unwrap()).unwrap()
+        );
+        let short = parse_link_key("0011", "--link-key-file k.hex").unwrap_err();
+        assert!(
+            short.to_string().contains("--link-key-file k.hex"),
+            "{short}"
+        );
+        assert!(short.to_string().contains("2 bytes"), "{short}");
+        let not_hex =
+            parse_link_key("zz112233445566778899aabbccddeeff", "FTC_LINK_KEY").unwrap_err();
+        assert!(not_hex
+            .to_string()
+            .starts_with("FTC_LINK_KEY: the link key is not hex"));
     }
 }
 

@@ -28,6 +28,7 @@ use hil_bridge::runtime::clock::lock_memory_for_realtime;
 use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 use hil_bridge::runtime::session::SessionError;
 use hil_bridge::runtime::Mode;
+use hil_bridge::wire::sealed::Sender;
 
 /// The FCC on the bus.
 #[derive(Debug, Parser)]
@@ -118,6 +119,7 @@ fn run(args: &Args) -> anyhow::Result<Ended> {
     };
     let report = with_bus(
         &args.bus,
+        Sender::Fcc,
         FccSession {
             loaded: &loaded,
             config,

@@ -93,12 +93,11 @@ impl FccSide {
         })
     }
 
-    /// One received frame; `Some((message, counter))` if the assembler took it.
-    pub fn accept(&mut self, frame: &Frame) -> Option<(Message, u8)> {
+    /// One received frame for cycle `k`: the message if the assembler took it (a frame of
+    /// any other cycle it refuses and counts).
+    pub fn accept(&mut self, frame: &Frame, k: u64) -> Option<Message> {
         self.meter.count(frame);
-        let message = self.node.receive(frame).ok()?;
-        let counter = Repr::parse(frame).ok()?.counter;
-        Some((message, counter))
+        self.node.receive(frame, k).ok()
     }
 
     /// Cycle k: the FCC runs on what arrived; returns the frames to send.
@@ -130,13 +129,15 @@ impl FccSide {
         self.node.outputs()
     }
 
-    /// The assembler's counters over every message the FCC reads.
+    /// The assembler's counters over every message the FCC reads, and its link faults.
     pub fn frame_counters(&self) -> FrameCounters {
-        FrameCounters::of_node(
+        let mut counters = FrameCounters::of_node(
             COMMAND_FRAMES..COMMAND_FRAMES + FCC_INPUT_FRAMES,
             |m| self.node.counters(m),
             &self.node.rejected(),
-        )
+        );
+        counters.link_fault_cycles = self.node.link_fault_cycles();
+        counters
     }
 }
 
@@ -253,14 +254,21 @@ impl SessionSide for OnBus<'_> {
             }
             link.wait_until(next_announce.min(give_up_ns));
             while let Some(frame) = link.pop() {
-                let accepted = self.side.accept(&frame);
-                self.handshake.push(frame);
-                if let Some((message, counter)) = accepted {
-                    first.get_or_insert(counter);
-                    if Some(counter) == first {
+                // The first measurement frame names the first cycle; the rest of the handshake
+                // is taken for it.
+                let code = Repr::parse(&frame)
+                    .ok()
+                    .filter(|r| FCC_INPUTS.contains(r.message))
+                    .map(|r| r.counter);
+                if let Some(cycle) = first.or(code) {
+                    if let Some(message) = self.side.accept(&frame, u64::from(cycle)) {
+                        first = Some(cycle);
                         have = have.with(message);
                     }
+                } else {
+                    self.side.meter.count(&frame);
                 }
+                self.handshake.push(frame);
             }
         }
         let popped_ns = now_ns();
@@ -286,8 +294,7 @@ impl SessionSide for OnBus<'_> {
     }
 
     fn receive(&mut self, frame: &Frame, k: u64) -> Option<Message> {
-        let (message, counter) = self.side.accept(frame)?;
-        (counter == k as u8).then_some(message)
+        self.side.accept(frame, k)
     }
 
     fn awaited(&self) -> MessageMask {
@@ -423,7 +430,7 @@ pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputErro
             .into_iter()
             .chain(encode_cockpit(&inputs.pilot, &inputs.modes, counter));
         for frame in frames {
-            if let Some((message, _)) = fcc.accept(&frame) {
+            if let Some(message) = fcc.accept(&frame, k) {
                 have = have.with(message);
             }
         }

@@ -8,15 +8,25 @@
 //! allocation, no panic on any frame (the assembler counts what it rejects).
 //!
 //! One cycle k:
-//! 1. [`FccNode::receive`] each frame the aircraft sent (positions, sensors, cockpit);
+//! 1. [`FccNode::receive`] each frame the aircraft sent (positions, sensors, cockpit) for
+//!    cycle k: a frame whose message code is not k's is refused ([`CycleWindow`]), so a
+//!    replayed, delayed or early frame never reaches the FDD as this cycle's data;
 //! 2. [`FccNode::step`]: the FCC's cycle on what arrived, and its [`FCC_FRAMES`] frames:
 //!    8 commands, 2 status, cycle k's 2 monitor frames and its heartbeat.
+//!
+//! A burst of refused frames ([`LINK_FAULT_REFUSED`] or more in one cycle: replayed,
+//! reordered, malformed, flooded) is a link fault, one for the whole bus: the node's heartbeat
+//! says `Degraded` until the [`LINK_FAULT_HOLD_CYCLES`]th cycle in a row without one, and the
+//! cycles are counted ([`FccNode::link_fault_cycles`]). The refused frames themselves change
+//! nothing the core reads: the FDD runs on exactly the frames of the cycle that did arrive,
+//! so bus traffic alone never isolates an actuator. (An actuator whose own frames the bus
+//! stops bringing is the FDD's to judge by its signal timeout.)
 
 use fcc::time::Instant;
 use fcc::{FccConfig, FccConfigError, FccOutputs, FlightControlComputer};
 
 use crate::cycle::{
-    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError,
+    encode_commands, encode_heartbeat, encode_monitor, encode_status, AcceptError, CycleWindow,
     MeasurementAssembler, MeasurementCycle, RejectCounters, StatusReport,
 };
 use crate::sequence::SequenceCounters;
@@ -29,6 +39,46 @@ pub const STALE_AFTER_CYCLES: u8 = 2;
 /// Frames the FCC sends a cycle: commands, status, monitor, its heartbeat.
 pub const FCC_FRAMES: usize = COMMAND_FRAMES + STATUS_FRAMES + MONITOR_FRAMES + 1;
 
+/// Refused frames in one cycle that make a link fault: half a cycle of the aircraft's 17. A
+/// clean session refuses none in lockstep and at most a late straggler or two in real time.
+pub const LINK_FAULT_REFUSED: u32 = 8;
+
+/// Cycles without a burst before a link fault clears (0.1 s at 100 Hz).
+pub const LINK_FAULT_HOLD_CYCLES: u32 = 10;
+
+/// The bus seen as one link: a burst of refused frames is a fault of it, held a while.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct LinkMonitor {
+    refused_before: u32,
+    quiet_cycles: Option<u32>,
+    fault_cycles: u64,
+    faults: u32,
+}
+
+impl LinkMonitor {
+    /// Closes a cycle whose assembler has refused `refused` frames so far; true while the
+    /// link is in a fault.
+    fn end_cycle(&mut self, refused: u32) -> bool {
+        let burst = refused.saturating_sub(self.refused_before) >= LINK_FAULT_REFUSED;
+        self.refused_before = refused;
+        self.quiet_cycles = match (burst, self.quiet_cycles) {
+            (true, None) => {
+                self.faults = self.faults.saturating_add(1);
+                Some(0)
+            }
+            (true, Some(_)) => Some(0),
+            (false, Some(quiet)) if quiet + 1 >= LINK_FAULT_HOLD_CYCLES => None,
+            (false, Some(quiet)) => Some(quiet + 1),
+            (false, None) => None,
+        };
+        let faulted = self.quiet_cycles.is_some();
+        if faulted {
+            self.fault_cycles = self.fault_cycles.saturating_add(1);
+        }
+        faulted
+    }
+}
+
 /// The FCC's side of the bus.
 #[derive(Debug)]
 pub struct FccNode {
@@ -36,6 +86,7 @@ pub struct FccNode {
     assembler: MeasurementAssembler,
     period_us: u64,
     last_measurements: Option<MeasurementCycle>,
+    link: LinkMonitor,
 }
 
 impl FccNode {
@@ -47,12 +98,13 @@ impl FccNode {
             assembler: MeasurementAssembler::new(STALE_AFTER_CYCLES),
             period_us: 1_000_000 / u64::from(config.rate_hz.max(1)),
             last_measurements: None,
+            link: LinkMonitor::default(),
         })
     }
 
-    /// Step 1 of a cycle: one frame from the aircraft.
-    pub fn receive(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        self.assembler.accept(frame)
+    /// Step 1 of cycle `k`: one frame from the aircraft, taken only if it is of cycle `k`.
+    pub fn receive(&mut self, frame: &Frame, k: u64) -> Result<Message, AcceptError> {
+        self.assembler.accept_in(frame, CycleWindow::of(k, 0))
     }
 
     /// Step 2 of a cycle: the FCC runs cycle `k` (at k·T) on what arrived; returns its
@@ -62,7 +114,8 @@ impl FccNode {
         let now = Instant::of_step(k, self.period_us);
         let outputs = self.fcc.step(now, &measured.inputs());
         let counter = k as u8;
-        let health = if outputs.status.degraded {
+        let link_fault = self.link.end_cycle(self.assembler.rejected().refused());
+        let health = if outputs.status.degraded || link_fault {
             NodeState::Degraded
         } else {
             NodeState::Operational
@@ -101,12 +154,27 @@ impl FccNode {
     pub fn rejected(&self) -> RejectCounters {
         self.assembler.rejected()
     }
+
+    /// True while the link is in a fault (the last step's heartbeat said `Degraded`).
+    pub const fn link_fault(&self) -> bool {
+        self.link.quiet_cycles.is_some()
+    }
+
+    /// Cycles run in a link fault so far.
+    pub const fn link_fault_cycles(&self) -> u64 {
+        self.link.fault_cycles
+    }
+
+    /// Link faults so far (bursts after a quiet spell).
+    pub const fn link_faults(&self) -> u32 {
+        self.link.faults
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cycle::{encode_cockpit, encode_measurements, CommandAssembler};
+    use crate::cycle::{encode_cockpit, encode_measurements, CommandAssembler, MessageMask};
     use fcc::control::autopilot::{ModeSelection, PilotInputs};
     use fcc::io::Measurements;
 
@@ -121,7 +189,7 @@ mod tests {
                 7,
             ));
         for frame in frames {
-            assert!(node.receive(&frame).is_ok());
+            assert!(node.receive(&frame, 7).is_ok());
         }
         let (_, sent) = node.step(7);
         let mut commands = CommandAssembler::new(STALE_AFTER_CYCLES);
@@ -131,5 +199,49 @@ mod tests {
         assert!(commands.finish_cycle().missing.is_empty());
         assert!(node.last_measurements().is_some());
         assert_eq!(node.rejected(), RejectCounters::default());
+    }
+
+    fn cycle_frames(k: u8) -> impl Iterator<Item = Frame> {
+        encode_measurements(&Measurements::MISSING, k)
+            .into_iter()
+            .chain(encode_cockpit(
+                &PilotInputs::default(),
+                &ModeSelection::default(),
+                k,
+            ))
+    }
+
+    #[test]
+    fn frames_of_another_cycle_are_refused_and_a_burst_is_one_link_fault() {
+        let mut node = FccNode::new(&FccConfig::standard(100)).unwrap();
+        // Cycle 0 clean; cycle 1 also gets cycle 2's frames: what a recording replayed 255
+        // cycles late carries. They are refused and cycle 2's genuine frames still count.
+        for frame in cycle_frames(0) {
+            node.receive(&frame, 0).unwrap();
+        }
+        let _ = node.step(0);
+        for frame in cycle_frames(2).chain(cycle_frames(1)) {
+            let _ = node.receive(&frame, 1);
+        }
+        let _ = node.step(1);
+        assert_eq!(node.rejected().wrong_cycle, 17);
+        assert!(node.last_measurements().unwrap().missing.is_empty());
+        assert!(node.link_fault());
+        for frame in cycle_frames(2) {
+            node.receive(&frame, 2).unwrap();
+        }
+        let _ = node.step(2);
+        assert!(node.last_measurements().unwrap().missing.is_empty());
+        // Cleared on the tenth cycle in a row without a burst (cycle 11): one fault, ten cycles.
+        for k in 3..20u64 {
+            for frame in cycle_frames(k as u8) {
+                node.receive(&frame, k).unwrap();
+            }
+            let _ = node.step(k);
+            assert_eq!(node.link_fault(), k < 11, "cycle {k}");
+        }
+        assert_eq!(node.link_faults(), 1);
+        assert_eq!(node.link_fault_cycles(), 10);
+        assert_eq!(node.rejected().refused(), 17);
     }
 }

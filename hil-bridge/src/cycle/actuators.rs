@@ -10,7 +10,7 @@ use core::ops::Range;
 use fcc::inputs::INPUT_COUNT;
 
 use super::scaled::{decode_scaled, encode_scaled};
-use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
+use super::slots::{AcceptError, CycleWindow, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
 use crate::wire::{Body, Frame, Message, COMMAND_FRAMES, FEEDBACK_FRAMES, VALUES_PER_FRAME};
 
@@ -107,7 +107,18 @@ impl CommandAssembler {
 
     /// Takes one received frame; a rejected frame is counted and changes nothing else.
     pub fn accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        self.slots.accept(frame)
+        self.slots.accept(frame, None)
+    }
+
+    /// Takes one received frame only if its message code is of `window` (the cycle collected,
+    /// or one of the few before it whose commands may still come late); any other is refused
+    /// and counted as [`AcceptError::WrongCycle`].
+    pub fn accept_in(
+        &mut self,
+        frame: &Frame,
+        window: CycleWindow,
+    ) -> Result<Message, AcceptError> {
+        self.slots.accept(frame, Some(window))
     }
 
     /// Closes the cycle and returns the commands to apply.

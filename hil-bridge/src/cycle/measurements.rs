@@ -13,7 +13,7 @@ use fcc::io::Measurements;
 use super::actuators::{decode_group, encode_positions};
 use super::cockpit::{decode_cockpit, NO_PILOT, NO_SELECTION};
 use super::sensors::{decode_sensor, encode_sensors};
-use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
+use super::slots::{AcceptError, CycleWindow, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
 use crate::wire::{Frame, Message, COCKPIT_FRAMES, COMMAND_FRAMES, FEEDBACK_FRAMES, SENSOR_FRAMES};
 
@@ -81,7 +81,18 @@ impl MeasurementAssembler {
 
     /// Takes one received frame; a rejected frame is counted and changes nothing else.
     pub fn accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        self.slots.accept(frame)
+        self.slots.accept(frame, None)
+    }
+
+    /// Takes one received frame only if its message code is of `window` (the cycle the FCC is
+    /// about to run): a frame of any other cycle is refused and counted as
+    /// [`AcceptError::WrongCycle`], so stale data never enters a cycle as fresh.
+    pub fn accept_in(
+        &mut self,
+        frame: &Frame,
+        window: CycleWindow,
+    ) -> Result<Message, AcceptError> {
+        self.slots.accept(frame, Some(window))
     }
 
     /// Closes the cycle and returns what it brought.

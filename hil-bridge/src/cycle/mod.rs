@@ -47,7 +47,7 @@ pub use monitor::{
     MonitorAssembler, MonitorCycle, MonitorTable, StatusReport,
 };
 pub use sensors::encode_sensors;
-pub use slots::{AcceptError, MessageMask, RejectCounters};
+pub use slots::{AcceptError, CycleWindow, MessageMask, RejectCounters};
 
 /// Values the tests of several groups share.
 #[cfg(test)]

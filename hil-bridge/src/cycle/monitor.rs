@@ -273,7 +273,7 @@ impl MonitorAssembler {
     /// Takes one received frame into the table; a rejected frame is counted and changes
     /// nothing else.
     pub fn accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        let message = self.slots.accept(frame)?;
+        let message = self.slots.accept(frame, None)?;
         let slot = message.index().wrapping_sub(Message::FAULT_STATES.index());
         if let Some(body) = self.slots.latest.get(slot) {
             self.table.apply(body);

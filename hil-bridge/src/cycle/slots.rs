@@ -1,9 +1,19 @@
 //! The bookkeeping every assembler shares: which rows of the message table it collects (a
 //! [`MessageMask`] names sets of them), one [`SequenceTracker`] and the latest payload per
-//! row, and the count of every frame it rejected and why.
+//! row, the cycles a frame may belong to ([`CycleWindow`]), and the count of every frame it
+//! rejected and why.
 //!
 //! No frame makes an assembler fail: a rejected one is counted by reason and leaves the
 //! trackers and payloads as they were.
+//!
+//! Why a cycle window on top of the sequence check: the 8-bit message code wraps every 256
+//! cycles, so a recording replayed 255 cycles later (2.55 s at 100 Hz) carries the code of the
+//! next cycle and reads as in order to a [`SequenceTracker`], which then refuses the genuine
+//! frame as a repeat. A receiver that knows which cycle it runs takes only the codes of that
+//! cycle (and, where late frames are normal, of the few before it): the replayed frame is
+//! refused as of another cycle and the genuine one still counts. CAN frames carry no MAC, so a
+//! frame forged or replayed with exactly the cycle's code (a multiple of 256 cycles later) and
+//! sent before the genuine one is not told apart; the genuine one then counts as a repeat.
 
 use core::fmt;
 
@@ -72,6 +82,30 @@ impl MessageMask {
     }
 }
 
+/// The message codes a cycle takes: its own, and those of up to `behind` cycles before it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CycleWindow {
+    /// The cycle's code (cycle number mod 256).
+    pub code: u8,
+    /// How many cycles late a frame may still come.
+    pub behind: u8,
+}
+
+impl CycleWindow {
+    /// Cycle `k`, taking frames up to `behind` cycles late.
+    pub const fn of(k: u64, behind: u8) -> CycleWindow {
+        CycleWindow {
+            code: k as u8,
+            behind,
+        }
+    }
+
+    /// True if a frame with message code `code` belongs to the window.
+    pub const fn admits(self, code: u8) -> bool {
+        self.code.wrapping_sub(code) <= self.behind
+    }
+}
+
 /// Why an assembler did not use a frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AcceptError {
@@ -79,6 +113,15 @@ pub enum AcceptError {
     Parse(ParseError),
     /// A valid message this assembler does not collect (another node's business).
     NotCollected(u16),
+    /// The frame's message code is not of the cycle being collected (replayed, early or late).
+    WrongCycle {
+        /// Identifier of the frame.
+        id: u16,
+        /// Its message code.
+        code: u8,
+        /// The cycle's.
+        expected: u8,
+    },
     /// The message's sequence check rejected it.
     Sequence {
         /// Identifier of the frame.
@@ -93,6 +136,10 @@ impl fmt::Display for AcceptError {
         match self {
             AcceptError::Parse(error) => write!(f, "{error}"),
             AcceptError::NotCollected(id) => write!(f, "frame {id} is not collected here"),
+            AcceptError::WrongCycle { id, code, expected } => write!(
+                f,
+                "frame {id}: message code {code} is not of this cycle ({expected})"
+            ),
             AcceptError::Sequence { id, error } => write!(f, "frame {id}: {error}"),
         }
     }
@@ -120,6 +167,8 @@ pub struct RejectCounters {
     pub repeated: u32,
     /// Out-of-order frames (also in the message's [`SequenceCounters`]).
     pub out_of_order: u32,
+    /// Frames whose message code is not of the cycle collected.
+    pub wrong_cycle: u32,
 }
 
 impl RejectCounters {
@@ -131,6 +180,7 @@ impl RejectCounters {
             AcceptError::Parse(ParseError::Node { .. }) => &mut self.node,
             AcceptError::Parse(ParseError::Value { .. }) => &mut self.value,
             AcceptError::NotCollected(_) => &mut self.not_collected,
+            AcceptError::WrongCycle { .. } => &mut self.wrong_cycle,
             AcceptError::Sequence {
                 error: SequenceError::Repeated,
                 ..
@@ -155,7 +205,17 @@ impl RejectCounters {
             not_collected: self.not_collected.saturating_add(other.not_collected),
             repeated: self.repeated.saturating_add(other.repeated),
             out_of_order: self.out_of_order.saturating_add(other.out_of_order),
+            wrong_cycle: self.wrong_cycle.saturating_add(other.wrong_cycle),
         }
+    }
+
+    /// Every rejected frame but those for another node: what a burst of traffic that is not
+    /// the cycle's own shows as.
+    pub const fn refused(&self) -> u32 {
+        self.malformed()
+            .saturating_add(self.repeated)
+            .saturating_add(self.out_of_order)
+            .saturating_add(self.wrong_cycle)
     }
 
     /// Every rejected frame that was malformed (not a valid message at all).
@@ -192,19 +252,29 @@ impl<const FIRST: usize, const N: usize> Slots<FIRST, N> {
                 not_collected: 0,
                 repeated: 0,
                 out_of_order: 0,
+                wrong_cycle: 0,
             },
         }
     }
 
-    pub(super) fn accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        let result = self.try_accept(frame);
+    /// Takes `frame` if it belongs to `window` (any cycle for `None`).
+    pub(super) fn accept(
+        &mut self,
+        frame: &Frame,
+        window: Option<CycleWindow>,
+    ) -> Result<Message, AcceptError> {
+        let result = self.try_accept(frame, window);
         if let Err(error) = &result {
             self.rejected.count(error);
         }
         result
     }
 
-    fn try_accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
+    fn try_accept(
+        &mut self,
+        frame: &Frame,
+        window: Option<CycleWindow>,
+    ) -> Result<Message, AcceptError> {
         let repr = Repr::parse(frame).map_err(AcceptError::Parse)?;
         let slot = repr.message.index().wrapping_sub(FIRST);
         let (Some(tracker), Some(latest)) =
@@ -212,6 +282,13 @@ impl<const FIRST: usize, const N: usize> Slots<FIRST, N> {
         else {
             return Err(AcceptError::NotCollected(frame.id()));
         };
+        if let Some(window) = window.filter(|w| !w.admits(repr.counter)) {
+            return Err(AcceptError::WrongCycle {
+                id: frame.id(),
+                code: repr.counter,
+                expected: window.code,
+            });
+        }
         tracker
             .observe(repr.counter)
             .map_err(|error| AcceptError::Sequence {

@@ -24,7 +24,7 @@ use embedded_can::nb::Can;
 use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
 
 use super::clock::now_ns;
-use crate::transport::udp::UdpTransport;
+use crate::transport::udp::{UdpCounters, UdpTransport};
 use crate::transport::{poll_frames, send_cycle, RxQueue, SendReport};
 use crate::wire::{Frame, Repr};
 
@@ -56,6 +56,11 @@ pub trait BusPort: Can<Frame = Frame> + Send + Sized + 'static {
     fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
         send_cycle(self, frames, TRANSMIT_ATTEMPTS)
     }
+
+    /// The datagram counters of a UDP port, for the timing report; `None` for CAN.
+    fn udp_counters(&self) -> Option<UdpCounters> {
+        None
+    }
 }
 
 #[cfg(feature = "socketcan")]
@@ -73,6 +78,10 @@ impl BusPort for UdpTransport {
     /// A whole cycle in one datagram (32 frames each), as a CAN controller's mailbox burst.
     fn send_frames(&mut self, frames: &[Frame]) -> SendReport {
         UdpTransport::send_frames(self, frames)
+    }
+
+    fn udp_counters(&self) -> Option<UdpCounters> {
+        Some(self.counters())
     }
 }
 

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use super::timing::{BusLoadReport, DeadlineReport, FrameCounters, Percentiles};
 use super::Mode;
+use crate::transport::udp::UdpCounters;
 
 /// The timing report of one side of a session.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -45,6 +46,10 @@ pub struct TimingReport {
     pub frames: FrameCounters,
     /// Bus load by message class.
     pub bus_load: BusLoadReport,
+    /// Over UDP: the datagrams, whether they were sealed under a session key, and those
+    /// refused by reason; absent on CAN.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub udp: Option<UdpCounters>,
     /// The budget and what exceeded it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub budget: Option<BudgetVerdict>,
@@ -81,6 +86,22 @@ impl fmt::Display for TimingReport {
             "  frames: lost {} stale {} out-of-order {} repeated {} unknown-id {} malformed {} queue-overflows {}",
             c.lost, c.stale, c.out_of_order, c.repeated, c.unknown_id, c.malformed, c.queue_overflows
         )?;
+        if c.wrong_cycle > 0 || c.link_fault_cycles > 0 {
+            writeln!(
+                f,
+                "  frames of another cycle refused {}, cycles in a link fault {}",
+                c.wrong_cycle, c.link_fault_cycles
+            )?;
+        }
+        if let Some(u) = &self.udp {
+            writeln!(
+                f,
+                "  udp {}: datagrams sent {} received {}, refused: length {} tag {} sender {} sequence {}, bad records {}",
+                if u.authenticated { "authenticated" } else { "UNAUTHENTICATED (no link key)" },
+                u.datagrams_sent, u.datagrams_received, u.bad_datagrams, u.bad_tags,
+                u.wrong_sender, u.stale_sequence, u.bad_records
+            )?;
+        }
         writeln!(
             f,
             "  bus load {:.1} % of 1 Mbit/s measured, {:.1} % by the message table",
@@ -234,6 +255,7 @@ mod tests {
                 ..FrameCounters::default()
             },
             bus_load: BusLoadReport::default(),
+            udp: None,
             budget: None,
         }
     }

@@ -508,6 +508,7 @@ impl Figures {
             incomplete_cycles: self.incomplete,
             frames,
             bus_load: side.meter().report(self.cycles, config.rate_hz),
+            udp: link.with_port(BusPort::udp_counters),
             budget: None,
         };
         if !config.budget.is_empty() {

@@ -357,6 +357,14 @@ pub struct FrameCounters {
     pub malformed: u64,
     /// Valid messages for another node, not used here.
     pub not_collected: u64,
+    /// Measurement frames refused because their message code was not the cycle's (replayed,
+    /// delayed or early: stale data the FDD must not read as fresh).
+    #[serde(default)]
+    pub wrong_cycle: u64,
+    /// Cycles the FCC ran in a link fault (a burst of refused frames), its fault monitoring
+    /// held rather than blaming the actuators whose frames the bus did not bring.
+    #[serde(default)]
+    pub link_fault_cycles: u64,
     /// Frames dropped because the receive queue was full.
     pub queue_overflows: u64,
     /// Frames the transport would not take.
@@ -396,6 +404,7 @@ impl FrameCounters {
         self.unknown_id += u64::from(r.unknown_id);
         self.malformed += u64::from(r.malformed().saturating_sub(r.unknown_id));
         self.not_collected += u64::from(r.not_collected);
+        self.wrong_cycle += u64::from(r.wrong_cycle);
     }
 }
 

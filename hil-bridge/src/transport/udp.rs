@@ -1,8 +1,14 @@
 //! Bus frames over UDP, for machines whose kernel has no CAN (the layout is
-//! [`crate::wire::udp`]'s). std only.
+//! [`crate::wire::udp`]'s, sealed as [`crate::wire::sealed`] lays out when the session has a
+//! key). std only.
 //!
 //! The socket is non-blocking and connected to its peer, so the kernel drops datagrams from
-//! anyone else. One datagram may carry a whole cycle ([`UdpTransport::send_frames`], as a CAN
+//! any other source address; that stops no one who can send with the peer's address (root on
+//! the machine, any host on a shared LAN). With a session key ([`UdpTransport::with_key`])
+//! every datagram carries a sequence number and a tag over it and its records: a forged,
+//! altered, reflected, replayed or reordered datagram is refused and counted by reason
+//! ([`UdpCounters`]) before any of its frames reaches a node. Without a key the link is
+//! unauthenticated, as its counters say. One datagram may carry a whole cycle ([`UdpTransport::send_frames`], as a CAN
 //! controller's mailbox burst); `embedded_can::nb::Can::transmit` sends one frame a datagram.
 //! A receive thread sleeps in `poll(2)` on [`UdpTransport::socket`] rather than spinning.
 //!
@@ -18,6 +24,7 @@ use embedded_can::nb::Can;
 use heapless::Deque;
 
 use crate::transport::SendReport;
+use crate::wire::sealed::{open, seal, LinkKey, SealError, Sender, SequenceWindow, MAX_SEALED_LEN};
 use crate::wire::udp::{
     decode_datagram, encode_datagram, encode_record, MAX_DATAGRAM_LEN, MAX_FRAMES_PER_DATAGRAM,
 };
@@ -41,19 +48,69 @@ impl std::fmt::Display for UdpError {
 
 impl std::error::Error for UdpError {}
 
-/// What the transport has seen.
+/// What the transport has seen (in both sides' timing reports).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "runtime", derive(serde::Serialize, serde::Deserialize))]
 pub struct UdpCounters {
     /// Datagrams sent.
     pub datagrams_sent: u32,
     /// Datagrams received.
     pub datagrams_received: u32,
-    /// Datagrams refused whole (length not a whole number of records).
+    /// Datagrams refused whole for their length (not a whole number of records, or not a
+    /// sealed datagram's length when the session has a key).
     pub bad_datagrams: u32,
     /// Records refused (flags, identifier, length code).
     pub bad_records: u32,
     /// Datagrams the socket would not send (their frames count as failed).
     pub send_errors: u32,
+    /// True if the datagrams are sealed under a session key; false: unauthenticated.
+    pub authenticated: bool,
+    /// Sealed datagrams refused: the tag did not match (forged, altered, another key).
+    pub bad_tags: u32,
+    /// Sealed datagrams refused: the sender byte was this side's own (reflected).
+    pub wrong_sender: u32,
+    /// Sealed datagrams refused: the sequence number was not above the last taken (replayed,
+    /// repeated or reordered).
+    pub stale_sequence: u32,
+}
+
+impl UdpCounters {
+    /// Every datagram refused whole, for whatever reason.
+    pub const fn rejected_datagrams(&self) -> u32 {
+        self.bad_datagrams
+            .saturating_add(self.bad_tags)
+            .saturating_add(self.wrong_sender)
+            .saturating_add(self.stale_sequence)
+    }
+}
+
+/// The session key, the sender this side seals as, its next sequence number and the peer's
+/// window.
+#[derive(Debug)]
+struct Authentication {
+    key: LinkKey,
+    sender: Sender,
+    next_sequence: u64,
+    window: SequenceWindow,
+}
+
+impl Authentication {
+    /// Seals `records` with the next sequence number into `out`.
+    fn seal(&mut self, records: &[u8], out: &mut [u8]) -> Option<usize> {
+        let len = seal(&self.key, self.sender, self.next_sequence, records, out).ok()?;
+        self.next_sequence = self.next_sequence.saturating_add(1);
+        Some(len)
+    }
+}
+
+/// The first sequence number of a session: the wall clock in nanoseconds, so that a later
+/// session under the same key starts above everything an earlier one sent (a recording of it
+/// replayed into the new one is refused once the new one's first datagram is in).
+fn first_sequence() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |d| u64::try_from(d.as_nanos()).unwrap_or(u64::MAX))
+        .max(1)
 }
 
 /// Bus frames over a connected, non-blocking UDP socket.
@@ -62,6 +119,7 @@ pub struct UdpTransport {
     socket: UdpSocket,
     pending: Deque<Frame, MAX_FRAMES_PER_DATAGRAM>,
     counters: UdpCounters,
+    auth: Option<Authentication>,
 }
 
 /// An error that means "try again": a full or interrupted socket, or the one
@@ -83,7 +141,22 @@ impl UdpTransport {
             socket,
             pending: Deque::new(),
             counters: UdpCounters::default(),
+            auth: None,
         })
+    }
+
+    /// Seals every datagram this side sends as `sender` under `key`, and takes only datagrams
+    /// sealed by the peer under it, each with a sequence number above the last taken.
+    #[must_use]
+    pub fn with_key(mut self, key: LinkKey, sender: Sender) -> UdpTransport {
+        self.auth = Some(Authentication {
+            key,
+            sender,
+            next_sequence: first_sequence(),
+            window: SequenceWindow::default(),
+        });
+        self.counters.authenticated = true;
+        self
     }
 
     /// The local address (to tell the peer, when bound to port 0).
@@ -106,7 +179,7 @@ impl UdpTransport {
             let sent = encode_datagram(chunk, &mut buffer)
                 .ok()
                 .and_then(|len| buffer.get(..len))
-                .is_some_and(|datagram| self.socket.send(datagram).is_ok());
+                .is_some_and(|records| self.send_datagram(records).is_ok());
             if sent {
                 report.sent = report.sent.saturating_add(count);
                 self.counters.datagrams_sent = self.counters.datagrams_sent.saturating_add(1);
@@ -123,8 +196,41 @@ impl UdpTransport {
         self.counters
     }
 
+    /// Sends encoded `records` as one datagram, sealed if the session has a key.
+    fn send_datagram(&mut self, records: &[u8]) -> io::Result<usize> {
+        let Some(auth) = self.auth.as_mut() else {
+            return self.socket.send(records);
+        };
+        let mut sealed = [0u8; MAX_SEALED_LEN];
+        let datagram = auth
+            .seal(records, &mut sealed)
+            .and_then(|len| sealed.get(..len))
+            .ok_or_else(|| io::Error::from(io::ErrorKind::InvalidInput))?;
+        self.socket.send(datagram)
+    }
+
+    /// The records of a received datagram, or `None` (counted) if a sealed one is refused.
+    fn unseal<'a>(
+        auth: Option<&mut Authentication>,
+        counters: &mut UdpCounters,
+        datagram: &'a [u8],
+    ) -> Option<&'a [u8]> {
+        let Some(auth) = auth else {
+            return Some(datagram);
+        };
+        let slot = match open(&auth.key, auth.sender.peer(), datagram) {
+            Ok(opened) if auth.window.take(opened.sequence) => return Some(opened.records),
+            Ok(_) => &mut counters.stale_sequence,
+            Err(SealError::Tag) => &mut counters.bad_tags,
+            Err(SealError::Sender(_)) => &mut counters.wrong_sender,
+            Err(SealError::Length(_) | SealError::BufferTooSmall) => &mut counters.bad_datagrams,
+        };
+        *slot = slot.saturating_add(1);
+        None
+    }
+
     fn fill(&mut self) -> Result<(), nb::Error<UdpError>> {
-        let mut buffer = [0u8; MAX_DATAGRAM_LEN + 1];
+        let mut buffer = [0u8; MAX_SEALED_LEN + 1];
         loop {
             let len = match self.socket.recv(&mut buffer) {
                 Ok(len) => len,
@@ -132,7 +238,12 @@ impl UdpTransport {
                 Err(error) => return Err(nb::Error::Other(UdpError(error.kind()))),
             };
             self.counters.datagrams_received = self.counters.datagrams_received.saturating_add(1);
-            match decode_datagram(buffer.get(..len).unwrap_or(&[])) {
+            let datagram = buffer.get(..len).unwrap_or(&[]);
+            let Some(records) = Self::unseal(self.auth.as_mut(), &mut self.counters, datagram)
+            else {
+                continue;
+            };
+            match decode_datagram(records) {
                 Ok(records) => {
                     for record in records {
                         match record {
@@ -163,7 +274,7 @@ impl Can for UdpTransport {
     type Error = UdpError;
 
     fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, UdpError> {
-        match self.socket.send(&encode_record(frame)) {
+        match self.send_datagram(&encode_record(frame)) {
             Ok(_) => {
                 self.counters.datagrams_sent = self.counters.datagrams_sent.saturating_add(1);
                 Ok(None)
@@ -243,5 +354,76 @@ pub(crate) mod tests {
         assert_eq!(got, [Frame::new(2, &[9]).unwrap()]);
         let counters = aircraft.counters();
         assert_eq!((counters.bad_datagrams, counters.bad_records), (1, 1));
+    }
+
+    #[test]
+    fn with_a_key_forged_reflected_replayed_and_reordered_datagrams_are_refused_by_reason() {
+        let key = LinkKey::new(&[0x5a; 32]).unwrap();
+        let (fcc, aircraft) = pair();
+        let mut fcc = fcc.with_key(key.clone(), Sender::Fcc);
+        let mut aircraft = aircraft.with_key(key.clone(), Sender::Aircraft);
+        let frames = encode_commands(&[0.01; 24], 42);
+        assert_eq!(fcc.send_frames(&frames).sent, 8);
+        assert_eq!(receive_within(&mut aircraft, 8).as_slice(), &frames);
+
+        // Datagrams as the FCC's address sends them, sealed by hand: the attacker's view.
+        let record = encode_record(&Frame::new(2, &[9]).unwrap());
+        let sealed = |sender: Sender, sequence: u64| {
+            let mut out = [0u8; MAX_SEALED_LEN];
+            let len = seal(&key, sender, sequence, &record, &mut out).unwrap();
+            out[..len].to_vec()
+        };
+        let next = fcc.auth.as_ref().unwrap().next_sequence;
+        let fresh = sealed(Sender::Fcc, next + 10);
+        fcc.socket.send(&fresh).unwrap();
+        fcc.socket.send(&fresh).unwrap(); // replayed
+        fcc.socket.send(&sealed(Sender::Fcc, next + 5)).unwrap(); // reordered
+        fcc.socket
+            .send(&sealed(Sender::Aircraft, next + 20))
+            .unwrap(); // reflected
+        let mut forged = sealed(Sender::Fcc, next + 30);
+        forged[10] ^= 0x40;
+        fcc.socket.send(&forged).unwrap();
+        let other = LinkKey::new(&[0x5b; 32]).unwrap();
+        let mut foreign = [0u8; MAX_SEALED_LEN];
+        let len = seal(&other, Sender::Fcc, next + 40, &record, &mut foreign).unwrap();
+        fcc.socket.send(&foreign[..len]).unwrap();
+        fcc.socket.send(&record).unwrap(); // unsealed
+        fcc.socket.send(&sealed(Sender::Fcc, next + 50)).unwrap();
+
+        let got = receive_within(&mut aircraft, 2);
+        assert_eq!(got, [Frame::new(2, &[9]).unwrap(); 2]);
+        std::thread::sleep(Duration::from_millis(20));
+        assert_eq!(aircraft.receive(), Err(nb::Error::WouldBlock));
+        let c = aircraft.counters();
+        assert!(c.authenticated);
+        assert_eq!(c.datagrams_received, 9);
+        assert_eq!((c.stale_sequence, c.wrong_sender), (2, 1));
+        assert_eq!((c.bad_tags, c.bad_datagrams), (2, 1));
+        assert_eq!(c.rejected_datagrams(), 6);
+        // The genuine FCC's next datagram is below next + 50 now: refused as well, which is
+        // why a receiver never takes a number it did not see sealed.
+        assert_eq!(fcc.send_frames(&frames).sent, 8);
+        std::thread::sleep(Duration::from_millis(20));
+        assert_eq!(aircraft.receive(), Err(nb::Error::WouldBlock));
+        assert_eq!(aircraft.counters().stale_sequence, 3);
+    }
+
+    #[test]
+    fn a_keyed_side_refuses_an_unkeyed_peer_and_the_other_way_round() {
+        let key = LinkKey::new(&[1; 16]).unwrap();
+        let (mut fcc, aircraft) = pair();
+        let mut aircraft = aircraft.with_key(key, Sender::Aircraft);
+        let frames = encode_commands(&[0.01; 24], 1);
+        fcc.send_frames(&frames);
+        assert!(receive_within(&mut aircraft, 1).is_empty());
+        assert_eq!(
+            aircraft.counters().bad_datagrams + aircraft.counters().bad_tags,
+            1
+        );
+        aircraft.send_frames(&frames);
+        assert!(receive_within(&mut fcc, 1).is_empty());
+        assert!(!fcc.counters().authenticated);
+        assert_eq!(fcc.counters().bad_datagrams, 1);
     }
 }

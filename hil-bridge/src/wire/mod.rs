@@ -1,6 +1,7 @@
 //! The wire format of the bus, defined once for both ends: frames, the CANaerospace data
 //! field, scaling, the nodes, the message table, the codes its frames carry, each message's
-//! meaning ([`Repr`]) and the table's bus load.
+//! meaning ([`Repr`]) and the table's bus load; the UDP datagram ([`udp`]) and, with a session
+//! key, its authenticated form ([`sealed`], feature `std`).
 //!
 //! Nothing here does I/O or reads a clock, and nothing panics on any input: every parser takes
 //! arbitrary bytes and answers with a value or a small error enum.
@@ -12,6 +13,8 @@ pub mod load;
 mod node;
 mod repr;
 pub mod scaling;
+#[cfg(feature = "std")]
+pub mod sealed;
 mod table;
 pub mod udp;
 

@@ -14,7 +14,7 @@
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
 use fcc::inputs::INPUT_COUNT;
-use hil_bridge::cycle::{FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
+use hil_bridge::cycle::{CycleWindow, FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
 use hil_bridge::wire::{Node, NodeState, COCKPIT_FRAMES};
 use hil_bridge::{
     encode_cockpit, encode_heartbeat, encode_measurements, AcceptError, CommandAssembler,
@@ -107,9 +107,11 @@ impl AircraftNode {
         frames
     }
 
-    /// Step 3 of a cycle: one frame from the FCC. Commands go to the actuator nodes; the FCC's
-    /// status, monitor frames and heartbeat to the cockpit's displays; anything else is
-    /// counted and rejected by the actuator nodes.
+    /// Step 3 of a cycle: one frame from the FCC. Commands go to the actuator nodes, taken if
+    /// they are of this cycle or the one before (a command may come a cycle late in real
+    /// time; one of any other cycle, such as a recording replayed 255 cycles later, is refused
+    /// as of the wrong cycle); the FCC's status, monitor frames and heartbeat to the cockpit's
+    /// displays; anything else is counted and rejected by the actuator nodes.
     pub fn receive(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
         let for_displays = Message::from_id(frame.id()).is_some_and(|m| {
             (Message::FAULT_STATES.index()..=Message::heartbeat(Node::Fcc).index())
@@ -118,7 +120,8 @@ impl AircraftNode {
         if for_displays {
             self.monitor.accept(frame)
         } else {
-            self.commands.accept(frame)
+            self.commands
+                .accept_in(frame, CycleWindow::of(u64::from(self.counter), 1))
         }
     }
 

@@ -24,6 +24,7 @@ use fcc_hil::cli::{budget_of, ns, with_bus, BudgetArgs, BusArgs, ModeArg, EXIT_B
 use fcc_hil::FccReport;
 use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 use hil_bridge::runtime::session::SessionError;
+use hil_bridge::wire::sealed::Sender;
 
 use crate::hil::host_side::{HilSummary, HostSession, HostSessionConfig};
 
@@ -145,6 +146,7 @@ pub fn run(args: &HilArgs) -> anyhow::Result<()> {
     };
     let mut summary: HilSummary = with_bus(
         &args.bus,
+        Sender::Aircraft,
         HostSession {
             loaded: &loaded,
             config,

@@ -481,7 +481,7 @@ pub fn warm_up(loaded: &LoadedScenario, cycles: u64) -> Result<WarmUp, InputErro
     let mut complete = 0;
     for k in 0..cycles {
         for frame in aircraft.transmit() {
-            let _ = fcc.receive(&frame);
+            let _ = fcc.receive(&frame, k);
         }
         let (_, frames) = fcc.step(k);
         let mut have = MessageMask::EMPTY;

@@ -196,7 +196,7 @@ impl Simulation {
             if let Some(log) = self.frame_log.as_mut() {
                 log.write(timestamp_us, &frame);
             }
-            let _ = self.fcc.receive(&frame);
+            let _ = self.fcc.receive(&frame, self.cycle);
             exchanged += 1;
         }
         let (outputs, frames) = self.fcc.step(self.cycle);
