@@ -256,6 +256,38 @@ fn a_malformed_campaign_is_refused_naming_the_problem() {
 }
 
 #[test]
+fn a_campaign_file_raises_the_ten_hour_run_limit_with_max_duration_s() {
+    let long = campaign_text(10).replace("duration_s = 3.0", "duration_s = 40000.0");
+    let error = Campaign::parse(&long, "long.toml", Path::new("."))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("long.toml") && error.contains("set max_duration_s"),
+        "{error}"
+    );
+    let raised = long.replace(
+        "duration_s = 40000.0",
+        "duration_s = 40000.0\nmax_duration_s = 50000.0",
+    );
+    let campaign = Campaign::parse(&raised, "long.toml", Path::new(".")).expect("raised");
+    // Every drawn run's scenario carries the raised limit, so it passes its own check.
+    let mut case = campaign.case(0);
+    let scenario = campaign.scenario(&mut case, None).expect("scenario");
+    assert_eq!(scenario.max_duration_s, Some(50_000.0));
+    assert_eq!(scenario.duration_s, 40_000.0);
+    let below = raised.replace("max_duration_s = 50000.0", "max_duration_s = 30000.0");
+    assert!(Campaign::parse(&below, "long.toml", Path::new(".")).is_err());
+    let nan = raised.replace("max_duration_s = 50000.0", "max_duration_s = nan");
+    let error = Campaign::parse(&nan, "long.toml", Path::new("."))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("max_duration_s = NaN must be positive"),
+        "{error}"
+    );
+}
+
+#[test]
 fn uncertainty_changes_the_plant_only_and_nominal_factors_change_nothing() {
     let base = "name = \"u\"\nseed = 3\nduration_s = 2.0\n[initial]\naltitude_m = 9000.0\nairspeed_mps = 230.0\n";
     let hash = |text: &str| {

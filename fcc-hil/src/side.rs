@@ -297,6 +297,11 @@ impl SessionSide for OnBus<'_> {
         self.side.accept(frame, k)
     }
 
+    fn refuse_early(&mut self, frame: &Frame) {
+        self.side.meter.count(frame);
+        self.side.node.refuse_early(frame);
+    }
+
     fn awaited(&self) -> MessageMask {
         self.side.awaited()
     }

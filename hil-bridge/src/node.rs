@@ -102,6 +102,12 @@ impl FccNode {
         })
     }
 
+    /// A frame that claimed the next cycle's code before this node's commands of the current
+    /// one went out, so before the aircraft could have sent it: refused unseen and counted.
+    pub fn refuse_early(&mut self, frame: &Frame) {
+        self.assembler.refuse_early(frame);
+    }
+
     /// Step 1 of cycle `k`: one frame from the aircraft, taken only if it is of cycle `k`.
     pub fn receive(&mut self, frame: &Frame, k: u64) -> Result<Message, AcceptError> {
         self.assembler.accept_in(frame, CycleWindow::of(k, 0))

@@ -195,6 +195,11 @@ pub enum IsolationFile {
     },
 }
 
+/// The longest duration an FDD file may name (s): time constants, windows, confirmation and
+/// dwell times, timeouts. Ten minutes is far past any monitoring's use, and a typo'd `1e9`
+/// (a window of 10^11 samples, a fault never confirmed) is refused with its field.
+pub const MAX_FDD_DURATION_S: f32 = 600.0;
+
 /// The whole file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -319,9 +324,56 @@ impl FddFile {
         toml::from_str(text).map_err(|e| InputError::new(format!("{origin}: {e}")))
     }
 
+    /// Every duration the file names, by field, for the bound check.
+    fn durations(&self) -> Vec<(String, f32)> {
+        let mut durations = vec![
+            ("ts_s".to_string(), self.ts_s),
+            ("signal_timeout_s".to_string(), self.signal_timeout_s),
+        ];
+        let tables = std::iter::once(("[defaults]".to_string(), &self.defaults)).chain(
+            self.channel
+                .iter()
+                .enumerate()
+                .map(|(k, c)| (format!("[[channel]] number {}", k + 1), c)),
+        );
+        for (table, values) in tables {
+            let window_s = match values.evaluator {
+                Some(EvaluatorFile::SlidingWindow { window_s, .. }) => Some(window_s),
+                _ => None,
+            };
+            for (field, value) in [
+                ("tau_s", values.tau_s),
+                ("confirmation_s", values.confirmation_s),
+                ("clear_dwell_s", values.clear_dwell_s),
+                ("identification_window_s", values.identification_window_s),
+                ("evaluator.window_s", window_s),
+            ] {
+                if let Some(value) = value {
+                    durations.push((format!("{table} {field}"), value));
+                }
+            }
+        }
+        for sensor in self.flight_sensors.iter().flat_map(|f| &f.sensor) {
+            if let Some(frozen_s) = sensor.frozen_s {
+                durations.push((
+                    format!("flight_sensors.sensor {} frozen_s", sensor.name),
+                    frozen_s,
+                ));
+            }
+        }
+        durations
+    }
+
     /// The validated firmware configuration this file declares.
     pub fn to_config(&self, origin: &str) -> Result<FddConfig, InputError> {
         let invalid = |what: String| InputError::new(format!("{origin}: {what}"));
+        for (field, value) in self.durations() {
+            if !(value.is_finite() && value <= MAX_FDD_DURATION_S) {
+                return Err(invalid(format!(
+                    "{field} = {value} must be a finite duration of at most {MAX_FDD_DURATION_S} s"
+                )));
+            }
+        }
         if self.channel.len() > fcc::fdd::MAX_CHANNELS {
             return Err(invalid(format!(
                 "{} channels declared; at most {} can be monitored",
@@ -516,6 +568,41 @@ mod tests {
             .unwrap()
             .to_config("f.toml");
         assert!(none.unwrap_err().to_string().contains("no channel"));
+    }
+
+    #[test]
+    fn fdd_file_durations_have_an_upper_bound_named_by_field() {
+        let cases = [
+            ("ts_s = 0.01\nsignal_timeout_s = 1e9\n", "signal_timeout_s = 1000000000"),
+            (
+                "ts_s = 0.01\n[[channel]]\ninput = \"rudder\"\nconfirmation_s = 601\n",
+                "[[channel]] number 1 confirmation_s = 601",
+            ),
+            (
+                "ts_s = 0.01\n[defaults]\nevaluator = { kind = \"sliding_window\", alpha = 0.0, beta = 1.0, window_s = inf }\n",
+                "[defaults] evaluator.window_s = inf",
+            ),
+            (
+                "ts_s = 0.01\n[flight_sensors]\n[[flight_sensors.sensor]]\nname = \"alpha\"\nfrozen_s = 1e5\n",
+                "flight_sensors.sensor alpha frozen_s = 100000",
+            ),
+        ];
+        for (text, field) in cases {
+            let error = FddFile::parse(text, "f.toml")
+                .unwrap()
+                .to_config("f.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(
+                error.starts_with(&format!("f.toml: {field} must be")),
+                "{error}"
+            );
+        }
+        let at_the_bound = "ts_s = 0.01\n[[channel]]\ninput = \"rudder\"\nclear_dwell_s = 600\n";
+        assert!(FddFile::parse(at_the_bound, "f.toml")
+            .unwrap()
+            .to_config("f.toml")
+            .is_ok());
     }
 
     #[test]

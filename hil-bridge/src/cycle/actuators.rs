@@ -121,6 +121,11 @@ impl CommandAssembler {
         self.slots.accept(frame, Some(window))
     }
 
+    /// Counts a frame refused unseen because it arrived before its cycle could have begun.
+    pub fn refuse_early(&mut self, frame: &Frame) {
+        self.slots.refuse_early(frame);
+    }
+
     /// Closes the cycle and returns the commands to apply.
     pub fn finish_cycle(&mut self) -> CommandCycle {
         let (missing, stale, _) = self.slots.finish();

@@ -95,6 +95,11 @@ impl MeasurementAssembler {
         self.slots.accept(frame, Some(window))
     }
 
+    /// Counts a frame refused unseen because it arrived before its cycle could have begun.
+    pub fn refuse_early(&mut self, frame: &Frame) {
+        self.slots.refuse_early(frame);
+    }
+
     /// Closes the cycle and returns what it brought.
     pub fn finish_cycle(&mut self) -> MeasurementCycle {
         let (missing, stale, fresh) = self.slots.finish();

@@ -9,7 +9,7 @@ use fcc::control::reconfiguration::Stage;
 use fcc::fdd::sensors::{FlightSensor, SENSOR_COUNT};
 use fcc::inputs::{Input, PerInput, INPUT_COUNT};
 
-use super::slots::{AcceptError, MessageMask, RejectCounters, Slots};
+use super::slots::{AcceptError, CycleWindow, MessageMask, RejectCounters, Slots};
 use crate::sequence::SequenceCounters;
 use crate::wire::{
     scaling, stage_code, stage_of, Body, ChannelIndication, Evaluation, Frame, Identification,
@@ -273,7 +273,25 @@ impl MonitorAssembler {
     /// Takes one received frame into the table; a rejected frame is counted and changes
     /// nothing else.
     pub fn accept(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
-        let message = self.slots.accept(frame, None)?;
+        self.accept_within(frame, None)
+    }
+
+    /// Takes one received frame into the table only if its message code is of `window`; any
+    /// other is refused and counted as [`AcceptError::WrongCycle`].
+    pub fn accept_in(
+        &mut self,
+        frame: &Frame,
+        window: CycleWindow,
+    ) -> Result<Message, AcceptError> {
+        self.accept_within(frame, Some(window))
+    }
+
+    fn accept_within(
+        &mut self,
+        frame: &Frame,
+        window: Option<CycleWindow>,
+    ) -> Result<Message, AcceptError> {
+        let message = self.slots.accept(frame, window)?;
         let slot = message.index().wrapping_sub(Message::FAULT_STATES.index());
         if let Some(body) = self.slots.latest.get(slot) {
             self.table.apply(body);

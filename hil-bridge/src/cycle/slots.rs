@@ -169,6 +169,9 @@ pub struct RejectCounters {
     pub out_of_order: u32,
     /// Frames whose message code is not of the cycle collected.
     pub wrong_cycle: u32,
+    /// Frames that claimed the next cycle before the partner could have sent it (they
+    /// arrived before this side's own frames of the cycle went out): replayed or injected.
+    pub early: u32,
 }
 
 impl RejectCounters {
@@ -206,6 +209,7 @@ impl RejectCounters {
             repeated: self.repeated.saturating_add(other.repeated),
             out_of_order: self.out_of_order.saturating_add(other.out_of_order),
             wrong_cycle: self.wrong_cycle.saturating_add(other.wrong_cycle),
+            early: self.early.saturating_add(other.early),
         }
     }
 
@@ -216,6 +220,7 @@ impl RejectCounters {
             .saturating_add(self.repeated)
             .saturating_add(self.out_of_order)
             .saturating_add(self.wrong_cycle)
+            .saturating_add(self.early)
     }
 
     /// Every rejected frame that was malformed (not a valid message at all).
@@ -253,8 +258,24 @@ impl<const FIRST: usize, const N: usize> Slots<FIRST, N> {
                 repeated: 0,
                 out_of_order: 0,
                 wrong_cycle: 0,
+                early: 0,
             },
         }
+    }
+
+    /// Counts `frame`, refused unseen because it came too early for the cycle it claims.
+    pub(super) fn refuse_early(&mut self, frame: &Frame) {
+        let collected = Repr::parse(frame).is_ok_and(|repr| {
+            self.trackers
+                .get(repr.message.index().wrapping_sub(FIRST))
+                .is_some()
+        });
+        let slot = if collected {
+            &mut self.rejected.early
+        } else {
+            &mut self.rejected.not_collected
+        };
+        *slot = slot.saturating_add(1);
     }
 
     /// Takes `frame` if it belongs to `window` (any cycle for `None`).

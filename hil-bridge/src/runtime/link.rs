@@ -12,6 +12,13 @@
 //! drain of at most [`DRAIN_BATCH`] frames), so a transmit waits at most one drain; a full
 //! queue drops the frame and counts it ([`Link::overflows`]); nothing here panics on what
 //! arrives.
+//!
+//! Once the session runs a cycle ([`Link::expect_cycle`]) the receive thread queues only
+//! frames whose message code is within [`CYCLE_SLACK`] cycles of it, and an unreadable frame
+//! only while the queue is less than half full; the rest it counts ([`Link::filtered`]) and
+//! drops. A flood of old, replayed or garbled frames therefore cannot fill the queue and push
+//! out the cycle's genuine frames; the side's assembler still checks every queued frame
+//! against the exact cycle.
 
 use std::io;
 use std::os::fd::{AsFd, OwnedFd};
@@ -37,6 +44,10 @@ pub const DRAIN_BATCH: u32 = 64;
 
 /// Attempts per frame when the transmitter is busy.
 pub const TRANSMIT_ATTEMPTS: u32 = 4;
+
+/// How many cycles before or after the running one a frame's message code may be and still be
+/// queued (the side's assembler then takes only its own cycle's, or one late).
+pub const CYCLE_SLACK: u8 = 4;
 
 /// How long the receive thread sleeps in `poll(2)` before it looks at its stop flag.
 const POLL_SLICE_MS: u16 = 50;
@@ -99,6 +110,27 @@ struct Shared<P> {
     arrived: Condvar,
     stop: AtomicBool,
     receive_errors: AtomicU32,
+    // 0: no cycle yet (queue everything); else 0x100 | the running cycle's message code.
+    cycle: AtomicU32,
+    filtered: AtomicU32,
+}
+
+impl<P> Shared<P> {
+    /// True if the receive thread should queue `frame`.
+    fn admits(&self, frame: &Frame) -> bool {
+        let cycle = self.cycle.load(Ordering::Relaxed);
+        if cycle == 0 {
+            return true;
+        }
+        match Repr::parse(frame) {
+            Ok(repr) => {
+                let code = cycle as u8;
+                code.wrapping_sub(repr.counter) <= CYCLE_SLACK
+                    || repr.counter.wrapping_sub(code) <= CYCLE_SLACK
+            }
+            Err(_) => self.queue.len() < QUEUE_CAPACITY / 2,
+        }
+    }
 }
 
 fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -136,6 +168,8 @@ impl<P: BusPort> Link<P> {
             arrived: Condvar::new(),
             stop: AtomicBool::new(false),
             receive_errors: AtomicU32::new(0),
+            cycle: AtomicU32::new(0),
+            filtered: AtomicU32::new(0),
         });
         let thread_shared = Arc::clone(&shared);
         let thread = std::thread::Builder::new()
@@ -186,6 +220,19 @@ impl<P: BusPort> Link<P> {
         Some(slot.swap(0, Ordering::Relaxed)).filter(|&t| t != 0)
     }
 
+    /// From now on, queue only frames near cycle `k` (see the module's doc).
+    pub fn expect_cycle(&self, k: u64) {
+        self.shared
+            .cycle
+            .store(0x100 | u32::from(k as u8), Ordering::Relaxed);
+    }
+
+    /// Frames the receive thread dropped before the queue: far from the running cycle, or
+    /// unreadable while the queue was half full.
+    pub fn filtered(&self) -> u32 {
+        self.shared.filtered.load(Ordering::Relaxed)
+    }
+
     /// Frames dropped because the queue was full.
     pub fn overflows(&self) -> u32 {
         self.shared.queue.overflows()
@@ -226,6 +273,10 @@ fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
         }
         let now = now_ns();
         let report = poll_frames(&mut *lock(&shared.port), DRAIN_BATCH, |frame| {
+            if !shared.admits(&frame) {
+                shared.filtered.fetch_add(1, Ordering::Relaxed);
+                return;
+            }
             if let Some(slot) = Repr::parse(&frame)
                 .ok()
                 .and_then(|repr| shared.first_arrival_ns.get(usize::from(repr.counter)))
@@ -271,5 +322,37 @@ mod tests {
         }
         assert_eq!(got.as_slice(), &frames);
         assert_eq!(b.overflows(), 0);
+    }
+
+    #[test]
+    fn a_flood_of_old_frames_is_dropped_before_the_queue_and_the_cycle_still_crosses() {
+        let (a, b) = pair();
+        let a = Link::start(a).unwrap();
+        let mut b = Link::start(b).unwrap();
+        b.expect_cycle(300);
+        // Ten cycles of old commands (codes 200..210), 80 frames, ahead of cycle 300's 8
+        // (code 44): more than the queue would hold beside them if they were queued.
+        for code in 200..210u8 {
+            assert_eq!(a.send(&encode_commands(&[0.0; 24], code)).sent, 8);
+        }
+        let garbage = Frame::new(0x7FF, &[0; 8]).unwrap();
+        for _ in 0..80 {
+            a.send(&[garbage]);
+        }
+        let frames = encode_commands(&[0.02; 24], 300u64 as u8);
+        assert_eq!(a.send(&frames).sent, 8);
+        let mut got = Vec::new();
+        let until = now_ns() + 2_000_000_000;
+        while got.len() < 8 && now_ns() < until {
+            b.wait_until(until);
+            while let Some(frame) = b.pop() {
+                if frame != garbage {
+                    got.push(frame);
+                }
+            }
+        }
+        assert_eq!(got.as_slice(), &frames);
+        assert_eq!(b.overflows(), 0);
+        assert!(b.filtered() >= 80, "{}", b.filtered());
     }
 }

@@ -148,6 +148,11 @@ impl<S: SessionSide> SessionSide for Recorded<'_, S> {
         self.side.receive(frame, k)
     }
 
+    fn refuse_early(&mut self, frame: &Frame) {
+        self.log(self.next_cycle, core::slice::from_ref(frame));
+        self.side.refuse_early(frame);
+    }
+
     fn awaited(&self) -> MessageMask {
         self.side.awaited()
     }

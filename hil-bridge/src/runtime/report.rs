@@ -86,11 +86,11 @@ impl fmt::Display for TimingReport {
             "  frames: lost {} stale {} out-of-order {} repeated {} unknown-id {} malformed {} queue-overflows {}",
             c.lost, c.stale, c.out_of_order, c.repeated, c.unknown_id, c.malformed, c.queue_overflows
         )?;
-        if c.wrong_cycle > 0 || c.link_fault_cycles > 0 {
+        if c.wrong_cycle > 0 || c.early > 0 || c.filtered > 0 || c.link_fault_cycles > 0 {
             writeln!(
                 f,
-                "  frames of another cycle refused {}, cycles in a link fault {}",
-                c.wrong_cycle, c.link_fault_cycles
+                "  frames of another cycle refused {}, too early {}, dropped before the queue {}, cycles in a link fault {}",
+                c.wrong_cycle, c.early, c.filtered, c.link_fault_cycles
             )?;
         }
         if let Some(u) = &self.udp {

@@ -16,6 +16,14 @@
 //! 5. the side steps and sends what the step produced; the cycle's times go to the deadline
 //!    monitor and the latency samples.
 //!
+//! A frame claiming cycle k + 1 that is already queued before this side's own frames that
+//! cycle answers went out cannot be the partner's (in lockstep the partner sends cycle k + 1
+//! only after it has them; in real time it sends it a period after cycle k's): the FCC drops
+//! those queued when its commands of cycle k are sent, the aircraft those queued when it
+//! releases cycle k + 1, each through [`SessionSide::refuse_early`]. A recording replayed
+//! 255 cycles late carries cycle k + 1's code and arrives right after cycle k's frames: it is
+//! refused here, where the message code alone would take it.
+//!
 //! Before each cycle the loop asks the side whether to stop ([`SessionSide::stop_requested`],
 //! a signal's [`super::interrupt::Interrupt`]): a session stops only between cycles, so what
 //! it reports covers whole cycles.
@@ -35,7 +43,7 @@ use super::report::{Budget, TimingReport};
 use super::timing::{BusLoadMeter, DeadlineMonitor, FrameCounters, Samples};
 use super::Mode;
 use crate::cycle::MessageMask;
-use crate::wire::{Frame, Message};
+use crate::wire::{Frame, Message, Repr};
 
 /// Untimed warm-up cycles a real-time session runs before its first release (0.5 s of
 /// simulated flight at 100 Hz), on throwaway nodes and never on the bus: the cold first cycles
@@ -190,6 +198,10 @@ pub trait SessionSide {
     /// cycle, if any.
     fn receive(&mut self, frame: &Frame, k: u64) -> Option<Message>;
 
+    /// A frame refused unseen: it claimed the next cycle before the partner could have sent
+    /// it. Count it (and in the meter); nothing else.
+    fn refuse_early(&mut self, frame: &Frame);
+
     /// The messages the wait of cycle k ends with.
     fn awaited(&self) -> MessageMask;
 
@@ -273,6 +285,9 @@ pub fn run<S: SessionSide, P: BusPort>(
                     continue;
                 }
             };
+        if S::ROLE == Role::Aircraft {
+            refuse_early(&link, side, k, &mut progress);
+        }
         let frames = side.transmit();
         let sent_ns = now_ns();
         figures.send(&link, &frames);
@@ -309,6 +324,9 @@ pub fn run<S: SessionSide, P: BusPort>(
         figures.record(config.mode, S::ROLE, &times);
         progress.have = MessageMask::EMPTY;
         j += 1;
+        if S::ROLE == Role::Fcc {
+            refuse_early(&link, side, k + 1, &mut progress);
+        }
     }
     let timing = figures.report(side, &link, config, start.origin_ns);
     Ok(Outcome {
@@ -374,6 +392,7 @@ fn release<S: SessionSide, P: BusPort>(
 
 /// Hands every queued frame to the side for cycle `k`.
 fn take<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, k: u64, progress: &mut Progress) {
+    link.expect_cycle(k);
     let mut any = false;
     while let Some(frame) = link.pop() {
         any = true;
@@ -383,6 +402,25 @@ fn take<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, k: u64, progre
     }
     if any {
         progress.last_frame_ns = now_ns();
+    }
+}
+
+/// The queue before this side's frames of cycle `next` go out (the aircraft) or right after
+/// the frames they answer went out (the FCC): a frame with `next`'s code is refused early,
+/// the rest taken for `next` as usual.
+fn refuse_early<S: SessionSide, P: BusPort>(
+    link: &Link<P>,
+    side: &mut S,
+    next: u64,
+    progress: &mut Progress,
+) {
+    link.expect_cycle(next);
+    while let Some(frame) = link.pop() {
+        if Repr::parse(&frame).is_ok_and(|repr| repr.counter == next as u8) {
+            side.refuse_early(&frame);
+        } else if let Some(message) = side.receive(&frame, next) {
+            progress.have = progress.have.with(message);
+        }
     }
 }
 
@@ -485,6 +523,7 @@ impl Figures {
         let mut frames = side.frame_counters();
         frames.queue_overflows = u64::from(link.overflows());
         frames.receive_errors = u64::from(link.receive_errors());
+        frames.filtered = u64::from(link.filtered());
         frames.transmit_failed = self.transmit_failed;
         let deadlines = self.monitor.report();
         let incomplete_missed = match (S::ROLE, config.mode) {

@@ -361,12 +361,20 @@ pub struct FrameCounters {
     /// delayed or early: stale data the FDD must not read as fresh).
     #[serde(default)]
     pub wrong_cycle: u64,
+    /// Frames that claimed the next cycle before the partner could have sent them (queued
+    /// before this side's own frames of that cycle went out): replayed or injected, refused.
+    #[serde(default)]
+    pub early: u64,
     /// Cycles the FCC ran in a link fault (a burst of refused frames), its fault monitoring
     /// held rather than blaming the actuators whose frames the bus did not bring.
     #[serde(default)]
     pub link_fault_cycles: u64,
     /// Frames dropped because the receive queue was full.
     pub queue_overflows: u64,
+    /// Frames the receive thread dropped before the queue: message codes far from the running
+    /// cycle (a flood of old frames), or unreadable while the queue was half full.
+    #[serde(default)]
+    pub filtered: u64,
     /// Frames the transport would not take.
     pub transmit_failed: u64,
     /// Receive errors the transport reported.
@@ -405,6 +413,7 @@ impl FrameCounters {
         self.malformed += u64::from(r.malformed().saturating_sub(r.unknown_id));
         self.not_collected += u64::from(r.not_collected);
         self.wrong_cycle += u64::from(r.wrong_cycle);
+        self.early += u64::from(r.early);
     }
 }
 

@@ -118,11 +118,21 @@ impl AircraftNode {
                 .contains(&m.index())
         });
         if for_displays {
-            self.monitor.accept(frame)
+            // The FCC's monitoring may reach the displays a few cycles late in real time.
+            self.monitor.accept_in(
+                frame,
+                CycleWindow::of(u64::from(self.counter), DISPLAY_LAG_CYCLES),
+            )
         } else {
             self.commands
                 .accept_in(frame, CycleWindow::of(u64::from(self.counter), 1))
         }
+    }
+
+    /// A frame that claimed this cycle's code before the aircraft sent this cycle's
+    /// measurements, so before the FCC could have answered them: refused unseen and counted.
+    pub fn refuse_early(&mut self, frame: &Frame) {
+        self.commands.refuse_early(frame);
     }
 
     /// Step 3 of a cycle, last: the actuator nodes apply the assembled commands (a command
@@ -159,6 +169,10 @@ impl AircraftNode {
         self.commands.rejected().merged(&self.monitor.rejected())
     }
 }
+
+/// How many cycles late the FCC's status, monitor frames and heartbeat may reach the cockpit's
+/// displays and still be shown (the receive thread queues no frame older than that anyway).
+const DISPLAY_LAG_CYCLES: u8 = hil_bridge::runtime::link::CYCLE_SLACK;
 
 // The aircraft's frames of a cycle are the FCC's inputs: measurements and cockpit.
 const _: () = assert!(MEASUREMENT_FRAMES + COCKPIT_FRAMES == FCC_INPUT_FRAMES);

@@ -224,7 +224,7 @@ impl Campaign {
             actuator_fault: Vec::new(),
             sensor_fault: Vec::new(),
             uncertainty: Some(case.uncertainty),
-            max_duration_s: None,
+            max_duration_s: f.max_duration_s,
             origin: String::new(),
         }
     }

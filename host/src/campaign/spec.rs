@@ -292,8 +292,12 @@ pub struct CampaignFile {
     pub seed: u64,
     /// Number of runs.
     pub runs: usize,
-    /// Simulated time of each run (s).
+    /// Simulated time of each run (s), at most [`ftc_scenario::limits::MAX_DURATION_S`] unless
+    /// `max_duration_s` raises it.
     pub duration_s: f64,
+    /// The limit on `duration_s`, raised deliberately (s); it goes into every drawn scenario.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_duration_s: Option<f64>,
     /// FCC rate (Hz).
     #[serde(default = "default_fcc_rate")]
     pub fcc_rate_hz: u32,
@@ -465,10 +469,16 @@ impl CampaignFile {
                 ));
             }
         }
-        let longest = ftc_scenario::limits::MAX_DURATION_S;
+        let longest = match self.max_duration_s {
+            Some(limit) if !(limit.is_finite() && limit > 0.0) => {
+                return bad(format!("max_duration_s = {limit} must be positive"));
+            }
+            Some(limit) => limit,
+            None => ftc_scenario::limits::MAX_DURATION_S,
+        };
         if self.duration_s > longest {
             return bad(format!(
-                "duration_s = {} is above the limit of {longest} s for a campaign's runs",
+                "duration_s = {} is above the limit of {longest} s for a campaign's runs (set max_duration_s to fly longer)",
                 self.duration_s
             ));
         }
@@ -498,7 +508,7 @@ impl CampaignFile {
                 actuator_fault: Vec::new(),
                 sensor_fault: Vec::new(),
                 uncertainty: None,
-                max_duration_s: None,
+                max_duration_s: self.max_duration_s,
                 origin: origin.to_string(),
             };
             probe.check(&format!("{origin}: [flight] at its {at} end"))?;

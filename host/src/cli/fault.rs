@@ -21,15 +21,37 @@ pub enum FaultCommand {
     Clear(ClearArgs),
 }
 
-/// Where the server is.
+/// Where the server is, and its token.
 #[derive(Debug, Args)]
 pub struct Target {
     /// The visualisation server, HOST:PORT.
     #[arg(long)]
     pub target: String,
-    /// The server's token, if it has one.
-    #[arg(long)]
+    /// The server's token, if it has one. On the command line it is visible to every user in
+    /// `ps`: prefer --token-file or the environment variable FTC_VIZ_TOKEN.
+    #[arg(long, conflicts_with = "token_file")]
     pub token: Option<String>,
+    /// A file whose first line is the server's token.
+    #[arg(long, value_name = "PATH")]
+    pub token_file: Option<std::path::PathBuf>,
+}
+
+impl Target {
+    /// The token: --token, else --token-file's first line, else `env`'s FTC_VIZ_TOKEN (the
+    /// variable `ftc run --viz` reads too); empty is none.
+    fn token(&self, env: impl Fn(&str) -> Option<String>) -> Result<Option<String>, InputError> {
+        let token = match (&self.token, &self.token_file) {
+            (Some(token), _) => Some(token.clone()),
+            (None, Some(path)) => {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    InputError::new(format!("--token-file {}: {e}", path.display()))
+                })?;
+                Some(text.lines().next().unwrap_or("").trim().to_string())
+            }
+            (None, None) => env(super::run::VIZ_TOKEN_VARIABLE),
+        };
+        Ok(token.filter(|t| !t.is_empty()))
+    }
 }
 
 /// The fault types offered on the command line.
@@ -141,7 +163,7 @@ fn send(target: &Target, message: &serde_json::Value) -> anyhow::Result<()> {
     let mut request = agent
         .post(format!("http://{}/api/request", target.target))
         .content_type("application/json");
-    if let Some(token) = &target.token {
+    if let Some(token) = target.token(|name| std::env::var(name).ok())? {
         request = request.header("Authorization", format!("Bearer {token}"));
     }
     let mut response = request
@@ -175,4 +197,56 @@ pub fn run(command: FaultCommand) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod token_tests {
+    use super::*;
+
+    fn target(token: Option<&str>, file: Option<std::path::PathBuf>) -> Target {
+        Target {
+            target: "127.0.0.1:1".into(),
+            token: token.map(String::from),
+            token_file: file,
+        }
+    }
+
+    #[test]
+    fn ftc_fault_inject_takes_its_token_from_argv_a_file_or_the_environment() {
+        let env = |name: &str| (name == "FTC_VIZ_TOKEN").then(|| "from-env".to_string());
+        let none = |_: &str| None;
+        assert_eq!(
+            target(Some("argv"), None).token(env).unwrap().as_deref(),
+            Some("argv")
+        );
+        let dir = std::env::temp_dir().join(format!("ftc-token-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("token");
+        std::fs::write(&file, "  from-file \nsecond line\n").unwrap();
+        assert_eq!(
+            target(None, Some(file.clone()))
+                .token(env)
+                .unwrap()
+                .as_deref(),
+            Some("from-file")
+        );
+        assert_eq!(
+            target(None, None).token(env).unwrap().as_deref(),
+            Some("from-env")
+        );
+        assert_eq!(target(None, None).token(none).unwrap(), None);
+        let missing = dir.join("absent");
+        let error = target(None, Some(missing.clone())).token(env).unwrap_err();
+        assert!(
+            error.to_string().contains(&missing.display().to_string()),
+            "{error}"
+        );
+        std::fs::write(&file, "\n").unwrap();
+        assert_eq!(
+            target(None, Some(file)).token(env).unwrap(),
+            None,
+            "empty is none"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -362,6 +362,18 @@ impl SessionSide for OnBus<'_> {
         self.side.receive(frame)
     }
 
+    fn refuse_early(&mut self, frame: &Frame) {
+        self.side.meter.count(frame);
+        let announcement = Repr::parse(frame).is_ok_and(|r| {
+            r.message == Message::heartbeat(Node::Fcc)
+                && r.body == Body::Heartbeat(NodeState::Initialising)
+        });
+        // The FCC's announcements before its first cycle are its presence, not a cycle's data.
+        if !announcement {
+            self.side.aircraft.node_mut().refuse_early(frame);
+        }
+    }
+
     fn awaited(&self) -> MessageMask {
         ALL_COMMANDS
     }

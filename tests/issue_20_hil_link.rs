@@ -1,0 +1,299 @@
+//! Issue 20: one second of the aircraft's UDP datagrams replayed 2.55 s later (255 cycles, so
+//! the 8-bit message codes read as in order) made the FCC isolate 11 healthy surfaces. Here a
+//! man in the middle on 127.0.0.1 (what a spoofed source address gives an attacker) forwards
+//! a lockstep session both ways and adds, each way: a replay of cycles 100..200 at 355..455, a
+//! reordered datagram (the previous cycle's after the current one), and a flood (40 old
+//! datagrams a cycle for five cycles, and garbage).
+//!
+//! - Without a session key the datagrams reach the nodes: the FCC refuses every frame of
+//!   another cycle, counts a link fault, and computes what the clean in-process run computes
+//!   (state hash, outputs digest, the one real fault isolated at its time, no false alarm).
+//! - With a session key every injected datagram is refused by the transport (sequence number
+//!   or tag), counted by reason in both timing reports, and nothing reaches the nodes.
+
+use std::net::UdpSocket;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use fcc::replay::OutputDigest;
+use fcc_hil::{FccReport, FccSessionConfig};
+use ftc_host::assessment::Assessment;
+use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
+use ftc_host::sim::Simulation;
+use ftc_scenario::scenario::{self, LoadedScenario};
+use ftc_scenario::FaultSummary;
+use hil_bridge::runtime::report::Budget;
+use hil_bridge::runtime::Mode;
+use hil_bridge::transport::udp::UdpTransport;
+use hil_bridge::wire::sealed::{LinkKey, Sender};
+
+const SCENARIO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
+const SECOND: u64 = 1_000_000_000;
+
+/// Fig. 7's stuck aileron at 6 s, nine seconds of flight.
+fn scenario() -> LoadedScenario {
+    let mut loaded = scenario::from_text(SCENARIO, "fig7").unwrap();
+    loaded.scenario.duration_s = 9.0;
+    loaded.scenario.actuator_fault[0].t_on_s = 6.0;
+    loaded
+}
+
+fn bound() -> UdpSocket {
+    UdpSocket::bind("127.0.0.1:0").unwrap()
+}
+
+/// What the man in the middle did, each way.
+#[derive(Debug, Default, Clone, Copy)]
+struct Injected {
+    forwarded: u64,
+    injected: u64,
+}
+
+/// One direction: datagram n forwarded, then what the attack adds after it.
+struct Direction {
+    from: UdpSocket,
+    to: UdpSocket,
+    recorded: Vec<Vec<u8>>,
+    previous: Vec<u8>,
+    counts: Injected,
+}
+
+impl Direction {
+    fn pump(&mut self) -> bool {
+        let mut buffer = [0u8; 2048];
+        let Ok(len) = self.from.recv(&mut buffer) else {
+            return false;
+        };
+        let datagram = buffer[..len].to_vec();
+        let n = self.counts.forwarded;
+        let _ = self.to.send(&datagram);
+        self.counts.forwarded += 1;
+        if (100..200).contains(&n) {
+            self.recorded.push(datagram.clone());
+        }
+        let mut extra: Vec<Vec<u8>> = Vec::new();
+        if (355..455).contains(&n) {
+            extra.push(self.recorded[(n - 355) as usize].clone());
+        }
+        if n == 500 {
+            extra.push(self.previous.clone());
+        }
+        if (600..605).contains(&n) {
+            extra.extend((0..40).map(|i| self.recorded[(i * 7 + n as usize) % 100].clone()));
+            extra.push(vec![0xA5; 40]);
+            extra.push(vec![0x00; 7]);
+        }
+        for datagram in &extra {
+            let _ = self.to.send(datagram);
+        }
+        self.counts.injected += extra.len() as u64;
+        self.previous = datagram;
+        true
+    }
+}
+
+/// The man in the middle: the FCC and the aircraft each talk to one of its two sockets.
+struct Relay {
+    fcc_facing: String,
+    host_facing: String,
+    stop: Arc<AtomicBool>,
+    thread: std::thread::JoinHandle<(Injected, Injected)>,
+}
+
+fn relay(fcc: &str, host: &str) -> Relay {
+    let (to_fcc, to_host) = (bound(), bound());
+    to_fcc.connect(fcc).unwrap();
+    to_host.connect(host).unwrap();
+    for s in [&to_fcc, &to_host] {
+        s.set_read_timeout(Some(Duration::from_micros(200)))
+            .unwrap();
+    }
+    let fcc_facing = to_fcc.local_addr().unwrap().to_string();
+    let host_facing = to_host.local_addr().unwrap().to_string();
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stop);
+    let thread = std::thread::spawn(move || {
+        let mut up = Direction {
+            from: to_host.try_clone().unwrap(),
+            to: to_fcc.try_clone().unwrap(),
+            recorded: Vec::new(),
+            previous: Vec::new(),
+            counts: Injected::default(),
+        };
+        let mut down = Direction {
+            from: to_fcc,
+            to: to_host,
+            recorded: Vec::new(),
+            previous: Vec::new(),
+            counts: Injected::default(),
+        };
+        while !flag.load(Ordering::Relaxed) {
+            while up.pump() {}
+            while down.pump() {}
+        }
+        (up.counts, down.counts)
+    });
+    Relay {
+        fcc_facing,
+        host_facing,
+        stop,
+        thread,
+    }
+}
+
+fn fcc_config() -> FccSessionConfig {
+    FccSessionConfig {
+        mode: Mode::Lockstep,
+        start_timeout_ns: 20 * SECOND,
+        cycle_timeout_ns: SECOND / 4,
+        phase_ns: 0,
+        idle_timeout_ns: 10 * SECOND,
+        budget: Budget::default(),
+        interrupt: None,
+    }
+}
+
+fn host_config() -> HostSessionConfig {
+    HostSessionConfig {
+        mode: Mode::Lockstep,
+        start_timeout_ns: 20 * SECOND,
+        command_timeout_ns: SECOND / 2,
+        command_window_ns: 0,
+        budget: Budget::default(),
+        viz: None,
+        interrupt: None,
+    }
+}
+
+/// A lockstep session through the relay; both sides sealed under `key` if one is given.
+fn attacked_session(
+    loaded: &LoadedScenario,
+    key: Option<&LinkKey>,
+) -> (HilSummary, FccReport, Injected, Injected) {
+    let (fcc_socket, host_socket) = (bound(), bound());
+    let fcc_addr = fcc_socket.local_addr().unwrap().to_string();
+    let host_addr = host_socket.local_addr().unwrap().to_string();
+    drop((fcc_socket, host_socket));
+    let relay = relay(&fcc_addr, &host_addr);
+    let mut fcc_port = UdpTransport::bind(fcc_addr.as_str(), relay.fcc_facing.as_str()).unwrap();
+    let mut host_port = UdpTransport::bind(host_addr.as_str(), relay.host_facing.as_str()).unwrap();
+    if let Some(key) = key {
+        fcc_port = fcc_port.with_key(key.clone(), Sender::Fcc);
+        host_port = host_port.with_key(key.clone(), Sender::Aircraft);
+    }
+    let stack = 16 << 20;
+    let (host, fcc) = std::thread::scope(|scope| {
+        let fcc = std::thread::Builder::new()
+            .stack_size(stack)
+            .spawn_scoped(scope, || {
+                fcc_hil::run(fcc_port, loaded, &fcc_config(), "udp".into(), None).unwrap()
+            })
+            .unwrap();
+        let host = std::thread::Builder::new()
+            .stack_size(stack)
+            .spawn_scoped(scope, || {
+                host_side::run(host_port, loaded, &host_config(), "udp".into(), None).unwrap()
+            })
+            .unwrap();
+        (host.join().unwrap(), fcc.join().unwrap())
+    });
+    relay.stop.store(true, Ordering::Relaxed);
+    let (up, down) = relay.thread.join().unwrap();
+    (host, fcc, up, down)
+}
+
+struct Reference {
+    state_hash: String,
+    outputs_digest: String,
+    faults: Vec<FaultSummary>,
+}
+
+fn reference(loaded: &LoadedScenario) -> Reference {
+    let loaded = loaded.clone();
+    std::thread::Builder::new()
+        .stack_size(16 << 20)
+        .spawn(move || {
+            let mut sim = Simulation::new(&loaded).unwrap();
+            let mut digest = OutputDigest::default();
+            let mut assessment = Assessment::new(&loaded.scenario);
+            while !sim.finished() {
+                let record = *sim.step();
+                digest.add(&record.fcc);
+                assessment.observe(record.t_s, &record.fcc, &record.plant, None);
+            }
+            Reference {
+                state_hash: format!("{:016x}", ftc_host::sim::state_hash(&sim)),
+                outputs_digest: format!("{:016x}", digest.value()),
+                faults: assessment.finish(0).faults,
+            }
+        })
+        .unwrap()
+        .join()
+        .unwrap()
+}
+
+/// The attacked session computed what the clean one computes, and isolated only the real
+/// fault.
+fn assert_undisturbed(host: &mut HilSummary, fcc: &FccReport, clean: &Reference) {
+    assert_eq!(fcc.timing.cycles, 900);
+    assert_eq!(fcc.outputs_digest, clean.outputs_digest);
+    host.complete_with(fcc);
+    assert_eq!(host.state_hash.as_deref(), Some(clean.state_hash.as_str()));
+    assert_eq!(fcc.faults, clean.faults);
+    assert!(fcc.false_alarms.is_empty(), "{:?}", fcc.false_alarms);
+    assert!(fcc.faults[0].t_isolate.is_some(), "{:?}", fcc.faults);
+    assert_eq!(fcc.timing.incomplete_cycles, 0);
+}
+
+#[test]
+fn replayed_reordered_and_flooded_datagrams_without_a_key_are_refused_by_cycle() {
+    let loaded = scenario();
+    let clean = reference(&loaded);
+    let (mut host, fcc, up, down) = attacked_session(&loaded, None);
+    // 100 replayed, 1 reordered, 5 × 42 flood datagrams each way.
+    assert_eq!((up.injected, down.injected), (311, 311));
+    eprintln!("fcc: {}\nhost: {}", fcc.timing, host.timing);
+    assert_undisturbed(&mut host, &fcc, &clean);
+    let frames = &fcc.timing.frames;
+    // Every replayed measurement and cockpit frame: 100 cycles × 17, refused as of the next
+    // cycle's code; the reordered one's as of the cycle before.
+    assert!(frames.wrong_cycle >= 100 * 17, "{frames:?}");
+    assert!(frames.filtered > 0, "the flood's old frames: {frames:?}");
+    assert_eq!(frames.queue_overflows, 0);
+    assert!(frames.link_fault_cycles >= 100, "{frames:?}");
+    let udp = fcc.timing.udp.expect("udp counters");
+    assert!(!udp.authenticated);
+    assert!(udp.bad_datagrams >= 5, "{udp:?}");
+    eprintln!("unauthenticated, FCC side: {frames:?}\n{udp:?}");
+    eprintln!("host side: {:?}", host.timing.frames);
+}
+
+#[test]
+fn with_a_session_key_every_injected_datagram_is_refused_by_the_transport() {
+    let loaded = scenario();
+    let clean = reference(&loaded);
+    let key = LinkKey::new(&[0x3c; 32]).unwrap();
+    let (mut host, fcc, up, down) = attacked_session(&loaded, Some(&key));
+    assert_eq!((up.injected, down.injected), (311, 311));
+    assert_undisturbed(&mut host, &fcc, &clean);
+    for (side, timing, injected) in [("fcc", &fcc.timing, up), ("host", &host.timing, down)] {
+        let udp = timing.udp.expect("udp counters");
+        assert!(udp.authenticated, "{side}");
+        // Replays, the reordered one and the flood's copies: sequence numbers already taken;
+        // the garbage: length.
+        assert_eq!(udp.stale_sequence, 100 + 1 + 5 * 40, "{side}: {udp:?}");
+        assert_eq!(udp.bad_datagrams + udp.bad_tags, 5 * 2, "{side}: {udp:?}");
+        assert_eq!(
+            u64::from(udp.rejected_datagrams()),
+            injected.injected,
+            "{side}"
+        );
+        assert_eq!(
+            timing.frames.wrong_cycle, 0,
+            "{side}: nothing reached the node"
+        );
+        assert_eq!(timing.frames.link_fault_cycles, 0, "{side}");
+        eprintln!("authenticated, {side} side: {udp:?}");
+    }
+}
