@@ -12,9 +12,11 @@
 //!   grow with its length.
 
 mod output;
+mod parquet_log;
 mod run;
 pub mod trace;
 
+pub use parquet_log::{parquet_part_path, GROUPS_PER_FILE};
 pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
 
 use std::path::PathBuf;
@@ -59,7 +61,8 @@ pub enum LogFormat {
     /// `log.csv`.
     #[default]
     Csv,
-    /// `log.parquet`: columnar, compact, for long runs.
+    /// `log.parquet`: columnar, compact, for long runs (past 600,000 rows it goes on in
+    /// `log-2.parquet`, `log-3.parquet`, ...).
     Parquet,
 }
 

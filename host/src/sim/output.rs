@@ -11,8 +11,8 @@
 //! monitoring's verdict), each sensor relation's `relation.<name>.r` and `.j_th`, and the
 //! confirmed relations `relation.decision` (bit k: relation k of
 //! `fcc::fdd::sensors::relations::Relation::ALL`). Rows are written as the run goes and never
-//! held beyond a Parquet row group (the Parquet writer keeps each row group's metadata for its
-//! footer, so its memory grows slowly with the flight; the CSV's does not); a run stopped by
+//! held beyond a Parquet row group (a long Parquet log goes on in parts, `log-2.parquet`, ...,
+//! so that the footer's metadata stays bounded: `super::parquet_log`); a run stopped by
 //! SIGINT or SIGTERM (`crate::sim::RunOptions::interrupt`) closes both whole at its last
 //! cycle: the CSV ends with a whole row, the Parquet file has its footer. The plotted series
 //! are decimated as they come (`crate::sim::trace`).
@@ -252,117 +252,7 @@ impl CsvLog {
     }
 }
 
-/// The time-series log as Parquet, for long runs: the same columns as the CSV, every one a
-/// DOUBLE (states as their codes: FDD 0 healthy, 1 detected, 2 isolated, 3 identified,
-/// 4 cleared; stage 0 nominal, 1 excluded, 2 compensated, 3 awaiting_normal, 4 readmitting;
-/// lateral mode 0 rate command, 1 heading hold; a missing value is NaN). Rows are buffered and
-/// written a row group at a time ([`ROW_GROUP`] rows, 12 MB of buffer). What the format
-/// cannot bound is its footer: the writer keeps every row group's metadata until it writes
-/// the footer at the end, about 170 kB a row group of this log's 250 columns, so its memory
-/// grows with the flight by that much (about 11 kB a simulated second at 400 Hz: README,
-/// "Memory").
-pub struct ParquetLog {
-    writer: parquet::file::writer::SerializedFileWriter<File>,
-    columns: Vec<Vec<f64>>,
-    cells: Vec<Cell>,
-}
-
-impl std::fmt::Debug for ParquetLog {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("ParquetLog")
-    }
-}
-
-/// Rows in one Parquet row group (a minute of flight at 100 Hz).
-const ROW_GROUP: usize = 6000;
-
-fn parquet_error(e: parquet::errors::ParquetError) -> std::io::Error {
-    std::io::Error::other(e)
-}
-
-impl ParquetLog {
-    /// Creates `path`.
-    pub fn create(path: &Path) -> std::io::Result<ParquetLog> {
-        use parquet::basic::{Repetition, Type as PhysicalType};
-        use parquet::schema::types::Type;
-        use std::sync::Arc;
-        let names = log_columns();
-        let mut fields = Vec::with_capacity(names.len());
-        for name in &names {
-            fields.push(Arc::new(
-                Type::primitive_type_builder(name, PhysicalType::DOUBLE)
-                    .with_repetition(Repetition::REQUIRED)
-                    .build()
-                    .map_err(parquet_error)?,
-            ));
-        }
-        let schema = Type::group_type_builder("cycle")
-            .with_fields(fields)
-            .build()
-            .map_err(parquet_error)?;
-        // The writer keeps every row group's metadata in memory until the footer. Page
-        // statistics (a column index) and offset indexes would add to it for every row group;
-        // a row group's own statistics (each column's min and max) stay.
-        let properties = parquet::file::properties::WriterProperties::builder()
-            .set_statistics_enabled(parquet::file::properties::EnabledStatistics::Chunk)
-            .set_offset_index_disabled(true)
-            .build();
-        let writer = parquet::file::writer::SerializedFileWriter::new(
-            ftc_scenario::output::create(path)?,
-            Arc::new(schema),
-            Arc::new(properties),
-        )
-        .map_err(parquet_error)?;
-        Ok(ParquetLog {
-            writer,
-            columns: vec![Vec::with_capacity(ROW_GROUP); names.len()],
-            cells: Vec::with_capacity(names.len()),
-        })
-    }
-
-    /// Appends one cycle.
-    pub fn write(&mut self, record: &CycleRecord) -> std::io::Result<()> {
-        log_row(record, &mut self.cells);
-        for (column, cell) in self.columns.iter_mut().zip(&self.cells) {
-            column.push(match cell {
-                Cell::Num(v) => *v,
-                Cell::Code(code, _) => f64::from(*code),
-                Cell::Missing => f64::NAN,
-            });
-        }
-        if self.columns.first().is_some_and(|c| c.len() >= ROW_GROUP) {
-            self.write_group()?;
-        }
-        Ok(())
-    }
-
-    fn write_group(&mut self) -> std::io::Result<()> {
-        if self.columns.first().is_none_or(|c| c.is_empty()) {
-            return Ok(());
-        }
-        let mut group = self.writer.next_row_group().map_err(parquet_error)?;
-        for values in &mut self.columns {
-            let Some(mut column) = group.next_column().map_err(parquet_error)? else {
-                break;
-            };
-            column
-                .typed::<parquet::data_type::DoubleType>()
-                .write_batch(values, None, None)
-                .map_err(parquet_error)?;
-            column.close().map_err(parquet_error)?;
-            values.clear();
-        }
-        group.close().map_err(parquet_error)?;
-        Ok(())
-    }
-
-    /// Writes the last rows and the file's footer.
-    pub fn finish(mut self) -> std::io::Result<()> {
-        self.write_group()?;
-        self.writer.close().map_err(parquet_error)?;
-        Ok(())
-    }
-}
+pub use super::parquet_log::ParquetLog;
 
 /// Writes `summary.json`.
 pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
