@@ -1,9 +1,12 @@
 //! Issue 20: one second of the aircraft's UDP datagrams replayed 2.55 s later (255 cycles, so
 //! the 8-bit message codes read as in order) made the FCC isolate 11 healthy surfaces. Here a
 //! man in the middle on 127.0.0.1 (what a spoofed source address gives an attacker) forwards
-//! a lockstep session both ways and adds, each way: a replay of cycles 100..200 at 355..455, a
-//! reordered datagram (the previous cycle's after the current one), and a flood (40 old
-//! datagrams a cycle for five cycles, and garbage).
+//! a lockstep session both ways and adds, each way: a replay of cycles 100..200 at 355..455
+//! (each just ahead of the cycle's own datagram), a reordered datagram (the previous cycle's
+//! after the current one), and a flood (40 old datagrams a cycle for five cycles, and garbage).
+//! A replay sent on a link without a key in the instant between the cycle's own frames and the
+//! FCC's commands is refused as early only if it is in by then (docs/bus.md): that timing is
+//! not what this test pins.
 //!
 //! - Without a session key the datagrams reach the nodes: the FCC refuses every frame of
 //!   another cycle, counts a link fault, and computes what the clean in-process run computes
@@ -67,15 +70,19 @@ impl Direction {
         };
         let datagram = buffer[..len].to_vec();
         let n = self.counts.forwarded;
+        // The replay goes just ahead of the cycle's own datagram: on a link without a key
+        // nothing tells the two apart once both are in, so the defence is the cycle number
+        // (the replay claims the next cycle while this one is collected).
+        if (355..455).contains(&n) {
+            let _ = self.to.send(&self.recorded[(n - 355) as usize]);
+            self.counts.injected += 1;
+        }
         let _ = self.to.send(&datagram);
         self.counts.forwarded += 1;
         if (100..200).contains(&n) {
             self.recorded.push(datagram.clone());
         }
         let mut extra: Vec<Vec<u8>> = Vec::new();
-        if (355..455).contains(&n) {
-            extra.push(self.recorded[(n - 355) as usize].clone());
-        }
         if n == 500 {
             extra.push(self.previous.clone());
         }

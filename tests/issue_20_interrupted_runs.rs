@@ -331,3 +331,79 @@ fn a_signal_ends_either_hil_side_still_waiting_for_its_partner_at_once() {
     assert_eq!(host_status.code(), Some(130), "{host_status:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `ftc campaign` stopped by SIGINT while it flies: every run it finished is a whole result
+/// file (written to a temporary and renamed), none torn, and a second call keeps exactly those
+/// and flies the rest to the same report as a campaign never interrupted.
+#[test]
+fn sigint_during_ftc_campaign_keeps_every_finished_run_whole_and_it_resumes() {
+    let dir = scratch("campaign");
+    let campaign = dir.join("c.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../campaigns/smoke.toml"
+    ))
+    .unwrap()
+    .replace("runs = 1000", "runs = 400");
+    std::fs::write(&campaign, text).unwrap();
+    let out = dir.join("out");
+    let results = out.join("results");
+    let mut child = Command::new(binary("ftc"))
+        .args(["campaign", "--threads", "1", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&campaign)
+        .spawn()
+        .unwrap();
+    let count = |dir: &Path| {
+        std::fs::read_dir(dir)
+            .map(|entries| {
+                entries
+                    .filter_map(Result::ok)
+                    .filter(|e| e.path().extension().is_some_and(|x| x == "json"))
+                    .count()
+            })
+            .unwrap_or(0)
+    };
+    assert!(
+        wait_for(Duration::from_secs(60), || count(&results) >= 5),
+        "no run finished"
+    );
+    signal(&child, Signal::SIGINT);
+    let status = exit_within(&mut child, Duration::from_secs(20), "ftc campaign");
+    assert!(!status.success(), "{status:?}");
+    let kept = count(&results);
+    assert!(
+        (5..400).contains(&kept),
+        "{kept} runs finished before the signal"
+    );
+    let mut before = Vec::new();
+    for entry in std::fs::read_dir(&results).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|x| x == "json") {
+            read_json(&path);
+            before.push((path.clone(), std::fs::read(&path).unwrap()));
+        }
+    }
+    assert!(
+        !out.join("metrics.json").exists(),
+        "no report for an unfinished campaign"
+    );
+    let resumed = Command::new(binary("ftc"))
+        .args(["campaign", "--threads", "2", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&campaign)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&resumed.stdout);
+    assert!(resumed.status.success(), "{stdout}");
+    assert!(
+        stdout.contains(&format!("400 runs, {kept} kept, {} flown", 400 - kept)),
+        "{stdout}"
+    );
+    for (path, bytes) in &before {
+        assert_eq!(&std::fs::read(path).unwrap(), bytes, "{}", path.display());
+    }
+    assert_eq!(count(&results), 400);
+    read_json(&out.join("metrics.json"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

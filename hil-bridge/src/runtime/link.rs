@@ -233,6 +233,12 @@ impl<P: BusPort> Link<P> {
         self.shared.filtered.load(Ordering::Relaxed)
     }
 
+    /// Moves what the port holds now into the queue, on the caller's thread, so that a decision
+    /// about "what has arrived by now" does not wait on the receive thread being scheduled.
+    pub fn drain_now(&self) {
+        drain_port(&self.shared, now_ns());
+    }
+
     /// Frames dropped because the queue was full.
     pub fn overflows(&self) -> u32 {
         self.shared.queue.overflows()
@@ -271,30 +277,34 @@ fn receive_loop<P: BusPort>(shared: &Shared<P>, handle: &OwnedFd) {
                 continue;
             }
         }
-        let now = now_ns();
-        let report = poll_frames(&mut *lock(&shared.port), DRAIN_BATCH, |frame| {
-            if !shared.admits(&frame) {
-                shared.filtered.fetch_add(1, Ordering::Relaxed);
-                return;
-            }
-            if let Some(slot) = Repr::parse(&frame)
-                .ok()
-                .and_then(|repr| shared.first_arrival_ns.get(usize::from(repr.counter)))
-            {
-                let _ = slot.compare_exchange(0, now, Ordering::Relaxed, Ordering::Relaxed);
-            }
-            // A full queue counts the overflow itself.
-            let _ = shared.queue.push(frame);
-        });
-        if report.errors > 0 {
-            shared
-                .receive_errors
-                .fetch_add(report.errors, Ordering::Relaxed);
+        drain_port(shared, now_ns());
+    }
+}
+
+/// One bounded drain of the port into the queue, the frames stamped `now`.
+fn drain_port<P: BusPort>(shared: &Shared<P>, now: u64) {
+    let report = poll_frames(&mut *lock(&shared.port), DRAIN_BATCH, |frame| {
+        if !shared.admits(&frame) {
+            shared.filtered.fetch_add(1, Ordering::Relaxed);
+            return;
         }
-        if report.received > 0 {
-            lock(&shared.arrivals).generation += 1;
-            shared.arrived.notify_all();
+        if let Some(slot) = Repr::parse(&frame)
+            .ok()
+            .and_then(|repr| shared.first_arrival_ns.get(usize::from(repr.counter)))
+        {
+            let _ = slot.compare_exchange(0, now, Ordering::Relaxed, Ordering::Relaxed);
         }
+        // A full queue counts the overflow itself.
+        let _ = shared.queue.push(frame);
+    });
+    if report.errors > 0 {
+        shared
+            .receive_errors
+            .fetch_add(report.errors, Ordering::Relaxed);
+    }
+    if report.received > 0 {
+        lock(&shared.arrivals).generation += 1;
+        shared.arrived.notify_all();
     }
 }
 

@@ -19,7 +19,7 @@
 //! A frame claiming cycle k + 1 that is already queued before this side's own frames that
 //! cycle answers went out cannot be the partner's (in lockstep the partner sends cycle k + 1
 //! only after it has them; in real time it sends it a period after cycle k's): the FCC drops
-//! those queued when its commands of cycle k are sent, the aircraft those queued when it
+//! those queued just before its commands of cycle k go out, the aircraft those queued when it
 //! releases cycle k + 1, each through [`SessionSide::refuse_early`]. A recording replayed
 //! 255 cycles late carries cycle k + 1's code and arrives right after cycle k's frames: it is
 //! refused here, where the message code alone would take it.
@@ -286,7 +286,7 @@ pub fn run<S: SessionSide, P: BusPort>(
                 }
             };
         if S::ROLE == Role::Aircraft {
-            refuse_early(&link, side, k, &mut progress);
+            refuse_early(&link, side, k);
         }
         let frames = side.transmit();
         let sent_ns = now_ns();
@@ -313,6 +313,10 @@ pub fn run<S: SessionSide, P: BusPort>(
             follow_partner(&link, side, &mut schedule, j, k);
         }
         let frames = side.step(k);
+        if S::ROLE == Role::Fcc {
+            // Before the commands go out: nothing queued now can answer them.
+            refuse_early(&link, side, k + 1);
+        }
         figures.send(&link, &frames);
         let times = CycleTimes {
             release_ns,
@@ -324,9 +328,6 @@ pub fn run<S: SessionSide, P: BusPort>(
         figures.record(config.mode, S::ROLE, &times);
         progress.have = MessageMask::EMPTY;
         j += 1;
-        if S::ROLE == Role::Fcc {
-            refuse_early(&link, side, k + 1, &mut progress);
-        }
     }
     let timing = figures.report(side, &link, config, start.origin_ns);
     Ok(Outcome {
@@ -405,21 +406,20 @@ fn take<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, k: u64, progre
     }
 }
 
-/// The queue before this side's frames of cycle `next` go out (the aircraft) or right after
-/// the frames they answer went out (the FCC): a frame with `next`'s code is refused early,
-/// the rest taken for `next` as usual.
-fn refuse_early<S: SessionSide, P: BusPort>(
-    link: &Link<P>,
-    side: &mut S,
-    next: u64,
-    progress: &mut Progress,
-) {
+/// The queue before this side's frames that cycle `next` answers go out (the aircraft's
+/// measurements of `next`, the FCC's commands of the cycle before): a frame with `next`'s
+/// code is refused early, the rest taken for `next` as usual (none of them can complete one
+/// of `next`'s messages: only a frame with its code can).
+fn refuse_early<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, next: u64) {
     link.expect_cycle(next);
+    // What the kernel holds now counts as queued now, whether or not the receive thread has
+    // run since it came.
+    link.drain_now();
     while let Some(frame) = link.pop() {
         if Repr::parse(&frame).is_ok_and(|repr| repr.counter == next as u8) {
             side.refuse_early(&frame);
-        } else if let Some(message) = side.receive(&frame, next) {
-            progress.have = progress.have.with(message);
+        } else {
+            let _ = side.receive(&frame, next);
         }
     }
 }
