@@ -186,31 +186,6 @@ pub fn with_bus<R>(
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_link_key_is_16_to_64_bytes_of_hex_and_an_error_names_its_origin() {
-        let key = parse_link_key("  00112233445566778899aabbccddeeff\n", "k").unwrap();
-        assert_eq!(
-            key,
-            LinkKey::new(&hex::decode("00112233445566778899aabbccddeeff").unwrap()).unwrap()
-        );
-        let short = parse_link_key("0011", "--link-key-file k.hex").unwrap_err();
-        assert!(
-            short.to_string().contains("--link-key-file k.hex"),
-            "{short}"
-        );
-        assert!(short.to_string().contains("2 bytes"), "{short}");
-        let not_hex =
-            parse_link_key("zz112233445566778899aabbccddeeff", "FTC_LINK_KEY").unwrap_err();
-        assert!(not_hex
-            .to_string()
-            .starts_with("FTC_LINK_KEY: the link key is not hex"));
-    }
-}
-
 /// A session that can run on any `BusPort`.
 pub trait SessionOnBus {
     /// What the session returns.
@@ -250,4 +225,29 @@ pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
 /// Seconds as nanoseconds (negative: 0).
 pub fn ns(seconds: f64) -> u64 {
     (seconds.max(0.0) * 1e9) as u64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_key_is_16_to_64_bytes_of_hex_and_an_error_names_its_origin() {
+        let key = parse_link_key("  00112233445566778899aabbccddeeff\n", "k").unwrap();
+        assert_eq!(
+            key,
+            LinkKey::new(&hex::decode("00112233445566778899aabbccddeeff").unwrap()).unwrap()
+        );
+        let short = parse_link_key("0011", "--link-key-file k.hex").unwrap_err();
+        assert!(
+            short.to_string().contains("--link-key-file k.hex"),
+            "{short}"
+        );
+        assert!(short.to_string().contains("2 bytes"), "{short}");
+        let not_hex =
+            parse_link_key("zz112233445566778899aabbccddeeff", "FTC_LINK_KEY").unwrap_err();
+        assert!(not_hex
+            .to_string()
+            .starts_with("FTC_LINK_KEY: the link key is not hex"));
+    }
 }

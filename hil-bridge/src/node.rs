@@ -180,7 +180,7 @@ impl FccNode {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cycle::{encode_cockpit, encode_measurements, CommandAssembler, MessageMask};
+    use crate::cycle::{encode_cockpit, encode_measurements, CommandAssembler};
     use fcc::control::autopilot::{ModeSelection, PilotInputs};
     use fcc::io::Measurements;
 

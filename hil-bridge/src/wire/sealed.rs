@@ -198,7 +198,7 @@ pub fn open<'a>(
     datagram: &'a [u8],
 ) -> Result<Opened<'a>, SealError> {
     let len = datagram.len();
-    let records_len = len.checked_sub(HEADER_LEN + TAG_LEN).unwrap_or(0);
+    let records_len = len.saturating_sub(HEADER_LEN + TAG_LEN);
     if !records_fit(records_len) || len < HEADER_LEN + TAG_LEN {
         return Err(SealError::Length(len));
     }
