@@ -219,7 +219,7 @@ mod token_tests {
             target(Some("argv"), None).token(env).unwrap().as_deref(),
             Some("argv")
         );
-        let dir = std::env::temp_dir().join(format!("ftc-token-{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("ftc-fault-token-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let file = dir.join("token");
         std::fs::write(&file, "  from-file \nsecond line\n").unwrap();
