@@ -247,4 +247,44 @@ mod tests {
         assert_eq!(inputs_of(pos1), Some(3..6));
         assert_eq!(inputs_of(rates), None);
     }
+
+    #[test]
+    fn frames_of_another_cycle_and_early_frames_are_refused_and_counted_apart() {
+        let m = sample_measurements();
+        let mut assembler = MeasurementAssembler::new(3);
+        let window = CycleWindow::of(300, 0);
+        // Cycle 300's code is 44; a frame of 45 (a recording 255 cycles old) is refused.
+        let next = encode_measurements(&m, 45);
+        assert_eq!(
+            assembler.accept_in(&next[0], window),
+            Err(AcceptError::WrongCycle {
+                id: next[0].id(),
+                code: 45,
+                expected: 44
+            })
+        );
+        assembler.refuse_early(&next[1]);
+        // Not this node's message at all: counted as such, not as early.
+        assembler.refuse_early(&encode_commands(&[0.0; INPUT_COUNT], 45)[0]);
+        for frame in encode_measurements(&m, 44) {
+            assembler.accept_in(&frame, window).unwrap();
+        }
+        let rejected = assembler.rejected();
+        assert_eq!(
+            (rejected.wrong_cycle, rejected.early, rejected.not_collected),
+            (1, 1, 1)
+        );
+        assert_eq!(rejected.refused(), 2);
+        let cockpit = MessageMask::rows(COMMAND_FRAMES + MEASUREMENT_FRAMES, COCKPIT_FRAMES);
+        assert_eq!(
+            assembler.finish_cycle().missing,
+            cockpit,
+            "only the cockpit was not sent"
+        );
+        // A window that takes a frame one cycle late (the aircraft's commands).
+        assert!(CycleWindow::of(300, 1).admits(43));
+        assert!(!CycleWindow::of(300, 1).admits(42));
+        assert!(!CycleWindow::of(300, 1).admits(45));
+        assert!(CycleWindow::of(256, 0).admits(0), "the code wraps");
+    }
 }
