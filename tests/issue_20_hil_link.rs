@@ -304,3 +304,87 @@ fn with_a_session_key_every_injected_datagram_is_refused_by_the_transport() {
         eprintln!("authenticated, {side} side: {udp:?}");
     }
 }
+
+/// The two binaries, the FCC reading the key from `--link-key-file` and the aircraft from
+/// `FTC_LINK_KEY`: an authenticated session, said so in both reports; a key on one side only
+/// is refused by the other (nothing crosses, the FCC gives up at its start timeout).
+#[test]
+fn both_binaries_take_the_key_from_a_file_or_the_environment_never_argv() {
+    use std::process::Command;
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/fig7-stuck-aileron.toml"
+    );
+    let dir = std::env::temp_dir().join(format!("issue20-key-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let key = "8f0c2a5e91d34b7aa6c1e0f2d3b4a5968f0c2a5e91d34b7aa6c1e0f2d3b4a596";
+    let key_file = dir.join("link.key");
+    std::fs::write(&key_file, format!("{key}\n")).unwrap();
+    let run = |fcc_key: bool, host_key: bool, name: &str| {
+        let (a, b) = (bound(), bound());
+        let fcc_addr = a.local_addr().unwrap().to_string();
+        let host_addr = b.local_addr().unwrap().to_string();
+        drop((a, b));
+        let report = dir.join(format!("{name}-fcc.json"));
+        let mut fcc = Command::new(ftc_tests::binary("fcc-hil"));
+        fcc.args([
+            "--scenario",
+            scenario,
+            "--duration-s",
+            "2",
+            "--start-timeout-s",
+            "5",
+        ])
+        .args(["--udp", &fcc_addr, &host_addr])
+        .arg("--report")
+        .arg(&report)
+        .env_remove("FTC_LINK_KEY");
+        if fcc_key {
+            fcc.arg("--link-key-file").arg(&key_file);
+        }
+        let mut fcc = fcc.spawn().unwrap();
+        let mut host = Command::new(ftc_tests::binary("ftc"));
+        host.args([
+            "hil",
+            scenario,
+            "--duration-s",
+            "2",
+            "--start-timeout-s",
+            "5",
+        ])
+        .args(["--udp", &host_addr, &fcc_addr])
+        .arg("--out")
+        .arg(dir.join(name))
+        .env_remove("FTC_LINK_KEY");
+        if host_key {
+            host.env("FTC_LINK_KEY", key);
+        }
+        let host = host.output().unwrap();
+        let fcc = fcc.wait().unwrap();
+        (host, fcc, report)
+    };
+    let (host, fcc, report) = run(true, true, "keyed");
+    assert!(host.status.success() && fcc.success(), "{host:?}");
+    let fcc_report: FccReport =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let udp = fcc_report.timing.udp.expect("udp counters");
+    assert!(
+        udp.authenticated && udp.rejected_datagrams() == 0,
+        "{udp:?}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("keyed/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["timing"]["udp"]["authenticated"], true, "{summary}");
+    assert_eq!(summary["timing"]["cycles"], 200);
+    assert!(!String::from_utf8_lossy(&host.stderr).contains("unauthenticated"));
+
+    let (host, fcc, _) = run(true, false, "half");
+    assert!(!host.status.success() && !fcc.success());
+    assert!(
+        String::from_utf8_lossy(&host.stderr).contains("is unauthenticated"),
+        "{}",
+        String::from_utf8_lossy(&host.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

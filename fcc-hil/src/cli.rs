@@ -84,13 +84,17 @@ impl From<&BudgetArgs> for Budget {
 
 /// Which bus, from the command line: `--can IFACE` or `--udp LOCAL PEER`.
 #[derive(Clone, Debug, PartialEq, Eq, clap::Args)]
-#[group(required = true, multiple = false)]
 pub struct BusArgs {
     /// SocketCAN interface (for example vcan0).
-    #[arg(long, value_name = "IFACE")]
+    #[arg(
+        long,
+        value_name = "IFACE",
+        conflicts_with = "udp",
+        required_unless_present = "udp"
+    )]
     pub can: Option<String>,
     /// UDP: this side's address and the peer's (for example 127.0.0.1:47001 127.0.0.1:47002).
-    #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"])]
+    #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"], required_unless_present = "can")]
     pub udp: Option<Vec<String>>,
     /// UDP: a file holding the session key both ends share, 16 to 64 bytes in hex (else the
     /// FTC_LINK_KEY environment variable; with neither the link is unauthenticated).
