@@ -14,7 +14,7 @@
 
 use fcc::control::autopilot::{ModeSelection, PilotInputs};
 use fcc::inputs::INPUT_COUNT;
-use hil_bridge::cycle::{FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
+use hil_bridge::cycle::{CycleWindow, FCC_INPUT_FRAMES, MEASUREMENT_FRAMES};
 use hil_bridge::wire::{Node, NodeState, COCKPIT_FRAMES};
 use hil_bridge::{
     encode_cockpit, encode_heartbeat, encode_measurements, AcceptError, CommandAssembler,
@@ -107,19 +107,32 @@ impl AircraftNode {
         frames
     }
 
-    /// Step 3 of a cycle: one frame from the FCC. Commands go to the actuator nodes; the FCC's
-    /// status, monitor frames and heartbeat to the cockpit's displays; anything else is
-    /// counted and rejected by the actuator nodes.
+    /// Step 3 of a cycle: one frame from the FCC. Commands go to the actuator nodes, taken if
+    /// they are of this cycle or the one before (a command may come a cycle late in real
+    /// time; one of any other cycle, such as a recording replayed 255 cycles later, is refused
+    /// as of the wrong cycle); the FCC's status, monitor frames and heartbeat to the cockpit's
+    /// displays; anything else is counted and rejected by the actuator nodes.
     pub fn receive(&mut self, frame: &Frame) -> Result<Message, AcceptError> {
         let for_displays = Message::from_id(frame.id()).is_some_and(|m| {
             (Message::FAULT_STATES.index()..=Message::heartbeat(Node::Fcc).index())
                 .contains(&m.index())
         });
         if for_displays {
-            self.monitor.accept(frame)
+            // The FCC's monitoring may reach the displays a few cycles late in real time.
+            self.monitor.accept_in(
+                frame,
+                CycleWindow::of(u64::from(self.counter), DISPLAY_LAG_CYCLES),
+            )
         } else {
-            self.commands.accept(frame)
+            self.commands
+                .accept_in(frame, CycleWindow::of(u64::from(self.counter), 1))
         }
+    }
+
+    /// A frame that claimed this cycle's code before the aircraft sent this cycle's
+    /// measurements, so before the FCC could have answered them: refused unseen and counted.
+    pub fn refuse_early(&mut self, frame: &Frame) {
+        self.commands.refuse_early(frame);
     }
 
     /// Step 3 of a cycle, last: the actuator nodes apply the assembled commands (a command
@@ -157,6 +170,10 @@ impl AircraftNode {
         self.commands.rejected().merged(&self.monitor.rejected())
     }
 }
+
+/// How many cycles late the FCC's status, monitor frames and heartbeat may reach the cockpit's
+/// displays and still be shown (the receive thread queues no frame older than that anyway).
+const DISPLAY_LAG_CYCLES: u8 = hil_bridge::runtime::link::CYCLE_SLACK;
 
 // The aircraft's frames of a cycle are the FCC's inputs: measurements and cockpit.
 const _: () = assert!(MEASUREMENT_FRAMES + COCKPIT_FRAMES == FCC_INPUT_FRAMES);
