@@ -58,7 +58,7 @@ impl DamageConfig {
             significance: 4.0,
             asymmetry: 0.3,
             asymmetry_significance: 2.0,
-            isolation_margin: 9.0,
+            isolation_margin: 16.0,
             dwell_s: 0.5,
             identification_sigma: 0.15,
             unexplained_s: 2.0,

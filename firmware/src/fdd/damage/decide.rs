@@ -73,6 +73,13 @@ impl DamageMonitor {
                 *slot &= !*bad;
             }
         }
+        // A group is judged against its mirror: with the mirror faulty (floating, stuck,
+        // excluded), the two no longer move alike and the test of asymmetry means nothing.
+        let own = judged;
+        for (slot, group) in judged.iter_mut().zip(SurfaceGroup::ALL) {
+            let mirror = group.mirror().and_then(|m| own.get(m.index()).copied());
+            *slot &= mirror.unwrap_or(true);
+        }
         let mut fits: [Fit; GROUP_COUNT] = core::array::from_fn(|g| self.fit(g));
         let asymmetric: [bool; GROUP_COUNT] = core::array::from_fn(|g| self.asymmetric(g, &fits));
         for (fit, asymmetric) in fits.iter_mut().zip(asymmetric) {

@@ -35,7 +35,8 @@
 //! The residual is the signature matrix made quantitative: each group's signature is the
 //! column of axes it moves, and the decision vector has a row per group, beyond the one row
 //! per actuator of the component channels. A group whose input a component channel finds
-//! faulty is not judged (its measured position is not what the surface does).
+//! faulty is not judged (its measured position is not what the surface does), nor its mirror
+//! (which is judged against it).
 //!
 //! Guarantees: allocation free, bounded work, no panic whatever the inputs; a cycle without
 //! measured rates or a flight condition holds the estimates and restarts the settling.
