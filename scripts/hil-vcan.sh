@@ -5,7 +5,7 @@
 #   2. a lockstep session of scenarios/fig7-stuck-aileron.toml, fcc-hil and ftc hil both on
 #      vcan0, with unknown-identifier and malformed frames injected by cansend during it, one
 #      second of the bus (both ways) recorded by candump and replayed by canplayer 2.55 s after
-#      the recording began, and a flood (cangen, 500 frames of one measurement identifier with
+#      the recording began, and a flood (cangen, 500 frames of an identifier no node takes, with
 #      random payloads at 1 kHz): the state hash and the fault times must equal `ftc run`'s (computed here, before
 #      the guest), the FCC must isolate no healthy surface and count the refused frames;
 #   3. a real-time session at 100 Hz for 60 s held to a budget, with cansend injecting a
@@ -78,10 +78,13 @@ fcc=\$!
 ( sleep 3; cansend vcan0 7FF#0011223344556677; cansend vcan0 136#0102; sleep 2; cansend vcan0 1F4#00 ) &
 inject=\$!
 # Replay (issue 20): one second of every frame on the bus, sent again 2.55 s after the
-# recording began at its recorded pace; then a flood of one measurement identifier.
+# recording began at its recorded pace; then a flood of an identifier no node takes. (A flood of
+# random payloads on a measurement identifier forges the current cycle's code once in 256
+# frames: CAN frames carry no MAC, and such a frame is taken as the genuine one. That is the
+# link's stated limit without a key, not something a check here can hold.)
 ( sleep 7; timeout 1 candump -L vcan0 > \$w/recorded.log; sleep 1.55
   canplayer -I \$w/recorded.log vcan0=vcan0
-  cangen vcan0 -I 136 -L 8 -D r -g 1 -n 500
+  cangen vcan0 -I 7F0 -L 8 -D r -g 1 -n 500
   echo "replayed \$(wc -l < \$w/recorded.log) frames, flooded 500" ) &
 replay=\$!
 "$ftc" hil $scenario --can vcan0 --mode lockstep --fcc-report \$w/fcc-lockstep.json --out \$w/lockstep || fail=1
@@ -95,7 +98,7 @@ emit fcc-lockstep \$w/fcc-lockstep.json
 check "lockstep state_hash" "\$(jq -r .state_hash \$w/lockstep/summary.json)" "$(jq -r .state_hash "$out/reference.json")"
 check "lockstep fault times" "\$(jq -c .faults \$w/lockstep/summary.json)" '$(jq -c .faults "$out/reference.json")'
 check "lockstep incomplete cycles" "\$(jq .timing.incomplete_cycles \$w/lockstep/summary.json)" 0
-check "lockstep FCC unknown ids (2 injected)" "\$(jq .timing.frames.unknown_id \$w/fcc-lockstep.json)" 2
+check "lockstep FCC unknown ids (2 injected, and the flood)" "\$(jq '.timing.frames.unknown_id >= 2' \$w/fcc-lockstep.json)" true
 # One injected by cansend, the rest the flood's random payloads (those queued: the receive
 # thread drops an unreadable frame while its queue is half full).
 check "lockstep FCC malformed (1 injected, and the flood)" "\$(jq '.timing.frames.malformed + .timing.frames.filtered >= 1' \$w/fcc-lockstep.json)" true
