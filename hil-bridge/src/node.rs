@@ -151,11 +151,6 @@ impl FccNode {
         self.last_measurements.as_ref()
     }
 
-    /// The computer itself, for a look inside what the bus does not carry (tests, tools).
-    pub fn computer(&self) -> &FlightControlComputer {
-        &self.fcc
-    }
-
     /// The last outputs.
     pub fn outputs(&self) -> &FccOutputs {
         self.fcc.outputs()

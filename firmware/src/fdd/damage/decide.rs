@@ -81,7 +81,7 @@ impl DamageMonitor {
             *slot &= mirror.unwrap_or(true);
         }
         let mut fits: [Fit; GROUP_COUNT] = core::array::from_fn(|g| self.fit(g));
-        let asymmetric: [bool; GROUP_COUNT] = core::array::from_fn(|g| self.asymmetric(g, &fits));
+        let asymmetric: [bool; GROUP_COUNT] = core::array::from_fn(|g| self.asymmetric(g));
         for (fit, asymmetric) in fits.iter_mut().zip(asymmetric) {
             fit.indicated &= asymmetric;
         }
@@ -138,12 +138,11 @@ impl DamageMonitor {
     /// lone fit takes a share of the other's loss, the pair's fit does not. The loss stands
     /// out when θ_m − θ_g ≥ asymmetry, by `asymmetry_significance` standard deviations of the
     /// difference.
-    fn asymmetric(&self, g: usize, fits: &[Fit; GROUP_COUNT]) -> bool {
+    fn asymmetric(&self, g: usize) -> bool {
         let mirror = SurfaceGroup::ALL.get(g).and_then(|group| group.mirror());
-        let (Some(a), Some(b), Some(m)) = (
+        let (Some(a), Some(b)) = (
             self.sums.get(g),
             mirror.and_then(|m| self.sums.get(m.index())),
-            mirror.map(SurfaceGroup::index),
         ) else {
             return true;
         };
@@ -160,7 +159,6 @@ impl DamageMonitor {
         // var(θ_m − θ_g) from the pair's covariance unit·[[b.pp, −pm], [−pm, a.pp]]/det.
         let variance = unit * (a.pp + b.pp + 2.0 * a.pm) / det;
         let difference = theta_m - theta_g;
-        let _ = fits.get(m);
         difference >= self.config.asymmetry
             && difference >= self.config.asymmetry_significance * libm::sqrtf(variance)
     }

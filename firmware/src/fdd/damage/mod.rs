@@ -218,14 +218,6 @@ impl DamageMonitor {
         self.residual
     }
 
-    /// The damaged factor of `input`'s group, once identified.
-    pub fn damage_of(&self, input: Input) -> Option<&GroupStatus> {
-        let group = SurfaceGroup::of(input)?;
-        self.groups
-            .get(group.index())
-            .filter(|g| g.identified.is_some())
-    }
-
     /// Holds everything: no measured rates or no flight condition this cycle. The filters
     /// start again from the next valid cycle's values.
     pub fn hold(&mut self) {
