@@ -19,6 +19,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
+use embedded_can::nb::Can;
 use fcc::replay::OutputDigest;
 use fcc_hil::{FccReport, FccSessionConfig};
 use ftc_host::assessment::Assessment;
@@ -26,10 +27,13 @@ use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
 use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
+use hil_bridge::runtime::link::BusPort;
 use hil_bridge::runtime::report::Budget;
 use hil_bridge::runtime::Mode;
 use hil_bridge::transport::udp::UdpTransport;
 use hil_bridge::wire::sealed::{LinkKey, Sender};
+use hil_bridge::Frame;
+use std::os::fd::OwnedFd;
 
 const SCENARIO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
 const SECOND: u64 = 1_000_000_000;
@@ -53,6 +57,16 @@ struct Injected {
     injected: u64,
 }
 
+/// What the man in the middle adds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Attack {
+    /// A replay 255 cycles late, a reordered datagram and a flood.
+    Mixed,
+    /// Cycles 100..200 replayed exactly 256 cycles late, each just ahead of the genuine
+    /// datagram of the cycle whose code it carries: what CAN frames alone cannot refuse.
+    Aligned,
+}
+
 /// One direction: datagram n forwarded, then what the attack adds after it.
 struct Direction {
     from: UdpSocket,
@@ -60,6 +74,7 @@ struct Direction {
     recorded: Vec<Vec<u8>>,
     previous: Vec<u8>,
     counts: Injected,
+    attack: Attack,
 }
 
 impl Direction {
@@ -73,14 +88,21 @@ impl Direction {
         // The replay goes just ahead of the cycle's own datagram: on a link without a key
         // nothing tells the two apart once both are in, so the defence is the cycle number
         // (the replay claims the next cycle while this one is collected).
-        if (355..455).contains(&n) {
-            let _ = self.to.send(&self.recorded[(n - 355) as usize]);
+        let replay_from = match self.attack {
+            Attack::Mixed => 355,
+            Attack::Aligned => 356,
+        };
+        if (replay_from..replay_from + 100).contains(&n) {
+            let _ = self.to.send(&self.recorded[(n - replay_from) as usize]);
             self.counts.injected += 1;
         }
         let _ = self.to.send(&datagram);
         self.counts.forwarded += 1;
         if (100..200).contains(&n) {
             self.recorded.push(datagram.clone());
+        }
+        if self.attack == Attack::Aligned {
+            return true;
         }
         let mut extra: Vec<Vec<u8>> = Vec::new();
         if n == 500 {
@@ -108,7 +130,7 @@ struct Relay {
     thread: std::thread::JoinHandle<(Injected, Injected)>,
 }
 
-fn relay(fcc: &str, host: &str) -> Relay {
+fn relay(fcc: &str, host: &str, attack: Attack) -> Relay {
     let (to_fcc, to_host) = (bound(), bound());
     to_fcc.connect(fcc).unwrap();
     to_host.connect(host).unwrap();
@@ -127,6 +149,7 @@ fn relay(fcc: &str, host: &str) -> Relay {
             recorded: Vec::new(),
             previous: Vec::new(),
             counts: Injected::default(),
+            attack,
         };
         let mut down = Direction {
             from: to_fcc,
@@ -134,6 +157,7 @@ fn relay(fcc: &str, host: &str) -> Relay {
             recorded: Vec::new(),
             previous: Vec::new(),
             counts: Injected::default(),
+            attack,
         };
         while !flag.load(Ordering::Relaxed) {
             while up.pump() {}
@@ -173,24 +197,95 @@ fn host_config() -> HostSessionConfig {
     }
 }
 
-/// A lockstep session through the relay; both sides sealed under `key` if one is given.
+/// How both ends use the session key.
+#[derive(Clone, Copy)]
+enum Keying<'a> {
+    None,
+    /// The transport seals every datagram.
+    Sealed(&'a LinkKey),
+    /// Datagrams go unsealed and the session authenticates each cycle, as over CAN.
+    PerCycle(&'a LinkKey),
+}
+
+/// A UDP port that takes the part of a keyed CAN port: no MAC of its own, cycles authenticated
+/// by the session.
+struct CycleKeyed {
+    port: UdpTransport,
+    key: LinkKey,
+}
+
+impl Can for CycleKeyed {
+    type Frame = Frame;
+    type Error = <UdpTransport as Can>::Error;
+
+    fn transmit(&mut self, frame: &Frame) -> nb::Result<Option<Frame>, Self::Error> {
+        self.port.transmit(frame)
+    }
+
+    fn receive(&mut self) -> nb::Result<Frame, Self::Error> {
+        self.port.receive()
+    }
+}
+
+impl BusPort for CycleKeyed {
+    fn wait_handle(&self) -> std::io::Result<OwnedFd> {
+        self.port.wait_handle()
+    }
+
+    fn send_frames(&mut self, frames: &[Frame]) -> hil_bridge::transport::SendReport {
+        BusPort::send_frames(&mut self.port, frames)
+    }
+
+    fn cycle_key(&self) -> Option<&LinkKey> {
+        Some(&self.key)
+    }
+}
+
+/// A lockstep session through the relay, the ends keyed as `keying` says.
 fn attacked_session(
     loaded: &LoadedScenario,
-    key: Option<&LinkKey>,
+    keying: Keying,
+    attack: Attack,
 ) -> (HilSummary, FccReport, Injected, Injected) {
     let (fcc_socket, host_socket) = (bound(), bound());
     let fcc_addr = fcc_socket.local_addr().unwrap().to_string();
     let host_addr = host_socket.local_addr().unwrap().to_string();
     drop((fcc_socket, host_socket));
-    let relay = relay(&fcc_addr, &host_addr);
-    let mut fcc_port = UdpTransport::bind(fcc_addr.as_str(), relay.fcc_facing.as_str()).unwrap();
-    let mut host_port = UdpTransport::bind(host_addr.as_str(), relay.host_facing.as_str()).unwrap();
-    if let Some(key) = key {
-        fcc_port = fcc_port.with_key(key.clone(), Sender::Fcc);
-        host_port = host_port.with_key(key.clone(), Sender::Aircraft);
-    }
+    let relay = relay(&fcc_addr, &host_addr, attack);
+    let fcc_port = UdpTransport::bind(fcc_addr.as_str(), relay.fcc_facing.as_str()).unwrap();
+    let host_port = UdpTransport::bind(host_addr.as_str(), relay.host_facing.as_str()).unwrap();
+    let (host, fcc) = match keying {
+        Keying::None => run_ends(loaded, fcc_port, host_port),
+        Keying::Sealed(key) => run_ends(
+            loaded,
+            fcc_port.with_key(key.clone(), Sender::Fcc),
+            host_port.with_key(key.clone(), Sender::Aircraft),
+        ),
+        Keying::PerCycle(key) => run_ends(
+            loaded,
+            CycleKeyed {
+                port: fcc_port,
+                key: key.clone(),
+            },
+            CycleKeyed {
+                port: host_port,
+                key: key.clone(),
+            },
+        ),
+    };
+    relay.stop.store(true, Ordering::Relaxed);
+    let (up, down) = relay.thread.join().unwrap();
+    (host, fcc, up, down)
+}
+
+/// Both ends of a lockstep session, each on its own thread.
+fn run_ends<F: BusPort, H: BusPort>(
+    loaded: &LoadedScenario,
+    fcc_port: F,
+    host_port: H,
+) -> (HilSummary, FccReport) {
     let stack = 16 << 20;
-    let (host, fcc) = std::thread::scope(|scope| {
+    std::thread::scope(|scope| {
         let fcc = std::thread::Builder::new()
             .stack_size(stack)
             .spawn_scoped(scope, || {
@@ -204,10 +299,7 @@ fn attacked_session(
             })
             .unwrap();
         (host.join().unwrap(), fcc.join().unwrap())
-    });
-    relay.stop.store(true, Ordering::Relaxed);
-    let (up, down) = relay.thread.join().unwrap();
-    (host, fcc, up, down)
+    })
 }
 
 struct Reference {
@@ -257,7 +349,7 @@ fn assert_undisturbed(host: &mut HilSummary, fcc: &FccReport, clean: &Reference)
 fn replayed_reordered_and_flooded_datagrams_without_a_key_are_refused_by_cycle() {
     let loaded = scenario();
     let clean = reference(&loaded);
-    let (mut host, fcc, up, down) = attacked_session(&loaded, None);
+    let (mut host, fcc, up, down) = attacked_session(&loaded, Keying::None, Attack::Mixed);
     // 100 replayed, 1 reordered, 5 × 42 flood datagrams each way.
     assert_eq!((up.injected, down.injected), (311, 311));
     eprintln!("fcc: {}\nhost: {}", fcc.timing, host.timing);
@@ -281,7 +373,7 @@ fn with_a_session_key_every_injected_datagram_is_refused_by_the_transport() {
     let loaded = scenario();
     let clean = reference(&loaded);
     let key = LinkKey::new(&[0x3c; 32]).unwrap();
-    let (mut host, fcc, up, down) = attacked_session(&loaded, Some(&key));
+    let (mut host, fcc, up, down) = attacked_session(&loaded, Keying::Sealed(&key), Attack::Mixed);
     assert_eq!((up.injected, down.injected), (311, 311));
     assert_undisturbed(&mut host, &fcc, &clean);
     for (side, timing, injected) in [("fcc", &fcc.timing, up), ("host", &host.timing, down)] {
@@ -303,6 +395,48 @@ fn with_a_session_key_every_injected_datagram_is_refused_by_the_transport() {
         assert_eq!(timing.frames.link_fault_cycles, 0, "{side}");
         eprintln!("authenticated, {side} side: {udp:?}");
     }
+}
+
+/// The replay CAN frames alone cannot refuse: cycles 100..200 again at 356..456, each with
+/// the code of the cycle it lands in and just ahead of that cycle's own frames. Without a key
+/// the ends take it for the cycle's data (this is what the next test's key is for: the test can
+/// fail); with the key the session authenticates each cycle and computes the clean run's
+/// results while refusing every replayed frame.
+#[test]
+fn a_replay_aligned_on_the_message_code_is_taken_without_a_key_and_refused_by_cycle_authentication()
+{
+    let loaded = scenario();
+    let clean = reference(&loaded);
+    let (_, fcc, up, down) = attacked_session(&loaded, Keying::None, Attack::Aligned);
+    assert_eq!((up.injected, down.injected), (100, 100));
+    assert_ne!(
+        fcc.outputs_digest, clean.outputs_digest,
+        "without a key the aligned replay reached the FCC as the cycles' own data"
+    );
+    let key = LinkKey::new(&[0x5e; 32]).unwrap();
+    let (mut host, fcc, up, down) =
+        attacked_session(&loaded, Keying::PerCycle(&key), Attack::Aligned);
+    assert_eq!((up.injected, down.injected), (100, 100));
+    eprintln!(
+        "cycle-authenticated: fcc {:?}\nhost {:?}",
+        fcc.timing.frames, host.timing.frames
+    );
+    assert_undisturbed(&mut host, &fcc, &clean);
+    for (side, frames) in [("fcc", &fcc.timing.frames), ("host", &host.timing.frames)] {
+        // Every replayed frame that differs from the genuine one, and each replayed
+        // authenticator; no cycle lost.
+        assert!(frames.unauthenticated >= 100 * 10, "{side}: {frames:?}");
+        assert_eq!(frames.unverified_cycles, 0, "{side}: {frames:?}");
+    }
+    // One authenticator a cycle each way, in the bus load.
+    let other = |t: &hil_bridge::runtime::report::TimingReport| {
+        t.bus_load
+            .classes
+            .iter()
+            .find(|c| c.class == "other")
+            .map_or(0.0, |c| c.frames_per_cycle)
+    };
+    assert!(other(&fcc.timing) >= 2.0, "{:?}", fcc.timing.bus_load);
 }
 
 /// The two binaries, the FCC reading the key from `--link-key-file` and the aircraft from

@@ -1,7 +1,7 @@
 //! The command line and the files of a HIL session, shared by both binaries (`fcc-hil` here,
 //! `ftc hil` in the host): the bus, mode and budget arguments mapped onto
 //! `hil_bridge::runtime` (which knows no argument parser), opening the bus the arguments name
-//! (with the UDP link's session key from a file or the environment, never the command line),
+//! (with the link's session key from a file or the environment, never the command line),
 //! reading a budget file, writing a report whole, the exit code of a budget exceeded.
 
 use std::net::ToSocketAddrs;
@@ -16,7 +16,7 @@ use hil_bridge::transport::socketcan::SocketCanTransport;
 use hil_bridge::transport::udp::UdpTransport;
 use hil_bridge::wire::sealed::{LinkKey, Sender};
 
-/// The environment variable that holds the UDP link's session key (hex) when no
+/// The environment variable that holds the link's session key (hex) when no
 /// `--link-key-file` is given.
 pub const LINK_KEY_ENV: &str = "FTC_LINK_KEY";
 
@@ -96,9 +96,10 @@ pub struct BusArgs {
     /// UDP: this side's address and the peer's (for example 127.0.0.1:47001 127.0.0.1:47002).
     #[arg(long, num_args = 2, value_names = ["LOCAL", "PEER"], required_unless_present = "can")]
     pub udp: Option<Vec<String>>,
-    /// UDP: a file holding the session key both ends share, 16 to 64 bytes in hex (else the
-    /// FTC_LINK_KEY environment variable; with neither the link is unauthenticated).
-    #[arg(long, value_name = "PATH", requires = "udp")]
+    /// A file holding the session key both ends share, 16 to 64 bytes in hex (else the
+    /// FTC_LINK_KEY environment variable; with neither the link is unauthenticated). UDP seals
+    /// every datagram under it; CAN closes every cycle with an authenticator frame.
+    #[arg(long, value_name = "PATH")]
     pub link_key_file: Option<PathBuf>,
 }
 
@@ -109,7 +110,7 @@ fn parse_link_key(text: &str, origin: &str) -> Result<LinkKey, InputError> {
     LinkKey::new(&bytes).map_err(|e| InputError::new(format!("{origin}: {e}")))
 }
 
-/// The UDP link's session key: from `--link-key-file`, else from [`LINK_KEY_ENV`], else none.
+/// The link's session key: from `--link-key-file`, else from [`LINK_KEY_ENV`], else none.
 pub fn link_key(bus: &BusArgs) -> Result<Option<LinkKey>, InputError> {
     if let Some(path) = &bus.link_key_file {
         let origin = format!("--link-key-file {}", path.display());
@@ -155,9 +156,14 @@ pub fn with_bus<R>(
 ) -> anyhow::Result<R> {
     match (&bus.can, &bus.udp) {
         (Some(iface), _) => {
+            let key = link_key(bus)?;
             let port = SocketCanTransport::open(iface)
                 .map_err(|e| anyhow::anyhow!("cannot open SocketCAN interface {iface}: {e}"))?;
-            session.run(port)
+            match key {
+                // CAN frames carry no MAC: the session authenticates each cycle instead.
+                Some(key) => session.run(port.with_cycle_key(key)),
+                None => session.run(port),
+            }
         }
         (None, Some(addresses)) => {
             let (Some(local), Some(peer)) = (addresses.first(), addresses.get(1)) else {

@@ -38,6 +38,7 @@ use ftc_scenario::{cycle_time_s, cycles_of, FalseAlarm, FaultAssessment, FaultSu
 use ftc_scenario::{LoadedScenario, Scenario};
 use hil_bridge::cycle::FCC_INPUT_FRAMES;
 use hil_bridge::runtime::clock::{now_ns, Schedule};
+use hil_bridge::runtime::gate::is_authenticator;
 use hil_bridge::runtime::interrupt::{Interrupt, Interruption};
 use hil_bridge::runtime::link::{BusPort, Link};
 use hil_bridge::runtime::recorded::{FrameLog, LogTarget, Recorded};
@@ -254,6 +255,12 @@ impl SessionSide for OnBus<'_> {
             }
             link.wait_until(next_announce.min(give_up_ns));
             while let Some(frame) = link.pop() {
+                if is_authenticator(&frame) {
+                    // The first cycle is not authenticated (`hil_bridge::runtime::gate`).
+                    self.side.meter.count(&frame);
+                    self.handshake.push(frame);
+                    continue;
+                }
                 // The first measurement frame names the first cycle; the rest of the handshake
                 // is taken for it.
                 let code = Repr::parse(&frame)
@@ -326,6 +333,10 @@ impl SessionSide for OnBus<'_> {
         self.interrupt
             .as_ref()
             .is_some_and(|i| i.received().is_some())
+    }
+
+    fn refused_unseen(&mut self, frames: u32) {
+        self.side.node.refused_unseen(frames);
     }
 
     fn frame_counters(&self) -> FrameCounters {

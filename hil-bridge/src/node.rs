@@ -20,7 +20,8 @@
 //! cycles are counted ([`FccNode::link_fault_cycles`]). The refused frames themselves change
 //! nothing the core reads: the FDD runs on exactly the frames of the cycle that did arrive,
 //! so bus traffic alone never isolates an actuator. (An actuator whose own frames the bus
-//! stops bringing is the FDD's to judge by its signal timeout.)
+//! stops bringing is the FDD's to judge by its signal timeout; all of them at once are one
+//! common cause, which the FDD blames on no actuator.)
 
 use fcc::inputs::PerInput;
 use fcc::time::Instant;
@@ -88,6 +89,8 @@ pub struct FccNode {
     period_us: u64,
     last_measurements: Option<MeasurementCycle>,
     link: LinkMonitor,
+    // Frames refused before the assembler saw them (a keyed session's cycle authentication).
+    refused_unseen: u32,
 }
 
 impl FccNode {
@@ -100,6 +103,7 @@ impl FccNode {
             period_us: 1_000_000 / u64::from(config.rate_hz.max(1)),
             last_measurements: None,
             link: LinkMonitor::default(),
+            refused_unseen: 0,
         })
     }
 
@@ -107,6 +111,12 @@ impl FccNode {
     /// one went out, so before the aircraft could have sent it: refused unseen and counted.
     pub fn refuse_early(&mut self, frame: &Frame) {
         self.assembler.refuse_early(frame);
+    }
+
+    /// Frames of the aircraft's refused before they reached this node (by a keyed session's
+    /// cycle authentication): they count towards a link fault as the assembler's refusals do.
+    pub fn refused_unseen(&mut self, frames: u32) {
+        self.refused_unseen = self.refused_unseen.saturating_add(frames);
     }
 
     /// Step 1 of cycle `k`: one frame from the aircraft, taken only if it is of cycle `k`.
@@ -121,7 +131,12 @@ impl FccNode {
         let now = Instant::of_step(k, self.period_us);
         let outputs = self.fcc.step(now, &measured.inputs());
         let counter = k as u8;
-        let link_fault = self.link.end_cycle(self.assembler.rejected().refused());
+        let refused = self
+            .assembler
+            .rejected()
+            .refused()
+            .saturating_add(self.refused_unseen);
+        let link_fault = self.link.end_cycle(refused);
         let health = if outputs.status.degraded || link_fault {
             NodeState::Degraded
         } else {

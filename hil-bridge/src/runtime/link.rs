@@ -33,11 +33,14 @@ use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
 use super::clock::now_ns;
 use crate::transport::udp::{UdpCounters, UdpTransport};
 use crate::transport::{poll_frames, send_cycle, RxQueue, SendReport};
+use crate::wire::sealed::LinkKey;
 use crate::wire::{Frame, Repr};
 
-/// Frames the receive queue holds: four cycles of the whole bus (30 frames a cycle) plus
-/// room for injected frames.
-pub const QUEUE_CAPACITY: usize = 128;
+/// Frames the receive queue holds: 27 cycles of the whole bus (37 frames a cycle), so that a
+/// session thread the host stalls for a few cycles while an attacker copies every frame (the
+/// vcan guest's aligned replay overflowed 128 in 24 and 30 frames on the two sides) loses none of the genuine
+/// ones. 16 KiB.
+pub const QUEUE_CAPACITY: usize = 1024;
 
 /// Frames one drain moves at most, so the port is never held long.
 pub const DRAIN_BATCH: u32 = 64;
@@ -72,12 +75,22 @@ pub trait BusPort: Can<Frame = Frame> + Send + Sized + 'static {
     fn udp_counters(&self) -> Option<UdpCounters> {
         None
     }
+
+    /// The key the session authenticates its cycles under ([`super::gate`]): a port whose
+    /// frames carry no MAC of their own (CAN) and that was given a session key; `None` else.
+    fn cycle_key(&self) -> Option<&LinkKey> {
+        None
+    }
 }
 
 #[cfg(feature = "socketcan")]
 impl BusPort for crate::transport::socketcan::SocketCanTransport {
     fn wait_handle(&self) -> io::Result<OwnedFd> {
         self.socket().as_fd().try_clone_to_owned()
+    }
+
+    fn cycle_key(&self) -> Option<&LinkKey> {
+        crate::transport::socketcan::SocketCanTransport::cycle_key(self)
     }
 }
 
@@ -122,12 +135,16 @@ impl<P> Shared<P> {
         if cycle == 0 {
             return true;
         }
+        let near = |counter: u8| {
+            let code = cycle as u8;
+            code.wrapping_sub(counter) <= CYCLE_SLACK || counter.wrapping_sub(code) <= CYCLE_SLACK
+        };
+        // An authenticator is no table message, but carries its cycle's code in byte 0.
+        if super::gate::is_authenticator(frame) {
+            return near(frame.raw_data()[0]);
+        }
         match Repr::parse(frame) {
-            Ok(repr) => {
-                let code = cycle as u8;
-                code.wrapping_sub(repr.counter) <= CYCLE_SLACK
-                    || repr.counter.wrapping_sub(code) <= CYCLE_SLACK
-            }
+            Ok(repr) => near(repr.counter),
             Err(_) => self.queue.len() < QUEUE_CAPACITY / 2,
         }
     }

@@ -14,6 +14,8 @@
 //!   ([`session::SessionSide`]): pacing (lockstep or real time), the wait for the partner's
 //!   frames, the deadline checks and the report.
 //! - [`recorded`]: a session side with a candump frame log of everything it sends and takes.
+//! - [`gate`]: with a session key on a bus whose frames carry no MAC (CAN), each cycle closed by
+//!   an authenticator frame, and the partner's frames held until it verifies them.
 //! - [`interrupt`]: SIGINT and SIGTERM as a flag a run polls once a cycle, so that it stops
 //!   at a cycle's end and closes what it recorded whole.
 //!
@@ -24,6 +26,7 @@
 use serde::{Deserialize, Serialize};
 
 pub mod clock;
+pub mod gate;
 pub mod interrupt;
 pub mod link;
 pub mod recorded;

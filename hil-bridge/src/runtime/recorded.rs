@@ -180,6 +180,10 @@ impl<S: SessionSide> SessionSide for Recorded<'_, S> {
         self.side.stop_requested()
     }
 
+    fn refused_unseen(&mut self, frames: u32) {
+        self.side.refused_unseen(frames);
+    }
+
     fn frame_counters(&self) -> FrameCounters {
         self.side.frame_counters()
     }

@@ -38,6 +38,7 @@ use std::string::String;
 use std::vec::Vec;
 
 use super::clock::{now_ns, sleep_until_ns, Schedule};
+use super::gate::{is_authenticator, sender_of, CycleGate, Decision};
 use super::link::{BusPort, Link};
 use super::report::{Budget, TimingReport};
 use super::timing::{BusLoadMeter, DeadlineMonitor, FrameCounters, Samples};
@@ -231,6 +232,10 @@ pub trait SessionSide {
         false
     }
 
+    /// Frames the cycle authentication refused before the side saw them ([`super::gate`]),
+    /// `frames` more since the last call: for the side's link monitoring. Nothing, by default.
+    fn refused_unseen(&mut self, _frames: u32) {}
+
     /// The assemblers' frame counters.
     fn frame_counters(&self) -> FrameCounters;
 
@@ -256,12 +261,14 @@ pub fn run<S: SessionSide, P: BusPort>(
     config: &SessionConfig,
 ) -> Result<Outcome, SessionError> {
     let period_ns = Schedule::period_ns_at(config.rate_hz);
+    let cycle_key = port.cycle_key().cloned();
     let mut link = Link::start(port).map_err(SessionError::Link)?;
     let start = side.start(&mut link, config.mode)?;
     let mut schedule = Schedule::new(start.release0_ns, period_ns);
     let mut progress = Progress {
         have: start.have,
         last_frame_ns: start.last_frame_ns,
+        gate: cycle_key.map(|key| CycleGate::new(key, sender_of(S::ROLE), start.first_cycle)),
     };
     let mut figures = Figures::new(period_ns);
     let mut ended_early = false;
@@ -286,11 +293,11 @@ pub fn run<S: SessionSide, P: BusPort>(
                 }
             };
         if S::ROLE == Role::Aircraft {
-            refuse_early(&link, side, k);
+            refuse_early(&link, side, k, &mut progress);
         }
         let frames = side.transmit();
         let sent_ns = now_ns();
-        figures.send(&link, &frames);
+        figures.send(&link, &mut progress, k, frames);
         let answered_ns = match S::ROLE {
             Role::Fcc => None,
             Role::Aircraft => {
@@ -315,9 +322,9 @@ pub fn run<S: SessionSide, P: BusPort>(
         let frames = side.step(k);
         if S::ROLE == Role::Fcc {
             // Before the commands go out: nothing queued now can answer them.
-            refuse_early(&link, side, k + 1);
+            refuse_early(&link, side, k + 1, &mut progress);
         }
-        figures.send(&link, &frames);
+        figures.send(&link, &mut progress, k, frames);
         let times = CycleTimes {
             release_ns,
             start_ns,
@@ -329,7 +336,7 @@ pub fn run<S: SessionSide, P: BusPort>(
         progress.have = MessageMask::EMPTY;
         j += 1;
     }
-    let timing = figures.report(side, &link, config, start.origin_ns);
+    let timing = figures.report(side, &link, config, start.origin_ns, progress.gate.as_ref());
     Ok(Outcome {
         timing,
         ended_early,
@@ -337,10 +344,43 @@ pub fn run<S: SessionSide, P: BusPort>(
     })
 }
 
-/// The partner's messages of the cycle so far, and when a frame was last taken.
+/// The partner's messages of the cycle so far, when a frame was last taken, and the cycle
+/// authentication of a session with a key.
 struct Progress {
     have: MessageMask,
     last_frame_ns: u64,
+    gate: Option<CycleGate>,
+}
+
+impl Progress {
+    /// Hands `frame` to the side for cycle `k`, through the gate if there is one.
+    fn deliver<S: SessionSide>(&mut self, side: &mut S, frame: &Frame, k: u64) {
+        let Some(gate) = self.gate.as_mut() else {
+            self.note(side.receive(frame, k));
+            return;
+        };
+        let refused_before = gate.counters().refused_frames;
+        let decision = gate.offer(frame, k);
+        let refused = gate.counters().refused_frames - refused_before;
+        if refused > 0 {
+            side.refused_unseen(u32::try_from(refused).unwrap_or(u32::MAX));
+        }
+        match decision {
+            Decision::Pass => self.note(side.receive(frame, k)),
+            Decision::Held => {}
+            Decision::Release(frames) => {
+                for frame in &frames {
+                    self.note(side.receive(frame, k));
+                }
+            }
+        }
+    }
+
+    fn note(&mut self, message: Option<Message>) {
+        if let Some(message) = message {
+            self.have = self.have.with(message);
+        }
+    }
 }
 
 enum Release {
@@ -397,9 +437,7 @@ fn take<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, k: u64, progre
     let mut any = false;
     while let Some(frame) = link.pop() {
         any = true;
-        if let Some(message) = side.receive(&frame, k) {
-            progress.have = progress.have.with(message);
-        }
+        progress.deliver(side, &frame, k);
     }
     if any {
         progress.last_frame_ns = now_ns();
@@ -410,16 +448,29 @@ fn take<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, k: u64, progre
 /// measurements of `next`, the FCC's commands of the cycle before): a frame with `next`'s
 /// code is refused early, the rest taken for `next` as usual (none of them can complete one
 /// of `next`'s messages: only a frame with its code can).
-fn refuse_early<S: SessionSide, P: BusPort>(link: &Link<P>, side: &mut S, next: u64) {
+fn refuse_early<S: SessionSide, P: BusPort>(
+    link: &Link<P>,
+    side: &mut S,
+    next: u64,
+    progress: &mut Progress,
+) {
     link.expect_cycle(next);
     // What the kernel holds now counts as queued now, whether or not the receive thread has
     // run since it came.
     link.drain_now();
     while let Some(frame) = link.pop() {
-        if Repr::parse(&frame).is_ok_and(|repr| repr.counter == next as u8) {
+        let claims_next = if is_authenticator(&frame) {
+            frame.raw_data()[0] == next as u8
+        } else {
+            Repr::parse(&frame).is_ok_and(|repr| repr.counter == next as u8)
+        };
+        if claims_next {
             side.refuse_early(&frame);
         } else {
-            let _ = side.receive(&frame, next);
+            // Nothing but a frame with `next`'s code can complete one of its messages.
+            let have = progress.have;
+            progress.deliver(side, &frame, next);
+            progress.have = have;
         }
     }
 }
@@ -490,10 +541,26 @@ impl Figures {
         }
     }
 
-    fn send<P: BusPort>(&mut self, link: &Link<P>, frames: &[Frame]) {
-        if !frames.is_empty() {
-            self.transmit_failed += u64::from(link.send(frames).failed);
+    /// Sends this side's burst of cycle `k`, closed by its authenticator in a session with a
+    /// key.
+    fn send<P: BusPort>(
+        &mut self,
+        link: &Link<P>,
+        progress: &mut Progress,
+        k: u64,
+        mut frames: Vec<Frame>,
+    ) {
+        if frames.is_empty() {
+            return;
         }
+        if let Some(gate) = progress.gate.as_mut() {
+            // In identifier order, as the receiving gate expects (and a CAN controller sends
+            // what is pending).
+            frames.sort_by_key(Frame::id);
+            let authenticator = gate.seal(k, &frames);
+            frames.push(authenticator);
+        }
+        self.transmit_failed += u64::from(link.send(&frames).failed);
     }
 
     fn record(&mut self, mode: Mode, role: Role, t: &CycleTimes) {
@@ -518,9 +585,17 @@ impl Figures {
         link: &Link<P>,
         config: &SessionConfig,
         origin_ns: u64,
+        gate: Option<&CycleGate>,
     ) -> TimingReport {
         let wall_ns = now_ns().saturating_sub(origin_ns);
         let mut frames = side.frame_counters();
+        let mut meter = *side.meter();
+        if let Some(gate) = gate {
+            let counters = gate.counters();
+            frames.unauthenticated = counters.refused_frames + counters.refused_authenticators;
+            frames.unverified_cycles = counters.unverified_cycles;
+            meter.add(gate.meter());
+        }
         frames.queue_overflows = u64::from(link.overflows());
         frames.receive_errors = u64::from(link.receive_errors());
         frames.filtered = u64::from(link.filtered());
@@ -546,7 +621,7 @@ impl Figures {
             deadlines,
             incomplete_cycles: self.incomplete,
             frames,
-            bus_load: side.meter().report(self.cycles, config.rate_hz),
+            bus_load: meter.report(self.cycles, config.rate_hz),
             udp: link.with_port(BusPort::udp_counters),
             budget: None,
         };

@@ -299,6 +299,16 @@ impl BusLoadMeter {
         }
     }
 
+    /// Adds what `other` counted.
+    pub fn add(&mut self, other: &BusLoadMeter) {
+        for (mine, theirs) in self.frames.iter_mut().zip(other.frames) {
+            *mine += theirs;
+        }
+        for (mine, theirs) in self.bits.iter_mut().zip(other.bits) {
+            *mine += theirs;
+        }
+    }
+
     /// The load over `cycles` cycles at `rate_hz`, against `hil_bridge::bus_load`.
     pub fn report(&self, cycles: u64, rate_hz: u32) -> BusLoadReport {
         let expected = bus_load(rate_hz, BUS_BITRATE);
@@ -369,6 +379,13 @@ pub struct FrameCounters {
     /// held rather than blaming the actuators whose frames the bus did not bring.
     #[serde(default)]
     pub link_fault_cycles: u64,
+    /// Frames and authenticators the cycle authentication of a keyed CAN session refused
+    /// (`hil_bridge::runtime::gate`): replayed, forged, or of a cycle that did not verify.
+    #[serde(default)]
+    pub unauthenticated: u64,
+    /// Cycles of a keyed CAN session whose frames no authenticator verified (lost whole).
+    #[serde(default)]
+    pub unverified_cycles: u64,
     /// Frames dropped because the receive queue was full.
     pub queue_overflows: u64,
     /// Frames the receive thread dropped before the queue: message codes far from the running

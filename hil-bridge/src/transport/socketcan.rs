@@ -13,6 +13,7 @@ use std::time::{Duration, Instant};
 use embedded_can::nb::Can;
 use socketcan::{CanFrame, CanSocket, ShouldRetry, Socket};
 
+use crate::wire::sealed::LinkKey;
 use crate::wire::Frame;
 
 /// A transport error: the socket's I/O error kind.
@@ -38,6 +39,7 @@ impl std::error::Error for SocketCanError {}
 pub struct SocketCanTransport {
     socket: CanSocket,
     skipped: u32,
+    cycle_key: Option<LinkKey>,
 }
 
 impl SocketCanTransport {
@@ -45,7 +47,23 @@ impl SocketCanTransport {
     pub fn open(interface: &str) -> io::Result<SocketCanTransport> {
         let socket = CanSocket::open(interface)?;
         socket.set_nonblocking(true)?;
-        Ok(SocketCanTransport { socket, skipped: 0 })
+        Ok(SocketCanTransport {
+            socket,
+            skipped: 0,
+            cycle_key: None,
+        })
+    }
+
+    /// The transport whose sessions authenticate every cycle under `key`
+    /// ([`crate::runtime::gate`]): CAN frames carry no MAC, so the tag covers the cycle.
+    pub fn with_cycle_key(mut self, key: LinkKey) -> SocketCanTransport {
+        self.cycle_key = Some(key);
+        self
+    }
+
+    /// The session key cycles are authenticated under, if any.
+    pub fn cycle_key(&self) -> Option<&LinkKey> {
+        self.cycle_key.as_ref()
     }
 
     /// The socket, for options such as filters.

@@ -113,7 +113,7 @@ impl LinkKey {
             .map_err(|_| KeyLengthError(bytes.len()))
     }
 
-    fn mac(&self) -> HmacSha256 {
+    pub(crate) fn mac(&self) -> HmacSha256 {
         // HMAC takes a key of any length; the length was checked when the key was made.
         <HmacSha256 as KeyInit>::new_from_slice(&self.0)
             .unwrap_or_else(|_| <HmacSha256 as KeyInit>::new(&Default::default()))
