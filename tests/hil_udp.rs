@@ -214,18 +214,22 @@ fn lockstep_over_udp_is_bit_identical_to_the_in_process_run() {
     assert!((load.fraction - load.expected_fraction).abs() < 1e-12);
 }
 
-/// The FCC's port with one actuator node silent: every frame of one feedback message goes
+/// The FCC's port with actuator nodes silent: every frame of the feedback messages `ids` goes
 /// through a `FaultInjector` that drops all it receives.
 struct SilentFeedback {
     port: UdpTransport,
-    id: u16,
+    ids: std::ops::RangeInclusive<u16>,
     loop_in: MemoryPort<'static, 64>,
     injector: FaultInjector<MemoryPort<'static, 64>>,
     dropped: Arc<AtomicU32>,
 }
 
 impl SilentFeedback {
-    fn new(port: UdpTransport, id: u16, dropped: Arc<AtomicU32>) -> Self {
+    fn new(
+        port: UdpTransport,
+        ids: std::ops::RangeInclusive<u16>,
+        dropped: Arc<AtomicU32>,
+    ) -> Self {
         let bus: &'static MemoryBus<64> = Box::leak(Box::new(MemoryBus::new()));
         let (loop_in, loop_out) = bus.split();
         let config = FaultConfig {
@@ -234,7 +238,7 @@ impl SilentFeedback {
         };
         SilentFeedback {
             port,
-            id,
+            ids,
             loop_in,
             injector: FaultInjector::new(loop_out, config, 11),
             dropped,
@@ -253,7 +257,7 @@ impl Can for SilentFeedback {
     fn receive(&mut self) -> nb::Result<Frame, Self::Error> {
         loop {
             let frame = self.port.receive()?;
-            if frame.id() != self.id {
+            if !self.ids.contains(&frame.id()) {
                 return Ok(frame);
             }
             let _ = self.loop_in.transmit(&frame);
@@ -284,7 +288,7 @@ fn a_silent_feedback_node_is_isolated_by_the_fcc_over_the_bus() {
     let (fcc_port, host_port) = udp_pair();
     let dropped = Arc::new(AtomicU32::new(0));
     // ACT_POS_1 (id 311): the positions of inputs 3, 4 and 5.
-    let silent = SilentFeedback::new(fcc_port, 311, Arc::clone(&dropped));
+    let silent = SilentFeedback::new(fcc_port, 311..=311, Arc::clone(&dropped));
     let (host, fcc) = session(&loaded, silent, host_port);
     assert_eq!(dropped.load(Ordering::Relaxed), 600);
     let silenced: Vec<&str> = fcc::inputs::Input::ALL[3..6]
@@ -313,6 +317,29 @@ fn a_silent_feedback_node_is_isolated_by_the_fcc_over_the_bus() {
     assert_eq!(alarms.len(), 3, "{alarms:?}");
     // Every cycle lacked the message and still ran: only the first waited for it.
     assert_eq!(fcc.timing.incomplete_cycles, 600);
+}
+
+/// Every position frame silent (ACT_POS_0..7): one common cause, the feedback path, not 24
+/// failed actuators. The FCC isolates none and flies every cycle.
+#[test]
+fn all_feedback_silent_is_a_common_cause_and_isolates_no_actuator() {
+    let _turn = ports_in_turn();
+    let loaded = fig7(6.0, false);
+    let (fcc_port, host_port) = udp_pair();
+    let dropped = Arc::new(AtomicU32::new(0));
+    let silent = SilentFeedback::new(fcc_port, 310..=317, Arc::clone(&dropped));
+    let (host, fcc) = session(&loaded, silent, host_port);
+    assert_eq!(dropped.load(Ordering::Relaxed), 8 * 600);
+    let failed: Vec<&str> = host
+        .bus_fault_states
+        .iter()
+        .filter(|e| e.state != "healthy")
+        .map(|e| e.input.as_str())
+        .collect();
+    assert!(failed.is_empty(), "{failed:?}");
+    assert!(fcc.false_alarms.is_empty(), "{:?}", fcc.false_alarms);
+    assert_eq!(fcc.timing.cycles, 600);
+    assert!(!fcc.ended_early);
 }
 
 /// What the two binaries left of a session over UDP on 127.0.0.1.

@@ -10,6 +10,8 @@
 //!
 //! A position that is missing (NaN) holds its channel's evaluation. Missing for longer than the
 //! signal timeout, it counts as a fault indication: a silent actuator node is a failed actuator.
+//! More than half the positions missing in one cycle is one common cause instead (the bus, the
+//! feedback path): while it lasts no channel's lost signal counts ([`FddSystem::feedback_lost`]).
 //! So does a surface's oscillation counted by its [`OscillationMonitor`]. A surface identified
 //! as oscillating is passivated (its actuator's damping mode, which the FCC commands): its
 //! identification is kept and it stays excluded, since the damped surface no longer shows
@@ -99,6 +101,7 @@ pub struct FddSystem {
     signatures: Option<(SignatureMatrix, heapless::Vec<usize, 32>)>,
     decision: DecisionVector,
     isolation: Isolation,
+    feedback_lost: bool,
 }
 
 impl FddSystem {
@@ -188,6 +191,7 @@ impl FddSystem {
             signatures,
             decision: DecisionVector::NONE,
             isolation: Isolation::NoFault,
+            feedback_lost: false,
         })
     }
 
@@ -206,6 +210,12 @@ impl FddSystem {
     /// [`Input::ALL`]; unmonitored entries are ignored).
     pub fn observe(&mut self, now: Instant, positions: &PerInput<f32>) -> &[ChannelStatus] {
         let mut decision = DecisionVector::NONE;
+        let missing_now = self
+            .channels
+            .iter()
+            .filter(|channel| !positions[channel.input].is_finite())
+            .count();
+        self.feedback_lost = missing_now > self.channels.len() / 2;
         for (k, (channel, status)) in self.channels.iter_mut().zip(&mut self.status).enumerate() {
             let measured = positions[channel.input];
             if measured.is_finite() {
@@ -229,7 +239,11 @@ impl FddSystem {
                 beyond(residual, bound)
             };
             let theta = channel.evaluator.update(evaluated);
-            status.signal_lost = channel.missing_samples > channel.timeout_samples;
+            // More than half the positions gone in one cycle is the bus or the feedback path,
+            // one common cause: no actuator is blamed for it (each channel holds, as a
+            // position missing for less than the timeout does).
+            status.signal_lost =
+                !self.feedback_lost && channel.missing_samples > channel.timeout_samples;
             status.oscillating = channel
                 .oscillation
                 .as_mut()
@@ -261,6 +275,12 @@ impl FddSystem {
             supervise(channel, status, now, positions);
         }
         &self.status
+    }
+
+    /// True if the last [`FddSystem::observe`] lacked more than half the positions: a common
+    /// cause (the bus, the feedback path), for which no channel's lost signal counts.
+    pub fn feedback_lost(&self) -> bool {
+        self.feedback_lost
     }
 
     /// Phase 2 of a cycle: the commands u_k sent this cycle (indexed like [`Input::ALL`]).
@@ -637,6 +657,41 @@ mod tests {
             fdd.observe(Instant::of_step(k as u64, PERIOD_US), &PerInput::splat(*g));
             fdd.commit(&PerInput::splat(*g));
         }
+    }
+
+    #[test]
+    fn positions_lost_all_at_once_are_one_common_cause_and_blame_no_actuator() {
+        let mut fdd = FddSystem::new(&FddConfig::standard(TS)).unwrap();
+        let commands = PerInput::splat(0f32);
+        let mut positions = PerInput::splat(0f32);
+        for k in 0..20u64 {
+            fdd.observe(Instant::of_step(k, PERIOD_US), &positions);
+            fdd.commit(&commands);
+        }
+        // One second without any position: ten times the signal timeout.
+        for k in 20..120u64 {
+            fdd.observe(Instant::of_step(k, PERIOD_US), &PerInput::splat(f32::NAN));
+            fdd.commit(&commands);
+            assert!(fdd.feedback_lost());
+        }
+        assert!(fdd
+            .status()
+            .iter()
+            .all(|s| !s.signal_lost && !s.state.excluded()));
+        // Back, all but the stabilizer's: that one alone is missing, and is isolated.
+        positions[Input::Stabilizer] = f32::NAN;
+        for k in 120..150u64 {
+            fdd.observe(Instant::of_step(k, PERIOD_US), &positions);
+            fdd.commit(&commands);
+        }
+        assert!(!fdd.feedback_lost());
+        let excluded: heapless::Vec<Input, 24> = fdd
+            .status()
+            .iter()
+            .filter(|s| s.state.excluded())
+            .map(|s| s.input)
+            .collect();
+        assert_eq!(excluded.as_slice(), &[Input::Stabilizer]);
     }
 
     #[test]
