@@ -23,8 +23,22 @@ fn scenario(
     hz: f64,
     seconds: f64,
 ) -> String {
+    at_rate(name, 100, initial, input, amplitude, hz, seconds)
+}
+
+/// As [`scenario`], with the FCC at `rate_hz`.
+fn at_rate(
+    name: &str,
+    rate_hz: u32,
+    initial: &str,
+    input: Input,
+    amplitude: f64,
+    hz: f64,
+    seconds: f64,
+) -> String {
     format!(
-        "name = \"{name}\"\nseed = 11\nduration_s = {seconds}\n[initial]\n{initial}\n\
+        "name = \"{name}\"\nseed = 11\nduration_s = {seconds}\nfcc_rate_hz = {rate_hz}\n\
+         [initial]\n{initial}\n\
          [environment]\nturbulence = \"light\"\n\
          [[mission]]\nt_s = 0.0\nheading_deg = 0.0\n[[mission]]\nt_s = 2.0\nheading_deg = 10.0\n\
          [[actuator_fault]]\ninput = \"{}\"\nkind = \"oscillatory\"\nmode = \"liquid\"\n\
@@ -39,21 +53,94 @@ fn scenario(
 /// At 0.5, 2, 8 and 15 Hz, at three flight conditions.
 #[test]
 fn an_oscillation_below_the_energy_threshold_is_detected_within_three_periods() {
-    let cases: Vec<(f64, &str, &str)> = [0.5, 2.0, 8.0, 15.0]
-        .into_iter()
-        .flat_map(|hz| CONDITIONS.iter().map(move |&(c, initial)| (hz, c, initial)))
-        .collect();
+    fly_in_two_threads(&at_every_condition(
+        Input::AileronOuterLeft,
+        0.003,
+        &[0.5, 2.0, 8.0, 15.0],
+    ));
+}
+
+/// A spoiler retracted against its stop oscillates only above it: half-waves, max(0, a·sin).
+/// The left spoilers stay retracted in the right turn the flights make. 0.0055 rad (0.32°):
+/// the half-wave's mean square over the energy evaluator's 0.5 s window, a²/4·0.5 s =
+/// 3.8·10⁻⁶ rad²·s, is below the 4·10⁻⁶ threshold; about the envelope's midline its lobes are
+/// ±a/2, whose samples nearest the crests clear the monitor's 0.1° by three σ up to 15 Hz.
+#[test]
+fn a_spoiler_oscillating_against_its_stop_is_detected_within_three_periods() {
+    fly_in_two_threads(&at_every_condition(
+        Input::SpoilerLeft3,
+        0.0055,
+        &[0.7, 2.0, 8.0, 15.0],
+    ));
+}
+
+/// The small aileron oscillation at FCC rates of 50 and 200 Hz (the monitor's band is 0.5 Hz
+/// to 15 Hz or 0.45 of the rate), at cruise. The position sensors sample at 100 Hz whatever
+/// the FCC's rate (`ftc_host::plant::sensors`), so the samples nearest a crest are within
+/// cos(π f / f_s) of it for f_s the lower of the two rates: the amplitude is 0.003 rad
+/// scaled by that, as the monitor's threshold must be reached by samples.
+#[test]
+fn the_monitor_detects_within_three_periods_at_other_fcc_rates() {
+    let (condition, initial) = CONDITIONS[0];
+    let cases: Vec<Case> = [
+        (50, 0.5),
+        (50, 8.0),
+        (50, 15.0),
+        (200, 0.5),
+        (200, 8.0),
+        (200, 15.0),
+    ]
+    .into_iter()
+    .map(|(rate_hz, hz)| {
+        let sampled_hz = f64::from(rate_hz).min(100.0);
+        Case {
+            rate_hz,
+            input: Input::AileronOuterLeft,
+            amplitude: 0.003 / (std::f64::consts::PI * hz / sampled_hz).cos(),
+            hz,
+            condition,
+            initial,
+        }
+    })
+    .collect();
+    fly_in_two_threads(&cases);
+}
+
+/// One flight of a small oscillation.
+#[derive(Clone, Copy)]
+struct Case {
+    rate_hz: u32,
+    input: Input,
+    amplitude: f64,
+    hz: f64,
+    condition: &'static str,
+    initial: &'static str,
+}
+
+/// `input` oscillating by `amplitude` at each of `frequencies`, at every flight condition,
+/// with the FCC at 100 Hz.
+fn at_every_condition(input: Input, amplitude: f64, frequencies: &[f64]) -> Vec<Case> {
+    frequencies
+        .iter()
+        .flat_map(|&hz| {
+            CONDITIONS.iter().map(move |&(condition, initial)| Case {
+                rate_hz: 100,
+                input,
+                amplitude,
+                hz,
+                condition,
+                initial,
+            })
+        })
+        .collect()
+}
+
+/// Flies `cases` on two threads; fails with every case that failed.
+fn fly_in_two_threads(cases: &[Case]) {
     let failures: Vec<String> = std::thread::scope(|scope| {
         let handles: Vec<_> = cases
             .chunks(cases.len().div_ceil(2))
-            .map(|chunk| {
-                scope.spawn(move || {
-                    chunk
-                        .iter()
-                        .flat_map(|&(hz, condition, initial)| small(hz, condition, initial))
-                        .collect::<Vec<_>>()
-                })
-            })
+            .map(|chunk| scope.spawn(move || chunk.iter().flat_map(small).collect::<Vec<_>>()))
             .collect();
         handles
             .into_iter()
@@ -63,17 +150,18 @@ fn an_oscillation_below_the_energy_threshold_is_detected_within_three_periods() 
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// One flight of the small oscillation at `hz` and `condition`: what failed, if anything.
-fn small(hz: f64, condition: &str, initial: &str) -> Vec<String> {
-    let seconds = T_ON_S + 3.0 / hz + 2.0;
-    let text = scenario(
-        "ofc-small",
-        initial,
-        Input::AileronOuterLeft,
-        0.003,
+/// One flight of `case`: what failed, if anything.
+fn small(case: &Case) -> Vec<String> {
+    let Case {
+        rate_hz,
+        input,
+        amplitude,
         hz,
-        seconds,
-    );
+        condition,
+        initial,
+    } = *case;
+    let seconds = T_ON_S + 3.0 / hz + 2.0;
+    let text = at_rate("ofc-small", rate_hz, initial, input, amplitude, hz, seconds);
     let loaded = from_text(&text, "ofc-small").unwrap();
     let options = RunOptions {
         skip_reference: true,
@@ -82,8 +170,8 @@ fn small(hz: f64, condition: &str, initial: &str) -> Vec<String> {
     let s = run_scenario(&loaded, &options).unwrap().summary;
     let f = &s.faults[0];
     let periods = f.t_detect.map(|t| (t - f.t_on) * hz);
-    println!("{condition}, {hz} Hz: detected after {periods:?} periods");
-    let case = format!("{condition}, {hz} Hz");
+    let case = format!("{} at {condition}, {hz} Hz, FCC {rate_hz} Hz", input.name());
+    println!("{case}: detected after {periods:?} periods");
     let mut failures = Vec::new();
     if periods.is_none_or(|p| p > 3.0) {
         failures.push(format!("{case}: detected after {periods:?} periods"));

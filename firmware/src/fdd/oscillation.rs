@@ -4,12 +4,16 @@
 //! evaluator, each surface channel counts the residual's oscillations and indicates a fault
 //! once it has seen enough of them, whatever their frequency.
 //!
-//! The residual r_k of eq. (9) is first washed out by a first-order high-pass at a fifth of
-//! the lowest monitored frequency, r̃_k = a·(r̃_{k−1} + r_k − r_{k−1}), a = τ/(τ + Ts),
-//! τ = 1/(2π f_c): a solid oscillation about a position away from the command, or a stuck
-//! surface's offset, leaves a mean the counter must not need to cross (the offset decays with
-//! τ ≈ 1.6 s at f_c = 0.1 Hz; the energy evaluator sees such a fault at once anyway), while
-//! the washout passes 0.5 Hz at 98 % of its amplitude.
+//! The residual r_k of eq. (9) is first centred on the midline of its envelope,
+//! r̃_k = r_k − (h_k + l_k)/2, where the upper envelope h follows every new high at once and
+//! otherwise sinks by A·f_min·Ts a sample (the amplitude threshold A over one period of the
+//! lowest monitored frequency), and the lower envelope l mirrors it. Why a midline and not a
+//! mean: a surface oscillating against its stop (a spoiler at rest retracted) shows only the
+//! half-waves on the free side; their mean is a/π and settles through any mean filter slowly,
+//! while the midline is a/2 after the first crest, so both half-waves' lobes reach ±a/2. A
+//! solid oscillation about a position away from the command is centred as fast; a stuck
+//! surface's offset is one lobe (the lower envelope rises to it at the sinking rate, and the
+//! residual never falls A below the midline again).
 //!
 //! A *lobe* is a stretch of r̃ of one sign, with hysteresis: the sign changes only when r̃
 //! passes ∓A/2 (half the amplitude threshold A), so noise about a zero crossing never splits
@@ -19,12 +23,14 @@
 //! that does not count, or a lobe that lasts too long, sets the count back to zero. The
 //! channel is *oscillating* while the count is at least N ([`OscillationConfig::half_periods`]).
 //!
-//! Why N = 5 detects within 3 periods: the fault's first lobe counts once it reaches A, a
-//! quarter period at most after onset for an oscillation of amplitude A; each further lobe a
-//! half period later; the fifth at most 2.25 periods after onset. A lobe that began before the
-//! fault (noise never reaches A/2, so only after a lobe has expired) is dropped at expiry, so
-//! the fault's first lobe starts fresh. An oscillation stops being indicated one lobe length
-//! after it ends.
+//! Why N = 5 detects within 3 periods: a lobe counts once it reaches A, a quarter period at
+//! most after it begins; each further lobe a half period later. The fault's first lobe is
+//! centred against the envelope of the noise before it (the midline moves up with the crest),
+//! so it counts only for an amplitude of 2A or more; below that the count starts with the
+//! second lobe, and the fifth counts at most 2.75 periods after onset. A lobe that began before
+//! the fault (noise never reaches A/2, so only after a lobe has expired) is dropped at expiry,
+//! so the fault's first lobe starts fresh. An oscillation stops being indicated one lobe length
+//! after it ends. A half-wave oscillation of amplitude a counts once a/2 ≥ A.
 
 use serde::{Deserialize, Serialize};
 
@@ -108,12 +114,12 @@ impl OscillationConfig {
 pub struct OscillationMonitor {
     threshold: f32,
     hysteresis: f32,
-    washout: f32,
+    sink: f32,
     longest_lobe: u32,
     shortest_lobe: u32,
     needed: u8,
-    last_residual: f32,
-    filtered: f32,
+    // The envelope (upper, lower), from the first finite residual on.
+    envelope: Option<(f32, f32)>,
     sign: i8,
     lobe_samples: u32,
     lobe_reached: bool,
@@ -123,19 +129,16 @@ pub struct OscillationMonitor {
 impl OscillationMonitor {
     /// The counter `config` declares at sample time `ts_s` (validated by the caller).
     pub fn new(config: &OscillationConfig, ts_s: f32) -> Self {
-        let cutoff_hz = config.min_frequency_hz / 5.0;
-        let tau = 1.0 / (2.0 * core::f32::consts::PI * cutoff_hz);
         let half_period = |hz: f32| 0.5 / (hz * ts_s);
         Self {
             threshold: config.amplitude_rad,
             hysteresis: 0.5 * config.amplitude_rad,
-            washout: tau / (tau + ts_s),
+            sink: config.amplitude_rad * config.min_frequency_hz * ts_s,
             // Both in range: the band is validated against the sample time.
             longest_lobe: libm::ceilf(1.25 * half_period(config.min_frequency_hz)) as u32,
             shortest_lobe: libm::floorf(0.5 * half_period(config.max_frequency_hz)) as u32,
             needed: config.half_periods,
-            last_residual: 0.0,
-            filtered: 0.0,
+            envelope: None,
             sign: 0,
             lobe_samples: 0,
             lobe_reached: false,
@@ -149,9 +152,15 @@ impl OscillationMonitor {
         if !residual.is_finite() {
             return self.oscillating();
         }
-        self.filtered = self.washout * (self.filtered + residual - self.last_residual);
-        self.last_residual = residual;
-        let r = self.filtered;
+        let (high, low) = match self.envelope {
+            None => (residual, residual),
+            Some((high, low)) => (
+                residual.max(high - self.sink),
+                residual.min(low + self.sink),
+            ),
+        };
+        self.envelope = Some((high, low));
+        let r = residual - 0.5 * (high + low);
         let switched =
             (r > self.hysteresis && self.sign <= 0) || (r < -self.hysteresis && self.sign >= 0);
         if switched {
@@ -240,17 +249,8 @@ mod tests {
                         let k = detection_samples(rate, hz, amplitude, offset, SIGMA, seed)
                             .unwrap_or(u32::MAX);
                         let periods = k as f32 / rate * hz;
-                        // An offset decays through the washout (τ = 1/(2π·0.1 Hz)) until the
-                        // lobes on its far side reach −A with the sampled amplitude, by the same
-                        // three σ: τ·ln(offset / (amplitude·cos(π f/fs) − A − 3σ)).
-                        let tau = 1.0 / (2.0 * core::f32::consts::PI * 0.1);
-                        let reach = amplitude * libm::cosf(core::f32::consts::PI * hz / rate);
-                        let decay_s = if offset == 0.0 {
-                            0.0
-                        } else {
-                            tau * libm::logf(offset / (reach - a - 3.0 * SIGMA))
-                        };
-                        let bound = 3.0 + decay_s * hz;
+                        // Solid about an offset too: the midline follows the first crest.
+                        let bound = 3.0;
                         assert!(
                             periods <= bound,
                             "{rate} Hz FCC, {hz} Hz, {amplitude} rad about {offset}: \
@@ -264,8 +264,11 @@ mod tests {
 
     #[test]
     fn counting_by_hand_five_lobes_of_a_square_wave() {
-        // 100 Hz, a square wave of ±2A with half period 10 samples (5 Hz): lobes count on
-        // their first sample, so the fifth counts at sample 40.
+        // 100 Hz, a square wave of ±2A with half period 10 samples (5 Hz). The envelope starts
+        // at the first sample (+2A), so the first half period is centred on itself and is no
+        // lobe; from sample 10 the midline is the square's centre (the upper envelope has sunk
+        // by 10·A·0.5 Hz·Ts = 0.05 A) and every half period counts on its first sample: the
+        // fifth at sample 50, nine by sample 99.
         let ts = 0.01;
         let config = OscillationConfig::standard(ts);
         let mut monitor = OscillationMonitor::new(&config, ts);
@@ -277,9 +280,39 @@ mod tests {
                 first = Some(k);
             }
         }
-        // The washout lets a square wave's lobes sag by 1 - e^(-10 Ts / τ) ≈ 6 %: still above A.
-        assert_eq!(first, Some(40));
-        assert_eq!(monitor.count(), 10);
+        assert_eq!(first, Some(50));
+        assert_eq!(monitor.count(), 9);
+    }
+
+    #[test]
+    fn a_half_wave_against_a_stop_is_counted_from_twice_the_threshold() {
+        // A spoiler retracted against its stop shows only the half-waves above it:
+        // max(0, a·sin 2π f t). Its lobes about the midline are ±a/2.
+        let ts = 0.01;
+        let config = OscillationConfig::standard(ts);
+        let a = config.amplitude_rad;
+        for hz in [0.7f32, 2.0, 8.0, 15.0] {
+            for (amplitude, counts) in [(2.2 * a, true), (1.6 * a, false)] {
+                let mut monitor = OscillationMonitor::new(&config, ts);
+                let mut noise = Noise(3);
+                for _ in 0..300 {
+                    assert!(!monitor.update(noise.next(SIGMA)));
+                }
+                let detected = (0..(10.0 / ts) as u32).find(|&k| {
+                    let t = k as f32 * ts;
+                    let wave = amplitude * libm::sinf(2.0 * core::f32::consts::PI * hz * t);
+                    monitor.update(wave.max(0.0) + noise.next(SIGMA))
+                });
+                match (counts, detected) {
+                    (true, Some(k)) => {
+                        let periods = k as f32 * ts * hz;
+                        assert!(periods <= 3.0, "{hz} Hz, {amplitude}: {periods} periods");
+                    }
+                    (false, None) => {}
+                    _ => panic!("{hz} Hz, {amplitude}: detected at {detected:?}"),
+                }
+            }
+        }
     }
 
     #[test]
