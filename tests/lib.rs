@@ -36,3 +36,63 @@ pub const FLIGHT_CONDITIONS: [(&str, &str); 3] = [
     ),
     ("high", "altitude_m = 12000.0\nairspeed_mps = 250.0"),
 ];
+
+/// Runs `command` to its end, its standard output and error captured; killed, and the test
+/// failed, if it runs past `limit`.
+pub fn output_within(
+    command: &mut std::process::Command,
+    limit: std::time::Duration,
+) -> std::process::Output {
+    use std::process::Stdio;
+    let mut child = command
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{command:?}: {e}"));
+    // The pipes are read on their own threads so that a chatty child never blocks on them.
+    let mut stdout = child.stdout.take().expect("piped");
+    let mut stderr = child.stderr.take().expect("piped");
+    let out = std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut stdout, &mut bytes).map(|_| bytes)
+    });
+    let err = std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut stderr, &mut bytes).map(|_| bytes)
+    });
+    let until = std::time::Instant::now() + limit;
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("the child's status") {
+            break status;
+        }
+        if std::time::Instant::now() > until {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{command:?} ran past {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    std::process::Output {
+        status,
+        stdout: out.join().expect("stdout reader").unwrap_or_default(),
+        stderr: err.join().expect("stderr reader").unwrap_or_default(),
+    }
+}
+
+/// Whether python3 imports `module`. When it does not, a test that needs it fails on CI
+/// (`CI=true`, where `.ci/run` installs it) and is skipped, saying so, elsewhere: the return
+/// is false then.
+pub fn python_module_or_skip(module: &str, test: &str) -> bool {
+    let found = std::process::Command::new("python3")
+        .args(["-c", &format!("import {module}")])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !found {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "{test}: python3 cannot import {module} on CI (`pip install {module}`)"
+        );
+        eprintln!("SKIPPED {test}: python3 cannot import {module} (pip install {module})");
+    }
+    found
+}
