@@ -7,12 +7,13 @@ use std::path::PathBuf;
 use clap::{Args, Subcommand};
 use ftc_scenario::error::InputError;
 
-use crate::replay::{replay, report, ReplayError};
+use crate::replay::{replay, replay_candump, report, ReplayError};
 
 /// `ftc fdd` subcommands.
 #[derive(Debug, Subcommand)]
 pub enum FddCommand {
-    /// Replays recorded commands and actuator positions through an FDD configuration.
+    /// Replays recorded commands and actuator positions through an FDD configuration, from a
+    /// CSV recording (`--input`) or a candump bus log (`--candump`).
     Replay(ReplayArgs),
     /// Writes the standard FDD configuration (all 24 inputs) as a TOML file to start from.
     Standard(StandardArgs),
@@ -25,8 +26,12 @@ pub struct ReplayArgs {
     #[arg(long)]
     pub config: PathBuf,
     /// The recording (CSV: `t`, then `<name>.u` and `<name>.u_ac` per channel).
+    #[arg(long, required_unless_present = "candump", conflicts_with = "candump")]
+    pub input: Option<PathBuf>,
+    /// A candump `-l` bus log (of `ftc run`, `ftc hil` or `fcc-hil` `--candump`): the commands
+    /// and positions decoded from its frames, one cycle per rolling counter.
     #[arg(long)]
-    pub input: PathBuf,
+    pub candump: Option<PathBuf>,
     /// Where to write the residuals, evaluations and decisions (CSV).
     #[arg(long)]
     pub output: PathBuf,
@@ -45,18 +50,26 @@ pub fn run(command: FddCommand) -> anyhow::Result<()> {
     match command {
         FddCommand::Replay(args) => {
             let config = ftc_scenario::fdd_file::load(&args.config)?;
-            let origin = args.input.display().to_string();
-            let input = File::open(&args.input)
-                .map_err(|e| InputError::new(format!("{origin}: cannot open: {e}")))?;
-            let output = File::create(&args.output)
-                .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", args.output.display()))?;
-            let outcome = replay(
-                &config,
-                BufReader::new(input),
-                BufWriter::new(output),
-                &origin,
-            )
-            .map_err(|e| match e {
+            let (path, from_bus) = match (&args.input, &args.candump) {
+                (_, Some(candump)) => (candump, true),
+                (Some(input), None) => (input, false),
+                (None, None) => anyhow::bail!("--input or --candump is needed"),
+            };
+            let origin = path.display().to_string();
+            let input = BufReader::new(
+                File::open(path)
+                    .map_err(|e| InputError::new(format!("{origin}: cannot open: {e}")))?,
+            );
+            let output =
+                BufWriter::new(File::create(&args.output).map_err(|e| {
+                    anyhow::anyhow!("{}: cannot create: {e}", args.output.display())
+                })?);
+            let replayed = if from_bus {
+                replay_candump(&config, input, output, &origin)
+            } else {
+                replay(&config, input, output, &origin)
+            };
+            let outcome = replayed.map_err(|e| match e {
                 ReplayError::Input(e) => anyhow::Error::new(e),
                 other => anyhow::Error::new(other),
             })?;

@@ -1,4 +1,5 @@
-//! Offline replay of recorded actuator data through the FDD system (`ftc fdd replay`).
+//! Offline replay of recorded actuator data through the FDD system (`ftc fdd replay`), from a
+//! CSV recording (here) or a bus log ([`bus_log`]), both through one [`ReplaySink`].
 //!
 //! Input CSV: a header row, then one row per FCC sample. Columns: `t` (s), then for each
 //! monitored channel `<name>.u` (the command) and `<name>.u_ac` (the measured position), in any
@@ -16,6 +17,9 @@ use fcc::health::HealthState;
 use fcc::time::Instant;
 
 use ftc_scenario::error::InputError;
+
+pub mod bus_log;
+pub use bus_log::replay_candump;
 
 /// What a replay found, per channel.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +45,80 @@ pub enum ReplayError {
     Output(#[source] std::io::Error),
 }
 
+/// The FDD chain fed one sample at a time, writing each output row as it is computed: what
+/// both recordings (CSV, bus log) are replayed through.
+pub(crate) struct ReplaySink<W: Write> {
+    fdd: FddSystem,
+    writer: csv::Writer<W>,
+    period_us: u64,
+    ever_excluded: Vec<bool>,
+    count: usize,
+    t_start: Option<f64>,
+}
+
+impl<W: Write> ReplaySink<W> {
+    /// The FDD system of `config`, its output's header written to `output`.
+    pub(crate) fn new(config: &FddConfig, output: W, origin: &str) -> Result<Self, ReplayError> {
+        let fdd = FddSystem::new(config).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        let mut writer = csv::Writer::from_writer(output);
+        let mut out_header = vec!["t".to_string()];
+        for c in &config.channels {
+            for field in ["r", "theta", "i", "fault", "state"] {
+                out_header.push(format!("{}.{field}", c.input.name()));
+            }
+        }
+        writer
+            .write_record(&out_header)
+            .map_err(|e| ReplayError::Output(e.into()))?;
+        Ok(ReplaySink {
+            fdd,
+            writer,
+            period_us: (f64::from(config.ts_s) * 1e6).round() as u64,
+            ever_excluded: vec![false; config.channels.len()],
+            count: 0,
+            t_start: None,
+        })
+    }
+
+    /// Samples replayed so far.
+    pub(crate) fn count(&self) -> usize {
+        self.count
+    }
+
+    /// One FCC cycle at recording time `t` (s): each configured channel's sample, in
+    /// configuration order.
+    pub(crate) fn push(&mut self, t: f64, samples: &[ChannelSample]) -> Result<(), ReplayError> {
+        self.t_start.get_or_insert(t);
+        let now = Instant::of_step(self.count as u64, self.period_us);
+        let status = self.fdd.step(now, samples);
+        let mut row = vec![format!("{t}")];
+        for (s, excluded) in status.iter().zip(self.ever_excluded.iter_mut()) {
+            *excluded |= s.state.excluded();
+            row.push(format!("{:e}", s.residual));
+            row.push(format!("{:e}", s.theta));
+            row.push(u8::from(s.decision).to_string());
+            row.push(u8::from(s.state.excluded()).to_string());
+            row.push(s.state.name().to_string());
+        }
+        self.writer
+            .write_record(&row)
+            .map_err(|e| ReplayError::Output(e.into()))?;
+        self.count += 1;
+        Ok(())
+    }
+
+    /// Flushes the output; what the replay found.
+    pub(crate) fn finish(mut self) -> Result<ReplayOutcome, ReplayError> {
+        self.writer.flush().map_err(ReplayError::Output)?;
+        Ok(ReplayOutcome {
+            samples: self.count,
+            t_start: self.t_start.unwrap_or(0.0),
+            channels: self.fdd.status().to_vec(),
+            ever_excluded: self.ever_excluded,
+        })
+    }
+}
+
 /// Replays `input` through the FDD system of `config`, writing the output CSV to `output`.
 pub fn replay(
     config: &FddConfig,
@@ -49,7 +127,7 @@ pub fn replay(
     origin: &str,
 ) -> Result<ReplayOutcome, ReplayError> {
     let at = |line: u64, what: String| InputError::new(format!("{origin}: line {line}: {what}"));
-    let mut fdd = FddSystem::new(config).map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    let mut sink = ReplaySink::new(config, output, origin)?;
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(input);
@@ -73,23 +151,9 @@ pub fn replay(
         ));
     }
 
-    let mut writer = csv::Writer::from_writer(output);
-    let mut out_header = vec!["t".to_string()];
-    for c in &config.channels {
-        for field in ["r", "theta", "i", "fault", "state"] {
-            out_header.push(format!("{}.{field}", c.input.name()));
-        }
-    }
-    writer
-        .write_record(&out_header)
-        .map_err(|e| ReplayError::Output(e.into()))?;
-
     let ts = f64::from(config.ts_s);
-    let period_us = (ts * 1e6).round() as u64;
     let mut samples = vec![ChannelSample::default(); config.channels.len()];
-    let mut ever_excluded = vec![false; config.channels.len()];
     let mut t0: Option<f64> = None;
-    let mut count = 0usize;
     let mut record = csv::StringRecord::new();
     loop {
         let line = reader.position().line();
@@ -108,7 +172,7 @@ pub fn replay(
         };
         let t = number(t_column, "t")?;
         let start = *t0.get_or_insert(t);
-        let expected = start + count as f64 * ts;
+        let expected = start + sink.count() as f64 * ts;
         if !t.is_finite() || (t - expected).abs() > 0.5 * ts {
             return Err(at(
                 line,
@@ -125,28 +189,9 @@ pub fn replay(
             sample.command = number(*u_col, &format!("{name}.u"))? as f32;
             sample.measured = number(*y_col, &format!("{name}.u_ac"))? as f32;
         }
-        let status = fdd.step(Instant::of_step(count as u64, period_us), &samples);
-        let mut row = vec![format!("{t}")];
-        for (s, excluded) in status.iter().zip(ever_excluded.iter_mut()) {
-            *excluded |= s.state.excluded();
-            row.push(format!("{:e}", s.residual));
-            row.push(format!("{:e}", s.theta));
-            row.push(u8::from(s.decision).to_string());
-            row.push(u8::from(s.state.excluded()).to_string());
-            row.push(s.state.name().to_string());
-        }
-        writer
-            .write_record(&row)
-            .map_err(|e| ReplayError::Output(e.into()))?;
-        count += 1;
+        sink.push(t, &samples)?;
     }
-    writer.flush().map_err(ReplayError::Output)?;
-    Ok(ReplayOutcome {
-        samples: count,
-        t_start: t0.unwrap_or(0.0),
-        channels: fdd.status().to_vec(),
-        ever_excluded,
-    })
+    sink.finish()
 }
 
 /// The per-channel report a replay prints: events and identification results, with times on
