@@ -13,16 +13,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use ftc_tests::{binary, output_within, python_module_or_skip};
-
-const SCENARIO: &str = include_str!("../scenarios/fig7-stuck-aileron.toml");
-
-/// The Fig. 7 flight cut to 16 s (the aileron sticks at 12.5 s and is identified before the
-/// end), with the pitch-rate gyro biased from 3 s so the sensor monitor's frames carry a fault.
-pub fn scenario_text() -> String {
-    SCENARIO.replace("duration_s = 70.0", "duration_s = 16.0")
-        + "\n[[sensor_fault]]\nsensor = \"pitch_rate\"\nkind = \"bias\"\nbias = 0.01\nt_on_s = 3.0\n"
-}
+use ftc_tests::{binary, fig7_16s_with_gyro_bias, output_within, python_module_or_skip};
 
 const CYCLES: u64 = 1600;
 
@@ -35,7 +26,7 @@ fn cantools_decodes_the_bus_log_to_the_values_of_log_csv() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let scenario = dir.join("scenario.toml");
-    std::fs::write(&scenario, scenario_text()).unwrap();
+    std::fs::write(&scenario, fig7_16s_with_gyro_bias()).unwrap();
     let candump = dir.join("bus.log");
     let run = output_within(
         Command::new(binary("ftc"))

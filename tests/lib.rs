@@ -96,3 +96,11 @@ pub fn python_module_or_skip(module: &str, test: &str) -> bool {
     }
     found
 }
+
+/// The Fig. 7 flight cut to 16 s (the inner left aileron sticks at 12.5 s and is identified
+/// before the end), with the pitch-rate gyro biased from 3 s so the sensor monitoring has a
+/// fault to report: the flight of issue 22's bus-log and MCAP tests (1,600 cycles at 100 Hz).
+pub fn fig7_16s_with_gyro_bias() -> String {
+    include_str!("../scenarios/fig7-stuck-aileron.toml").replace("duration_s = 70.0", "duration_s = 16.0")
+        + "\n[[sensor_fault]]\nsensor = \"pitch_rate\"\nkind = \"bias\"\nbias = 0.01\nt_on_s = 3.0\n"
+}

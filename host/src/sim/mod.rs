@@ -11,13 +11,14 @@
 //! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
 //!   grow with its length.
 
+pub mod mcap_log;
 mod output;
 mod parquet_log;
 mod run;
 pub mod trace;
 
 pub use parquet_log::{parquet_part_path, GROUPS_PER_FILE};
-pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
+pub use run::{BusFrame, CycleRecord, Direction, Simulation, IN_PROCESS_INTERFACE};
 
 use std::path::PathBuf;
 
@@ -64,27 +65,56 @@ pub enum LogFormat {
     /// `log.parquet`: columnar, compact, for long runs (past 600,000 rows it goes on in
     /// `log-2.parquet`, `log-3.parquet`, ...).
     Parquet,
+    /// `log.mcap`: for Foxglove; the aircraft, the 24 inputs' monitoring, the sensors, the
+    /// cockpit, timing, fault events and every bus frame on typed channels ([`mcap_log`]).
+    Mcap,
 }
 
 enum Log {
     Csv(CsvLog),
     Parquet(output::ParquetLog),
+    Mcap(mcap_log::McapLog),
 }
 
 impl Log {
-    fn create(dir: &std::path::Path, format: LogFormat) -> std::io::Result<Log> {
+    fn create(
+        dir: &std::path::Path,
+        format: LogFormat,
+        scenario: &ftc_scenario::Scenario,
+    ) -> std::io::Result<Log> {
         Ok(match format {
             LogFormat::Csv => Log::Csv(CsvLog::create(&dir.join("log.csv"))?),
             LogFormat::Parquet => {
                 Log::Parquet(output::ParquetLog::create(&dir.join("log.parquet"))?)
             }
+            LogFormat::Mcap => {
+                Log::Mcap(mcap_log::McapLog::create(&dir.join("log.mcap"), scenario)?)
+            }
         })
     }
 
-    fn write(&mut self, record: &run::CycleRecord) -> std::io::Result<()> {
+    fn write(
+        &mut self,
+        record: &run::CycleRecord,
+        extras: &mcap_log::CycleExtras<'_>,
+    ) -> std::io::Result<()> {
         match self {
             Log::Csv(log) => log.write(record),
             Log::Parquet(log) => log.write(record),
+            Log::Mcap(log) => log.write(record, extras),
+        }
+    }
+
+    /// A fault injected at run time: only the MCAP log has a channel for it (the others'
+    /// rows show its effects).
+    fn fault_injected(
+        &mut self,
+        t_s: f64,
+        fault: &ftc_scenario::ActuatorFault,
+    ) -> std::io::Result<()> {
+        match self {
+            Log::Mcap(log) => log.fault_injected(t_s, fault),
+            Log::Csv(_) | Log::Parquet(_) => Ok(()),
         }
     }
 
@@ -92,6 +122,7 @@ impl Log {
         match self {
             Log::Csv(mut log) => log.flush(),
             Log::Parquet(log) => log.finish(),
+            Log::Mcap(log) => log.finish(),
         }
     }
 }
@@ -164,13 +195,16 @@ fn fly(
     let mut log = match &options.out {
         Some(dir) => {
             ftc_scenario::output::prepare_dir(dir, "--out")?;
-            Some(Log::create(dir, options.log_format)?)
+            Some(Log::create(dir, options.log_format, scenario)?)
         }
         None => None,
     };
     if let Some(path) = &options.candump {
         ftc_scenario::output::prepare_file(path, "--candump")?;
         sim.log_frames(ftc_scenario::output::create(path)?);
+    }
+    if matches!(log, Some(Log::Mcap(_))) {
+        sim.keep_cycle_frames();
     }
     // The plotted inputs: the faulty ones, or the inner left aileron of the paper's Fig. 7.
     let plotted = plotted_inputs(&scenario.actuator_fault);
@@ -196,13 +230,18 @@ fn fly(
         }
         for fault in live.handle_requests(sim.aircraft_mut()) {
             assessment.add_fault(&fault);
+            if let Some(log) = log.as_mut() {
+                log.fault_injected(sim.plant().time_s(), &fault)?;
+            }
         }
         if live.paused {
             live.publish(sim.aircraft());
             live.pace();
             continue;
         }
+        let started = std::time::Instant::now();
         let record = *sim.step();
+        let step_wall_us = started.elapsed().as_secs_f64() * 1e6;
         let reference_record = reference.as_mut().map(|r| *r.step());
         assessment.observe(
             record.t_s,
@@ -211,7 +250,12 @@ fn fly(
             reference_record.as_ref().map(|r| &r.plant),
         );
         if let Some(log) = log.as_mut() {
-            log.write(&record)?;
+            let extras = mcap_log::CycleExtras {
+                cycle: sim.cycle() - 1,
+                frames: sim.cycle_frames(),
+                step_wall_us,
+            };
+            log.write(&record, &extras)?;
         }
         if options.out.is_some() {
             for (trace, input) in traces.iter_mut().zip(&plotted) {

@@ -57,6 +57,36 @@ pub struct Simulation {
     record: CycleRecord,
     frames_exchanged: u64,
     frame_log: Option<FrameLog>,
+    /// The last cycle's frames, kept only once [`Simulation::keep_cycle_frames`] asks.
+    cycle_frames: Option<Vec<BusFrame>>,
+}
+
+/// Which way a frame crossed the in-process bus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// Sent by the aircraft's nodes (positions, sensors, cockpit, heartbeats), taken by the FCC.
+    ToFcc,
+    /// Sent by the FCC (commands, status, monitoring, its heartbeat), taken by the aircraft.
+    FromFcc,
+}
+
+impl Direction {
+    /// Its name in logs.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Direction::ToFcc => "to_fcc",
+            Direction::FromFcc => "from_fcc",
+        }
+    }
+}
+
+/// A frame of the last cycle, as it crossed the bus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BusFrame {
+    /// Its way.
+    pub direction: Direction,
+    /// The frame, as received.
+    pub frame: Frame,
 }
 
 /// The interface name of an in-process run's candump log: no CAN interface is involved.
@@ -108,6 +138,7 @@ impl Simulation {
             record,
             frames_exchanged: 0,
             frame_log: None,
+            cycle_frames: None,
         })
     }
 
@@ -118,6 +149,18 @@ impl Simulation {
             writer: CandumpWriter::new(std::io::BufWriter::new(file), IN_PROCESS_INTERFACE),
             error: None,
         });
+    }
+
+    /// Keeps each cycle's frames, as received, for [`Simulation::cycle_frames`] (a cycle's
+    /// worth at a time: the memory does not grow with the run).
+    pub fn keep_cycle_frames(&mut self) {
+        self.cycle_frames = Some(Vec::with_capacity(AIRCRAFT_FRAMES + FCC_FRAMES));
+    }
+
+    /// The last cycle's frames in the order they were received, both directions; empty unless
+    /// [`Simulation::keep_cycle_frames`] was called.
+    pub fn cycle_frames(&self) -> &[BusFrame] {
+        self.cycle_frames.as_deref().unwrap_or(&[])
     }
 
     /// Flushes and closes the frame log, if there is one: the first error writing it, if any.
@@ -191,10 +234,19 @@ impl Simulation {
             // The bus holds more than a cycle: a full queue would be a bug, not a bus fault.
             let _ = aircraft_port.transmit(frame);
         }
+        if let Some(kept) = self.cycle_frames.as_mut() {
+            kept.clear();
+        }
         while let Ok(frame) = fcc_port.receive() {
             let frame: Frame = frame;
             if let Some(log) = self.frame_log.as_mut() {
                 log.write(timestamp_us, &frame);
+            }
+            if let Some(kept) = self.cycle_frames.as_mut() {
+                kept.push(BusFrame {
+                    direction: Direction::ToFcc,
+                    frame,
+                });
             }
             let _ = self.fcc.receive(&frame, self.cycle);
             exchanged += 1;
@@ -208,6 +260,12 @@ impl Simulation {
             let frame: Frame = frame;
             if let Some(log) = self.frame_log.as_mut() {
                 log.write(timestamp_us, &frame);
+            }
+            if let Some(kept) = self.cycle_frames.as_mut() {
+                kept.push(BusFrame {
+                    direction: Direction::FromFcc,
+                    frame,
+                });
             }
             let _ = self.aircraft.node_mut().receive(&frame);
             exchanged += 1;
