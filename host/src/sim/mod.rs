@@ -210,6 +210,7 @@ fn fly(
     let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
     let mut flight = FlightTrace::default();
+    let mut reference_flight = FlightTrace::default();
     let bar = options
         .progress
         .then(|| progress_bar(sim.total_cycles(), &scenario.name));
@@ -262,6 +263,9 @@ fn fly(
                 trace.push(&record, *input);
             }
             flight.push(&record);
+            if let Some(reference) = &reference_record {
+                reference_flight.push(reference);
+            }
         }
         if let Some(bar) = &bar {
             if sim.cycle() % 256 == 0 {
@@ -280,7 +284,8 @@ fn fly(
         if let Some(log) = log.take() {
             log.finish()?;
         }
-        write_outputs(dir, &summary, &plotted, &traces, &flight)?;
+        let twin = reference.is_some().then_some(&reference_flight);
+        write_outputs(dir, &summary, &plotted, &traces, &flight, twin)?;
     }
     Ok(RunOutcome {
         summary,
@@ -310,6 +315,7 @@ fn write_outputs(
     plotted: &[Input],
     traces: &[ChannelTrace],
     flight: &FlightTrace,
+    reference: Option<&FlightTrace>,
 ) -> anyhow::Result<()> {
     output::write_summary(&dir.join("summary.json"), summary)?;
     for (trace, input) in traces.iter().zip(plotted) {
@@ -322,7 +328,28 @@ fn write_outputs(
             &events,
         )?;
     }
-    output::plot_flight(dir, &summary.scenario, flight)
+    let events = flight_events(summary);
+    let plot = output::FlightPlot {
+        flight,
+        reference,
+        events: &events,
+    };
+    output::plot_flight(dir, &summary.scenario, &plot)
+}
+
+/// Every fault's event times for the flight plot, each labelled with its input.
+fn flight_events(summary: &Summary) -> Vec<Event> {
+    let mut events = Vec::new();
+    for input in Input::ALL {
+        for event in events_of(summary, input) {
+            events.push(Event {
+                label: format!("{} {}", input.name(), event.label),
+                t: event.t,
+            });
+        }
+    }
+    events.sort_by(|a, b| a.t.total_cmp(&b.t));
+    events
 }
 
 /// The Fig. 7 event times of the faults on `input`.

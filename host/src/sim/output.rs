@@ -428,25 +428,47 @@ pub fn plot_channel(
     Ok(())
 }
 
-fn draw_flight<DB: DrawingBackend>(
-    root: DrawingArea<DB, plotters::coord::Shift>,
-    title: &str,
-    trace: &FlightTrace,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    root.fill(&WHITE)?;
-    let root = root.titled(title, ("sans-serif", 22))?;
-    let panels = root.split_evenly((5, 1));
-    let (t0, t1) = trace.span_s();
-    let t1 = t1.max(t0 + 1e-3);
-    let series: [(&str, &MinMaxSeries); 5] = [
+/// What `flight.png` draws: the flight, the same flight without its faults (when it was
+/// flown), and the faults' event times.
+#[derive(Clone, Copy, Debug)]
+pub struct FlightPlot<'a> {
+    /// The flight.
+    pub flight: &'a FlightTrace,
+    /// The fault-free twin the summary's deviations are measured against.
+    pub reference: Option<&'a FlightTrace>,
+    /// Every fault's events (t_f,act, t_f,det, ...), labelled with its input.
+    pub events: &'a [Event],
+}
+
+/// The five panels' series of `trace`, with their axis names.
+fn flight_series(trace: &FlightTrace) -> [(&'static str, &MinMaxSeries); 5] {
+    [
         ("bank (deg)", &trace.bank_deg),
         ("pitch (deg)", &trace.pitch_deg),
         ("heading (deg)", &trace.heading_deg),
         ("altitude (m)", &trace.altitude_m),
         ("CAS (m/s)", &trace.cas_mps),
-    ];
-    for (panel, (name, values)) in panels.iter().zip(series) {
-        let (y0, y1) = extent(values.values());
+    ]
+}
+
+fn draw_flight<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    plot: &FlightPlot<'_>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 22))?;
+    let panels = root.split_evenly((5, 1));
+    let (t0, t1) = plot.flight.span_s();
+    let t1 = t1.max(t0 + 1e-3);
+    let twins = plot.reference.map(flight_series);
+    for (k, (panel, (name, values))) in panels.iter().zip(flight_series(plot.flight)).enumerate() {
+        let twin = twins.as_ref().and_then(|t| t.get(k)).map(|(_, s)| *s);
+        let (y0, y1) = extent(
+            values
+                .values()
+                .chain(twin.into_iter().flat_map(MinMaxSeries::values)),
+        );
         let mut chart = ChartBuilder::on(panel)
             .margin(8)
             .x_label_area_size(22)
@@ -457,29 +479,67 @@ fn draw_flight<DB: DrawingBackend>(
             .y_desc(name)
             .label_style(("sans-serif", 12))
             .draw()?;
-        chart.draw_series(LineSeries::new(
-            values.points().map(|p| (p.t, p.v)),
-            BLUE.stroke_width(2),
-        ))?;
+        if let Some(twin) = twin {
+            chart
+                .draw_series(LineSeries::new(
+                    twin.points().map(|p| (p.t, p.v)),
+                    BLACK.mix(0.45).stroke_width(2),
+                ))?
+                .label("without the faults")
+                .legend(|(x, y)| {
+                    PathElement::new([(x, y), (x + 18, y)], BLACK.mix(0.45).stroke_width(2))
+                });
+        }
+        chart
+            .draw_series(LineSeries::new(
+                values.points().map(|p| (p.t, p.v)),
+                BLUE.stroke_width(2),
+            ))?
+            .label("flown")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+        for (n, event) in plot.events.iter().enumerate() {
+            chart.draw_series(std::iter::once(PathElement::new(
+                [(event.t, y0), (event.t, y1)],
+                RED.mix(0.5),
+            )))?;
+            // The labels on the top panel only, staggered as in the Fig. 7 plot.
+            if k == 0 {
+                let height = 0.08 + 0.12 * (n % 6) as f64;
+                chart.draw_series(std::iter::once(Text::new(
+                    event.label.clone(),
+                    (event.t, y1 - height * (y1 - y0)),
+                    ("sans-serif", 12),
+                )))?;
+            }
+        }
+        if k == 0 && twin.is_some() {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 12))
+                .draw()?;
+        }
     }
     root.present()
 }
 
 /// Writes the flight plot as `flight.png` and `flight.svg` in `dir`.
-pub fn plot_flight(dir: &Path, title: &str, trace: &FlightTrace) -> anyhow::Result<()> {
+pub fn plot_flight(dir: &Path, title: &str, plot: &FlightPlot<'_>) -> anyhow::Result<()> {
     ensure_font();
     let png = dir.join("flight.png");
     let svg = dir.join("flight.svg");
     draw_flight(
         BitMapBackend::new(&png, (1200, 1000)).into_drawing_area(),
         title,
-        trace,
+        plot,
     )
     .map_err(|e| anyhow::anyhow!("{}: {e}", png.display()))?;
     draw_flight(
         SVGBackend::new(&svg, (1200, 1000)).into_drawing_area(),
         title,
-        trace,
+        plot,
     )
     .map_err(|e| anyhow::anyhow!("{}: {e}", svg.display()))?;
     Ok(())
@@ -492,6 +552,53 @@ mod tests {
     use ftc_scenario::from_text;
     use parquet::file::reader::{FileReader, SerializedFileReader};
     use parquet::record::RowAccessor;
+
+    #[test]
+    fn the_flight_plot_draws_the_twin_and_every_event_on_every_panel() {
+        let mut flight = FlightTrace::default();
+        let mut twin = FlightTrace::default();
+        let text = "name = \"plot\"\nseed = 1\nduration_s = 0.5\n\
+                    [initial]\naltitude_m = 10000.0\nairspeed_mps = 240.0\n";
+        let loaded = from_text(text, "plot").unwrap();
+        let mut sim = Simulation::new(&loaded).unwrap();
+        while !sim.finished() {
+            let record = *sim.step();
+            flight.push(&record);
+            twin.push(&record);
+        }
+        let events = [
+            Event {
+                label: "rudder t_f,act".into(),
+                t: 0.1,
+            },
+            Event {
+                label: "rudder t_f,det".into(),
+                t: 0.2,
+            },
+        ];
+        let dir = std::env::temp_dir().join(format!("ftc-flight-plot-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let polylines = |plot: &FlightPlot<'_>| {
+            plot_flight(&dir, "t", plot).unwrap();
+            let svg = std::fs::read_to_string(dir.join("flight.svg")).unwrap();
+            (svg.matches("<polyline").count(), svg)
+        };
+        let (alone, svg) = polylines(&FlightPlot {
+            flight: &flight,
+            reference: None,
+            events: &[],
+        });
+        assert!(!svg.contains("without the faults"));
+        let (both, svg) = polylines(&FlightPlot {
+            flight: &flight,
+            reference: Some(&twin),
+            events: &events,
+        });
+        assert!(svg.contains("without the faults") && svg.contains("rudder t_f,det"));
+        // Per panel the twin and both events' lines; two legend samples.
+        assert_eq!(both, alone + 5 * (1 + events.len()) + 2, "{alone} {both}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn parquet_and_csv_logs_hold_every_cycle_with_the_same_values() {
