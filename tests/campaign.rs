@@ -184,6 +184,31 @@ fn an_interrupted_campaign_resumes_and_keeps_its_finished_runs() {
         );
     }
 
+    // The report links the worst runs' plots: flown again, with their twins, as they flew.
+    let records = resumed.records.as_ref().unwrap();
+    let worst = campaign::worst_runs(records);
+    assert_eq!(worst.len(), campaign::WORST_PLOTTED);
+    let deviation = |run: u64| records[run as usize].deviation[0];
+    assert!(worst.windows(2).all(|w| deviation(w[0]) >= deviation(w[1])));
+    assert!(records
+        .iter()
+        .filter(|r| !worst.contains(&r.run))
+        .all(|r| r.deviation[0] <= deviation(worst[2])));
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(report.contains("## The worst runs' plots"), "{report}");
+    for run in &worst {
+        let flown = dir.join(format!("worst/run-{run}"));
+        assert!(
+            report.contains(&format!("(worst/run-{run}/flight.png)")),
+            "{report}"
+        );
+        assert!(flown.join("flight.png").exists() && flown.join("flight.svg").exists());
+        let summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(flown.join("summary.json")).unwrap())
+                .unwrap();
+        assert_eq!(summary["state_hash"], records[*run as usize].state_hash);
+    }
+
     let fresh_dir = scratch("fresh");
     let fresh = campaign::run(&campaign, &fresh_dir, &Plan::default()).unwrap();
     assert_eq!(resumed.metrics.unwrap(), fresh.metrics.unwrap());

@@ -329,6 +329,7 @@ pub fn run(campaign: &Campaign, dir: &Path, plan: &Plan) -> anyhow::Result<Outco
         table::write(&dir.join(plan.shard.file_name()), records, &fingerprint)?;
         if plan.shard == Shard::WHOLE {
             metrics = Some(finish(dir, records, &fingerprint)?);
+            plot_worst(campaign, dir, records)?;
         }
     }
     Ok(Outcome {
@@ -339,6 +340,71 @@ pub fn run(campaign: &Campaign, dir: &Path, plan: &Plan) -> anyhow::Result<Outco
         metrics,
         wall_s,
     })
+}
+
+/// Runs whose plots a whole campaign's report links.
+pub const WORST_PLOTTED: usize = 3;
+
+/// The [`WORST_PLOTTED`] flown runs of the largest bank deviation from their fault-free twin
+/// (ties to the lower run), worst first.
+pub fn worst_runs(records: &[RunRecord]) -> Vec<u64> {
+    let mut flown: Vec<&RunRecord> = records
+        .iter()
+        .filter(|r| r.error.is_empty() && r.deviation[0] > 0.0)
+        .collect();
+    flown.sort_by(|a, b| {
+        b.deviation[0]
+            .total_cmp(&a.deviation[0])
+            .then(a.run.cmp(&b.run))
+    });
+    flown.iter().take(WORST_PLOTTED).map(|r| r.run).collect()
+}
+
+/// Flies the worst runs again with their plots and fault-free twins (`worst/run-N/`: its
+/// summary, `flight.png/svg`, `fdd_<input>.png/svg`) and links them at the end of
+/// `report.md`. A run flies as it did in the campaign (its record's state hash is the
+/// summary's), so the plots are of the run the table counts.
+fn plot_worst(campaign: &Campaign, dir: &Path, records: &[RunRecord]) -> anyhow::Result<()> {
+    use std::fmt::Write as _;
+    let worst = worst_runs(records);
+    if worst.is_empty() {
+        return Ok(());
+    }
+    let mut section = String::from(
+        "\n## The worst runs' plots\n\nBy bank deviation from the fault-free twin, worst first: \
+         each run's flight over its twin with the fault events, and its faulty inputs' Fig. 7 \
+         plots.\n\n| run | bank deviation (deg) | plots |\n|---|---|---|\n",
+    );
+    for run in worst {
+        let index = usize::try_from(run)?;
+        let mut case = campaign.case(index);
+        let (_, loaded) = run_scenario_text(campaign, &mut case)?;
+        let name = format!("worst/run-{run}");
+        let out = dir.join(&name);
+        let options = RunOptions {
+            out: Some(out.clone()),
+            ..RunOptions::default()
+        };
+        let summary = crate::sim::run_scenario(&loaded, &options)?.summary;
+        let mut links = vec![format!("[flight]({name}/flight.png)")];
+        for fault in &summary.faults {
+            let plot = format!("fdd_{}.png", fault.actuator);
+            if out.join(&plot).exists() && !links.iter().any(|l| l.contains(&plot)) {
+                links.push(format!("[{}]({name}/{plot})", fault.actuator));
+            }
+        }
+        let _ = writeln!(
+            section,
+            "| {run} | {:.2} | {} |",
+            summary.max_deviation.bank_deg,
+            links.join(", ")
+        );
+    }
+    let report = dir.join("report.md");
+    let mut text = std::fs::read_to_string(&report)?;
+    text.push_str(&section);
+    ftc_scenario::output::write(&report, text)?;
+    Ok(())
 }
 
 /// Writes `results.parquet`, `metrics.json`, `report.md` and the plots of a whole campaign.
