@@ -73,7 +73,8 @@ pub enum LogFormat {
 enum Log {
     Csv(CsvLog),
     Parquet(output::ParquetLog),
-    Mcap(mcap_log::McapLog),
+    // Boxed: the MCAP writer's state is a kilobyte and a half, the others' a few hundred bytes.
+    Mcap(Box<mcap_log::McapLog>),
 }
 
 impl Log {
@@ -87,9 +88,10 @@ impl Log {
             LogFormat::Parquet => {
                 Log::Parquet(output::ParquetLog::create(&dir.join("log.parquet"))?)
             }
-            LogFormat::Mcap => {
-                Log::Mcap(mcap_log::McapLog::create(&dir.join("log.mcap"), scenario)?)
-            }
+            LogFormat::Mcap => Log::Mcap(Box::new(mcap_log::McapLog::create(
+                &dir.join("log.mcap"),
+                scenario,
+            )?)),
         })
     }
 
