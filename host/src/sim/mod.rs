@@ -10,6 +10,8 @@
 //!   for the cycles it flew, its summary marked interrupted.
 //! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
 //!   grow with its length.
+//! - [`mcap_log`]: `--log mcap`, the run on typed MCAP channels for Foxglove, every bus frame
+//!   with them (the frames as [`Simulation::cycle_frames`] keeps them).
 
 pub mod mcap_log;
 mod output;
