@@ -10,14 +10,17 @@
 //!   for the cycles it flew, its summary marked interrupted.
 //! - [`trace`]: the plotted series, decimated as they are recorded, so a run's memory does not
 //!   grow with its length.
+//! - [`mcap_log`]: `--log mcap`, the run on typed MCAP channels for Foxglove, every bus frame
+//!   with them (the frames as [`Simulation::cycle_frames`] keeps them).
 
+pub mod mcap_log;
 mod output;
 mod parquet_log;
 mod run;
 pub mod trace;
 
 pub use parquet_log::{parquet_part_path, GROUPS_PER_FILE};
-pub use run::{CycleRecord, Simulation, IN_PROCESS_INTERFACE};
+pub use run::{BusFrame, CycleRecord, Direction, Simulation, IN_PROCESS_INTERFACE};
 
 use std::path::PathBuf;
 
@@ -64,27 +67,58 @@ pub enum LogFormat {
     /// `log.parquet`: columnar, compact, for long runs (past 600,000 rows it goes on in
     /// `log-2.parquet`, `log-3.parquet`, ...).
     Parquet,
+    /// `log.mcap`: for Foxglove; the aircraft, the 24 inputs' monitoring, the sensors, the
+    /// cockpit, timing, fault events and every bus frame on typed channels ([`mcap_log`]).
+    Mcap,
 }
 
 enum Log {
     Csv(CsvLog),
     Parquet(output::ParquetLog),
+    // Boxed: the MCAP writer's state is a kilobyte and a half, the others' a few hundred bytes.
+    Mcap(Box<mcap_log::McapLog>),
 }
 
 impl Log {
-    fn create(dir: &std::path::Path, format: LogFormat) -> std::io::Result<Log> {
+    fn create(
+        dir: &std::path::Path,
+        format: LogFormat,
+        scenario: &ftc_scenario::Scenario,
+    ) -> std::io::Result<Log> {
         Ok(match format {
             LogFormat::Csv => Log::Csv(CsvLog::create(&dir.join("log.csv"))?),
             LogFormat::Parquet => {
                 Log::Parquet(output::ParquetLog::create(&dir.join("log.parquet"))?)
             }
+            LogFormat::Mcap => Log::Mcap(Box::new(mcap_log::McapLog::create(
+                &dir.join("log.mcap"),
+                scenario,
+            )?)),
         })
     }
 
-    fn write(&mut self, record: &run::CycleRecord) -> std::io::Result<()> {
+    fn write(
+        &mut self,
+        record: &run::CycleRecord,
+        extras: &mcap_log::CycleExtras<'_>,
+    ) -> std::io::Result<()> {
         match self {
             Log::Csv(log) => log.write(record),
             Log::Parquet(log) => log.write(record),
+            Log::Mcap(log) => log.write(record, extras),
+        }
+    }
+
+    /// A fault injected at run time: only the MCAP log has a channel for it (the others'
+    /// rows show its effects).
+    fn fault_injected(
+        &mut self,
+        t_s: f64,
+        fault: &ftc_scenario::ActuatorFault,
+    ) -> std::io::Result<()> {
+        match self {
+            Log::Mcap(log) => log.fault_injected(t_s, fault),
+            Log::Csv(_) | Log::Parquet(_) => Ok(()),
         }
     }
 
@@ -92,6 +126,7 @@ impl Log {
         match self {
             Log::Csv(mut log) => log.flush(),
             Log::Parquet(log) => log.finish(),
+            Log::Mcap(log) => log.finish(),
         }
     }
 }
@@ -164,7 +199,7 @@ fn fly(
     let mut log = match &options.out {
         Some(dir) => {
             ftc_scenario::output::prepare_dir(dir, "--out")?;
-            Some(Log::create(dir, options.log_format)?)
+            Some(Log::create(dir, options.log_format, scenario)?)
         }
         None => None,
     };
@@ -172,10 +207,14 @@ fn fly(
         ftc_scenario::output::prepare_file(path, "--candump")?;
         sim.log_frames(ftc_scenario::output::create(path)?);
     }
+    if matches!(log, Some(Log::Mcap(_))) {
+        sim.keep_cycle_frames();
+    }
     // The plotted inputs: the faulty ones, or the inner left aileron of the paper's Fig. 7.
     let plotted = plotted_inputs(&scenario.actuator_fault);
     let mut traces = vec![ChannelTrace::default(); plotted.len()];
     let mut flight = FlightTrace::default();
+    let mut reference_flight = FlightTrace::default();
     let bar = options
         .progress
         .then(|| progress_bar(sim.total_cycles(), &scenario.name));
@@ -196,13 +235,18 @@ fn fly(
         }
         for fault in live.handle_requests(sim.aircraft_mut()) {
             assessment.add_fault(&fault);
+            if let Some(log) = log.as_mut() {
+                log.fault_injected(sim.plant().time_s(), &fault)?;
+            }
         }
         if live.paused {
             live.publish(sim.aircraft());
             live.pace();
             continue;
         }
+        let started = std::time::Instant::now();
         let record = *sim.step();
+        let step_wall_us = started.elapsed().as_secs_f64() * 1e6;
         let reference_record = reference.as_mut().map(|r| *r.step());
         assessment.observe(
             record.t_s,
@@ -211,13 +255,21 @@ fn fly(
             reference_record.as_ref().map(|r| &r.plant),
         );
         if let Some(log) = log.as_mut() {
-            log.write(&record)?;
+            let extras = mcap_log::CycleExtras {
+                cycle: sim.cycle() - 1,
+                frames: sim.cycle_frames(),
+                step_wall_us,
+            };
+            log.write(&record, &extras)?;
         }
         if options.out.is_some() {
             for (trace, input) in traces.iter_mut().zip(&plotted) {
                 trace.push(&record, *input);
             }
             flight.push(&record);
+            if let Some(reference) = &reference_record {
+                reference_flight.push(reference);
+            }
         }
         if let Some(bar) = &bar {
             if sim.cycle() % 256 == 0 {
@@ -236,7 +288,8 @@ fn fly(
         if let Some(log) = log.take() {
             log.finish()?;
         }
-        write_outputs(dir, &summary, &plotted, &traces, &flight)?;
+        let twin = reference.is_some().then_some(&reference_flight);
+        write_outputs(dir, &summary, &plotted, &traces, &flight, twin)?;
     }
     Ok(RunOutcome {
         summary,
@@ -266,6 +319,7 @@ fn write_outputs(
     plotted: &[Input],
     traces: &[ChannelTrace],
     flight: &FlightTrace,
+    reference: Option<&FlightTrace>,
 ) -> anyhow::Result<()> {
     output::write_summary(&dir.join("summary.json"), summary)?;
     for (trace, input) in traces.iter().zip(plotted) {
@@ -278,7 +332,28 @@ fn write_outputs(
             &events,
         )?;
     }
-    output::plot_flight(dir, &summary.scenario, flight)
+    let events = flight_events(summary);
+    let plot = output::FlightPlot {
+        flight,
+        reference,
+        events: &events,
+    };
+    output::plot_flight(dir, &summary.scenario, &plot)
+}
+
+/// Every fault's event times for the flight plot, each labelled with its input.
+fn flight_events(summary: &Summary) -> Vec<Event> {
+    let mut events = Vec::new();
+    for input in Input::ALL {
+        for event in events_of(summary, input) {
+            events.push(Event {
+                label: format!("{} {}", input.name(), event.label),
+                t: event.t,
+            });
+        }
+    }
+    events.sort_by(|a, b| a.t.total_cmp(&b.t));
+    events
 }
 
 /// The Fig. 7 event times of the faults on `input`.
