@@ -1,9 +1,49 @@
 //! The small fixed-size linear algebra the control distribution needs: a Cholesky solve of the
-//! symmetric positive definite system `A y = b` of dimension [`crate::control::AXES`].
+//! symmetric positive definite system `A y = b` of dimension [`crate::control::AXES`], in f32
+//! or f64.
 //!
 //! Hand-written rather than taken from a matrix crate because it is a dozen lines of bounded
 //! loops over stack arrays, with no index that can panic: every access goes through `get`, and
 //! a non-positive or non-finite pivot is an answer (`None`), not a crash.
+
+/// The arithmetic [`cholesky_solve`] needs: f32 for the pseudo-inverse, f64 for the WLS
+/// solver's small system (see [`crate::control::distribution::active_set`]).
+pub trait Real:
+    Copy
+    + PartialOrd
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Mul<Output = Self>
+    + core::ops::Div<Output = Self>
+    + core::iter::Sum<Self>
+{
+    /// Zero.
+    const ZERO: Self;
+    /// The square root (libm's, so every target rounds alike).
+    fn sqrt(self) -> Self;
+    /// Neither NaN nor infinite.
+    fn finite(self) -> bool;
+}
+
+impl Real for f32 {
+    const ZERO: f32 = 0.0;
+    fn sqrt(self) -> f32 {
+        libm::sqrtf(self)
+    }
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl Real for f64 {
+    const ZERO: f64 = 0.0;
+    fn sqrt(self) -> f64 {
+        libm::sqrt(self)
+    }
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+}
 
 /// Solves `A y = b` for a symmetric positive definite `A` by Cholesky factorisation
 /// `A = L Lᵀ`, forward and back substitution.
@@ -12,25 +52,29 @@
 /// finite (the matrix is not positive definite to working precision) or the result is not
 /// finite. The work is fixed: N³/6 multiply-adds for the factor, N² for the two solves.
 #[must_use]
-pub fn cholesky_solve<const N: usize>(a: &[[f32; N]; N], b: &[f32; N]) -> Option<[f32; N]> {
-    let mut l = [[0.0_f32; N]; N];
+// `T` is f32 or f64 (the only implementations of the crate-private `Real`): their arithmetic
+// cannot panic, it rounds, overflows to infinity or gives NaN, which the pivot and result
+// checks turn into `None`.
+#[allow(clippy::arithmetic_side_effects)]
+pub fn cholesky_solve<T: Real, const N: usize>(a: &[[T; N]; N], b: &[T; N]) -> Option<[T; N]> {
+    let mut l = [[T::ZERO; N]; N];
     for i in 0..N {
         let row_a = a.get(i)?;
         for j in 0..=i {
             let row_i = *l.get(i)?;
             let row_j = *l.get(j)?;
-            let dot: f32 = row_i
+            let dot: T = row_i
                 .iter()
                 .zip(row_j.iter())
                 .take(j)
-                .map(|(x, y)| x * y)
+                .map(|(x, y)| *x * *y)
                 .sum();
             let sum = *row_a.get(j)? - dot;
             let value = if i == j {
-                if !(sum > 0.0 && sum.is_finite()) {
+                if !(sum > T::ZERO && sum.finite()) {
                     return None;
                 }
-                libm::sqrtf(sum)
+                sum.sqrt()
             } else {
                 sum / *row_j.get(j)?
             };
@@ -38,24 +82,24 @@ pub fn cholesky_solve<const N: usize>(a: &[[f32; N]; N], b: &[f32; N]) -> Option
         }
     }
     // L z = b.
-    let mut z = [0.0_f32; N];
+    let mut z = [T::ZERO; N];
     for i in 0..N {
         let row = l.get(i)?;
-        let dot: f32 = row.iter().zip(z.iter()).take(i).map(|(x, y)| x * y).sum();
+        let dot: T = row.iter().zip(z.iter()).take(i).map(|(x, y)| *x * *y).sum();
         *z.get_mut(i)? = (*b.get(i)? - dot) / *row.get(i)?;
     }
     // Lᵀ y = z, from the last row up.
-    let mut y = [0.0_f32; N];
+    let mut y = [T::ZERO; N];
     for i in (0..N).rev() {
-        let dot: f32 = l
+        let dot: T = l
             .iter()
             .zip(y.iter())
             .skip(i.saturating_add(1))
-            .map(|(row, yk)| row.get(i).copied().unwrap_or(0.0) * yk)
+            .map(|(row, yk)| row.get(i).copied().unwrap_or(T::ZERO) * *yk)
             .sum();
         *y.get_mut(i)? = (*z.get(i)? - dot) / *l.get(i)?.get(i)?;
     }
-    y.iter().all(|v| v.is_finite()).then_some(y)
+    y.iter().all(|v| v.finite()).then_some(y)
 }
 
 #[cfg(test)]

@@ -40,16 +40,24 @@
 //!
 //! This module holds the types, the validation and the cycle's three steps (the boxes from the
 //! roles, the rounds of passes, the unmet demand); `passes.rs` holds the passes themselves.
+//!
+//! Beside it, [`Allocator::Wls`] solves the same boxes to the weighted least-squares optimum
+//! ([`wls`], by the active-set method of [`active_set`]); [`ControlDistribution::with_allocator`]
+//! chooses. The default is the pseudo-inverse.
 
+pub mod active_set;
 mod passes;
 #[cfg(test)]
 #[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)] // tests may index
 pub(crate) mod tests;
+pub mod wls;
 
 use crate::control::effectiveness::{Effectiveness, AXES, PITCH, ROLL, YAW};
 use crate::control::VirtualCommands;
 use crate::inputs::{mean_over, Input, InputKind, PerInput, ACTUATORS};
+use active_set::Bound;
 use passes::{best_of_rounds, residual, Boxes, Candidate};
+pub use wls::{Allocator, WlsConfig};
 
 /// Most redistribution passes a cycle may take.
 pub const MAX_PASSES: usize = 8;
@@ -106,6 +114,8 @@ pub enum DistributionConfigError {
     BadPassCount,
     /// The sample time is not positive and finite.
     BadSampleTime,
+    /// The WLS tuning is not valid ([`WlsConfig::is_valid`]).
+    BadWls,
 }
 
 /// The distribution's tuning, validated by [`ControlDistribution::new`].
@@ -117,6 +127,8 @@ pub struct DistributionConfig {
     pub passes: usize,
     /// FCC sample time (s), which turns the rate limits into a per-cycle box.
     pub sample_time_s: f32,
+    /// The WLS allocator's tuning (read only when it is chosen).
+    pub wls: WlsConfig,
 }
 
 impl DistributionConfig {
@@ -133,6 +145,7 @@ impl DistributionConfig {
             }),
             passes: 6,
             sample_time_s,
+            wls: WlsConfig::default(),
         }
     }
 }
@@ -160,6 +173,9 @@ pub struct ControlDistribution {
     previous: PerInput<f32>,
     /// Position limits (min, max) in force this cycle: inside the actuators' own.
     limits: PerInput<(f32, f32)>,
+    allocator: Allocator,
+    /// The WLS allocator's last working set, its next warm start.
+    working_set: PerInput<Bound>,
 }
 
 /// The actuators' own position limits.
@@ -182,6 +198,9 @@ impl ControlDistribution {
         if !(config.sample_time_s.is_finite() && config.sample_time_s > 0.0) {
             return Err(DistributionConfigError::BadSampleTime);
         }
+        if !config.wls.is_valid() {
+            return Err(DistributionConfigError::BadWls);
+        }
         let mut previous = PerInput::splat(0.0);
         for ((slot, value), spec) in previous.iter_mut().zip(initial).zip(ACTUATORS.iter()) {
             *slot = if value.is_finite() {
@@ -194,7 +213,21 @@ impl ControlDistribution {
             config,
             previous,
             limits: actuator_limits(),
+            allocator: Allocator::default(),
+            working_set: PerInput::splat(Bound::Free),
         })
+    }
+
+    /// The same distribution with `allocator` choosing the commands.
+    #[must_use]
+    pub fn with_allocator(mut self, allocator: Allocator) -> ControlDistribution {
+        self.allocator = allocator;
+        self
+    }
+
+    /// The allocator in use.
+    pub fn allocator(&self) -> Allocator {
+        self.allocator
     }
 
     /// Narrows the position limits from this cycle on to `limits` (min, max per input). A pair
@@ -250,7 +283,10 @@ impl ControlDistribution {
         b: &Effectiveness,
         roles: &PerInput<InputRole>,
     ) -> Allocation {
-        let allocation = self.solve(demand, b, roles);
+        let allocation = match self.allocator {
+            Allocator::Redistributed => self.solve(demand, b, roles),
+            Allocator::Wls => self.solve_wls(demand, b, roles),
+        };
         self.previous = allocation.commands;
         allocation
     }
@@ -273,13 +309,7 @@ impl ControlDistribution {
         roles: &PerInput<InputRole>,
         skip_futile: bool,
     ) -> Allocation {
-        let held = Allocation {
-            commands: self.previous,
-            unmet: *demand,
-            saturated: PerInput::splat(false),
-            passes: 0,
-            solved: false,
-        };
+        let held = self.held(demand);
         if !demand.is_finite() || roles.iter().any(|r| !r.is_finite()) {
             return held;
         }
@@ -301,6 +331,17 @@ impl ControlDistribution {
             saturated,
             passes,
             solved: true,
+        }
+    }
+
+    /// Last cycle's commands held, none of `demand` met: the answer to a failed solve.
+    fn held(&self, demand: &VirtualCommands) -> Allocation {
+        Allocation {
+            commands: self.previous,
+            unmet: *demand,
+            saturated: PerInput::splat(false),
+            passes: 0,
+            solved: false,
         }
     }
 

@@ -63,6 +63,8 @@ fn distribution() -> ControlDistribution {
         config,
         previous: PerInput::splat(f32::NAN),
         limits: actuator_limits(),
+        allocator: Allocator::Redistributed,
+        working_set: PerInput::splat(Bound::Free),
     })
 }
 
@@ -417,4 +419,35 @@ fn the_speed_brake_is_the_mean_of_every_spoiler_in_index_order() {
         .into_iter()
         .filter(|i| i.kind() == InputKind::Spoiler);
     assert!(SPOILERS.iter().copied().eq(spoilers));
+}
+
+#[test]
+fn wls_meets_a_feasible_demand_within_limits_and_warm_starts_in_one_iteration() {
+    let b = Effectiveness::at(&cruise());
+    let d = demand(&b, 0.01, 0.05, 0.005);
+    let mut dist = distribution().with_allocator(Allocator::Wls);
+    let out = run(&mut dist, &d, &b, &nominal_roles(), 300);
+    assert_moments_met(&b, &out.commands, &d, &[], 1e-5);
+    // The total thrust is met; the optimum of these weights takes a little differential
+    // thrust for yaw (w·b of a throttle is 0.3 % of the rudder's), which the pseudo-inverse's
+    // priority round does not.
+    let sum_thrust: f32 = out.commands.0[20..].iter().sum();
+    assert!((sum_thrust - 2.4).abs() < 1e-3, "{sum_thrust}");
+    assert!(out.unmet.throttle_left.abs() < 1e-3 && out.unmet.throttle_right.abs() < 1e-3);
+    // Settled: the last cycle's working set is the optimum's, certified by one solve.
+    assert_eq!(out.passes, 1);
+    // With a surface stuck, its moment is compensated as by the pseudo-inverse.
+    let mut roles = nominal_roles();
+    roles[Input::AileronInnerLeft] = InputRole::Fixed {
+        command: 0.0,
+        position: Some(0.15),
+    };
+    let out = run(&mut dist, &d, &b, &roles, 300);
+    assert_moments_met(
+        &b,
+        &out.commands,
+        &d,
+        &[(Input::AileronInnerLeft, 0.15)],
+        1e-5,
+    );
 }
