@@ -3,11 +3,12 @@
 //!
 //! ```text
 //! fcc-hil --scenario S.toml --can vcan0 --mode lockstep [--rate-hz N] [--fdd F.toml] [--report R.json]
+//!         [--allocation redistributed|wls] [--inner-loop ndi]
 //! fcc-hil --scenario S.toml --udp 127.0.0.1:47002 127.0.0.1:47001 --mode realtime
 //! ```
 //!
-//! The scenario gives the rate, the FDD bank, the duration and the faults the report assesses;
-//! the aircraft, with its cockpit (the pilot's inputs and the modes), is on the bus. At the end
+//! The scenario gives the rate, the FDD bank, the architecture (`[fcc]`), the duration and the
+//! faults the report assesses; the aircraft, with its cockpit (the pilot's inputs and the modes), is on the bus. At the end
 //! it prints its timing and writes its report (JSON) to `--report`. Exit codes: 0, 1 failure
 //! (no aircraft on the bus, I/O), 2 bad input, 3 timing budget exceeded, 130 or 143 stopped by
 //! SIGINT or SIGTERM: the session ends at its cycle, the frame log is closed whole and the
@@ -52,6 +53,12 @@ struct Args {
     /// An FDD configuration file (default: the scenario's, or the standard bank).
     #[arg(long)]
     fdd: Option<PathBuf>,
+    /// The control allocation, `redistributed` or `wls` (default: the scenario's `[fcc]`).
+    #[arg(long, value_parser = ftc_scenario::architecture::parse_allocation)]
+    allocation: Option<fcc::control::distribution::Allocator>,
+    /// The inner loop, `ndi` (default: the scenario's `[fcc]`).
+    #[arg(long, value_parser = ftc_scenario::architecture::parse_inner_loop)]
+    inner_loop: Option<fcc::InnerLoop>,
     /// Where to write the report (JSON).
     #[arg(long)]
     report: Option<PathBuf>,
@@ -98,7 +105,10 @@ fn run(args: &Args) -> anyhow::Result<Ended> {
         lock_memory_for_realtime("fcc-hil");
     }
     let loaded = scenario::load(&args.scenario)?;
-    let loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, args.fdd.as_ref())?;
+    let mut loaded = session_scenario(&loaded, args.rate_hz, args.duration_s, args.fdd.as_ref())?;
+    let architecture = &mut loaded.scenario.fcc;
+    architecture.allocation = args.allocation.unwrap_or(architecture.allocation);
+    architecture.inner_loop = args.inner_loop.unwrap_or(architecture.inner_loop);
     if let Some(path) = &args.report {
         ftc_scenario::output::prepare_file(path, "--report")?;
     }

@@ -59,5 +59,7 @@ pub mod io;
 pub mod replay;
 pub mod time;
 
-pub use computer::{FccConfig, FccConfigError, FlightControlComputer, MAX_RATE_HZ, MIN_RATE_HZ};
+pub use computer::{
+    FccConfig, FccConfigError, FlightControlComputer, InnerLoop, MAX_RATE_HZ, MIN_RATE_HZ,
+};
 pub use io::{FccInputs, FccOutputs, FccStatus, Measurements};

@@ -44,6 +44,9 @@ pub struct Summary {
     pub duration_s: f64,
     /// FCC rate (Hz).
     pub fcc_rate_hz: u32,
+    /// The FCC architecture flown (the scenario's `[fcc]`).
+    #[serde(default)]
+    pub fcc: ftc_scenario::FccArchitecture,
     /// Every scheduled actuator fault.
     pub faults: Vec<FaultSummary>,
     /// Confirmed faults without a cause.
@@ -148,11 +151,12 @@ impl Assessment {
     /// The summary, with the hash of the final state.
     pub fn finish(self, state_hash: u64) -> Summary {
         let scenario = self.faults.scenario();
-        let (name, seed, duration_s, fcc_rate_hz) = (
+        let (name, seed, duration_s, fcc_rate_hz, fcc) = (
             scenario.name.clone(),
             scenario.seed,
             scenario.duration_s,
             scenario.fcc_rate_hz,
+            scenario.fcc,
         );
         let findings = self.faults.finish();
         Summary {
@@ -160,6 +164,7 @@ impl Assessment {
             seed,
             duration_s,
             fcc_rate_hz,
+            fcc,
             faults: findings.faults,
             false_alarms: findings.false_alarms,
             max_deviation: self.deviation,

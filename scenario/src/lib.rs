@@ -7,6 +7,7 @@
 //!
 //! - [`scenario`]: the scenario file, its loading and checking, the session overrides and the
 //!   cycle clock both sides count in;
+//! - [`architecture`]: the `[fcc]` table, which allocation and inner loop fly;
 //! - [`fdd_file`]: the FDD configuration file and its translation into the firmware's
 //!   [`fcc::fdd::FddConfig`];
 //! - [`faults`], [`environment`], [`uncertainty`]: the vocabulary the scenario names (actuator
@@ -22,6 +23,7 @@
 //! Guarantees: a loaded scenario has passed every check a run makes of its values; an error
 //! names the file, and where in it, and what is wrong.
 
+pub mod architecture;
 pub mod assessment;
 pub mod environment;
 pub mod error;
@@ -34,6 +36,7 @@ pub mod scenario;
 pub mod sensor_assessment;
 pub mod uncertainty;
 
+pub use architecture::FccArchitecture;
 pub use assessment::{FalseAlarm, FaultAssessment, FaultFindings, FaultSummary, IdentifiedSummary};
 pub use environment::{DiscreteGust, Environment, TurbulenceSeverity};
 pub use error::{InputError, EXIT_BAD_INPUT};

@@ -9,6 +9,10 @@
 //!                                # at or above 200 Hz (200 at 100 Hz)
 //! # fdd = "fdd.toml"             # an FDD file, relative to this one; default: the standard bank
 //!
+//! # [fcc]                        # the FCC architecture (crate::architecture); default:
+//! # allocation = "wls"           # redistributed | wls
+//! # inner_loop = "ndi"           # ndi
+//!
 //! [initial]
 //! altitude_m = 10000.0
 //! airspeed_mps = 240.0           # true airspeed
@@ -70,6 +74,7 @@ use fcc::fdd::FddConfig;
 use fcc::{FccConfig, FccConfigError};
 use serde::{Deserialize, Serialize};
 
+use crate::architecture::FccArchitecture;
 use crate::environment::Environment;
 use crate::error::InputError;
 use crate::faults::{ActuatorFault, SensorFault};
@@ -165,6 +170,9 @@ pub struct Scenario {
     /// FDD configuration file, relative to the scenario file.
     #[serde(default)]
     pub fdd: Option<PathBuf>,
+    /// The FCC architecture; absent: the redistributed pseudo-inverse and NDI.
+    #[serde(default, skip_serializing_if = "FccArchitecture::is_default")]
+    pub fcc: FccArchitecture,
     /// Initial condition.
     pub initial: Initial,
     /// Environment.
@@ -232,10 +240,12 @@ pub struct LoadedScenario {
 }
 
 impl LoadedScenario {
-    /// The FCC's configuration: the standard one at the scenario's rate, with its FDD bank.
+    /// The FCC's configuration: the standard one at the scenario's rate, with its FDD bank and
+    /// architecture.
     pub fn fcc_config(&self) -> FccConfig {
         let mut config = FccConfig::standard(self.scenario.fcc_rate_hz);
         config.fdd = self.fdd.clone();
+        self.scenario.fcc.apply(&mut config);
         config
     }
 
@@ -572,5 +582,53 @@ mod tests {
             refused.to_string().contains("give --fdd for 150 Hz"),
             "{refused}"
         );
+    }
+}
+
+#[cfg(test)]
+mod architecture_tests {
+    use super::*;
+    use fcc::control::distribution::Allocator;
+
+    fn with(table: &str) -> Result<Scenario, InputError> {
+        let text = format!(
+            "name = \"arch\"\nseed = 1\nduration_s = 1.0\n{table}\n\
+             [initial]\naltitude_m = 3000.0\nairspeed_mps = 150.0\n"
+        );
+        Scenario::parse(&text, "arch.toml")
+    }
+
+    #[test]
+    fn the_fcc_table_reaches_the_fcc_configuration_and_absent_keeps_todays() {
+        let loaded = |scenario: Scenario| LoadedScenario {
+            fdd: FddConfig::standard(scenario.fcc_period_s() as f32),
+            scenario,
+        };
+        let Ok(plain) = with("") else {
+            panic!("a plain file was refused");
+        };
+        assert_eq!(loaded(plain).fcc_config(), FccConfig::standard(100));
+        let Ok(wls) = with("[fcc]\nallocation = \"wls\"\ninner_loop = \"ndi\"") else {
+            panic!("[fcc] was refused");
+        };
+        assert_eq!(loaded(wls).fcc_config().allocation, Allocator::Wls);
+    }
+
+    #[test]
+    fn a_bad_fcc_table_names_the_file_the_key_and_the_names_accepted() {
+        let Err(e) = with("[fcc]\nallocation = \"pseudo\"") else {
+            panic!("an unknown allocation was accepted");
+        };
+        let e = e.to_string();
+        assert!(e.starts_with("arch.toml"), "{e}");
+        assert!(
+            e.contains("unknown variant `pseudo`, expected `redistributed` or `wls`"),
+            "{e}"
+        );
+        assert!(e.contains("allocation = \"pseudo\""), "{e}");
+        let Err(e) = with("[fcc]\nrate = 5") else {
+            panic!("an unknown key was accepted");
+        };
+        assert!(e.to_string().contains("unknown field `rate`"), "{e}");
     }
 }

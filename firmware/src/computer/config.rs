@@ -1,7 +1,7 @@
 //! The FCC's configuration: its rate and every part's tuning in one value, validated once by
 //! [`super::FlightControlComputer::new`] (the rate, and the FDD's sample time against it).
 
-use crate::control::distribution::{DistributionConfig, DistributionConfigError};
+use crate::control::distribution::{Allocator, DistributionConfig, DistributionConfigError};
 use crate::control::ndi::{NdiConfig, NdiConfigError};
 use crate::control::reconfiguration::{ReconfigurationConfig, ReconfigurationConfigError};
 use crate::fdd::{self, FddConfig};
@@ -28,6 +28,16 @@ pub enum FccConfigError {
     Reconfiguration(ReconfigurationConfigError),
 }
 
+/// The inner loop: what turns the outer loops' rate commands into the moments the
+/// distribution allocates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InnerLoop {
+    /// Nonlinear dynamic inversion of the on-board model ([`crate::control::ndi`]).
+    #[default]
+    Ndi,
+}
+
 /// The whole FCC configuration.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FccConfig {
@@ -41,13 +51,17 @@ pub struct FccConfig {
     pub ndi: NdiConfig,
     /// The distribution's weights and passes (its sample time is set from `rate_hz`).
     pub distribution: DistributionConfig,
+    /// The allocator the distribution solves with.
+    pub allocation: Allocator,
+    /// The inner loop.
+    pub inner_loop: InnerLoop,
     /// Re-admission timing.
     pub reconfiguration: ReconfigurationConfig,
 }
 
 impl FccConfig {
     /// The standard configuration at `rate_hz` (the FDD's standard bank, default tuning,
-    /// 0.2 s of tolerated stale data).
+    /// 0.2 s of tolerated stale data, the redistributed pseudo-inverse and NDI).
     pub fn standard(rate_hz: u32) -> FccConfig {
         let ts_s = 1.0 / rate_hz.max(1) as f32;
         FccConfig {
@@ -56,6 +70,8 @@ impl FccConfig {
             fdd: FddConfig::standard(ts_s),
             ndi: NdiConfig::default(),
             distribution: DistributionConfig::default_for(ts_s),
+            allocation: Allocator::default(),
+            inner_loop: InnerLoop::default(),
             reconfiguration: ReconfigurationConfig::default(),
         }
     }

@@ -36,7 +36,7 @@ use crate::health::{FaultType, HealthState};
 use crate::inputs::{mean_over, Input, PerInput};
 use crate::io::{FccInputs, FccOutputs, FccStatus, InputQuality};
 use crate::time::Instant;
-pub use config::{FccConfig, FccConfigError, MAX_RATE_HZ, MIN_RATE_HZ};
+pub use config::{FccConfig, FccConfigError, InnerLoop, MAX_RATE_HZ, MIN_RATE_HZ};
 use validation::InputValidation;
 
 /// The FCC keeps the rudder inside the ratio changer's travel at a calibrated airspeed this
@@ -118,7 +118,8 @@ impl FlightControlComputer {
             },
             &neutral,
         )
-        .map_err(FccConfigError::Distribution)?;
+        .map_err(FccConfigError::Distribution)?
+        .with_allocator(config.allocation);
         let reconfiguration = Reconfiguration::new(config.reconfiguration)
             .map_err(FccConfigError::Reconfiguration)?;
         let status = FccStatus {
@@ -628,6 +629,45 @@ mod tests {
             for (u, spec) in out.commands.iter().zip(ACTUATORS.iter()) {
                 assert!(u.is_finite() && *u >= spec.min && *u <= spec.max);
             }
+        }
+    }
+
+    #[test]
+    fn the_default_architecture_is_the_pseudo_inverse_and_ndi_and_wls_flies_the_same_cruise() {
+        use crate::control::distribution::Allocator;
+        let standard = FccConfig::default();
+        assert_eq!(standard.allocation, Allocator::Redistributed);
+        assert_eq!(standard.inner_loop, InnerLoop::Ndi);
+        let wls = FccConfig {
+            allocation: Allocator::Wls,
+            ..FccConfig::default()
+        };
+        let (Ok(mut a), Ok(mut b)) = (
+            FlightControlComputer::new(&standard),
+            FlightControlComputer::new(&wls),
+        ) else {
+            panic!("refused");
+        };
+        let inputs = cruise_inputs();
+        for k in 1..=100_u64 {
+            let now = Instant::of_step(k, 10_000);
+            let (x, y) = (*a.step(now, &inputs), *b.step(now, &inputs));
+            assert!(!y.status.degraded && y.status.passes >= 1);
+            // The open-loop inputs drive the pitch demand past the elevators (the integrator
+            // grows while the rate never follows): both leave the same roll and pitch unmet to
+            // 1e-3 of the demand, or WLS less (in the first cycles it takes some pitch from the
+            // engines below the centre of gravity while the elevators are at their rate limit).
+            let scale = y.status.demand.pitch_nm.abs().max(1e5);
+            for (wls, pseudo) in [
+                (y.status.unmet.roll_nm, x.status.unmet.roll_nm),
+                (y.status.unmet.pitch_nm, x.status.unmet.pitch_nm),
+            ] {
+                assert!(
+                    wls.abs() <= pseudo.abs() + 1e-3 * scale,
+                    "cycle {k}: {wls} vs {pseudo}"
+                );
+            }
+            assert!(x.commands.iter().all(|u| u.is_finite()));
         }
     }
 }

@@ -213,6 +213,7 @@ impl Campaign {
             fcc_rate_hz: f.fcc_rate_hz,
             plant_rate_hz: f.plant_rate_hz,
             fdd: fdd.map(Path::to_path_buf),
+            fcc: f.fcc,
             initial: case.initial,
             environment: Environment {
                 turbulence: case.turbulence,

@@ -10,6 +10,9 @@
 //! fault_free_fraction = 0.2      # share of runs without a fault (false alarms)
 //! reference = true               # fly each faulty run's fault-free twin (deviations)
 //!
+//! # [fcc]                        # the FCC architecture of every run, as in a scenario file
+//! # allocation = "wls"           # default: redistributed, with inner_loop = "ndi"
+//!
 //! [flight]                       # every range is [low, high], drawn uniformly
 //! altitude_m = [3000.0, 11000.0]
 //! airspeed_mps = [190.0, 250.0]  # true airspeed
@@ -48,7 +51,7 @@ use std::path::PathBuf;
 
 use fcc::inputs::{Input, InputKind};
 use ftc_scenario::error::InputError;
-use ftc_scenario::{Environment, Initial, Scenario, TurbulenceSeverity};
+use ftc_scenario::{Environment, FccArchitecture, Initial, Scenario, TurbulenceSeverity};
 use serde::{Deserialize, Serialize};
 
 /// A closed interval `[low, high]`, drawn uniformly.
@@ -307,6 +310,9 @@ pub struct CampaignFile {
     /// FDD file, relative to the campaign file.
     #[serde(default)]
     pub fdd: Option<PathBuf>,
+    /// The FCC architecture every run flies (`[fcc]`, as in a scenario file).
+    #[serde(default, skip_serializing_if = "FccArchitecture::is_default")]
+    pub fcc: FccArchitecture,
     /// Share of runs without a fault.
     #[serde(default)]
     pub fault_free_fraction: f64,
@@ -492,6 +498,7 @@ impl CampaignFile {
                 fcc_rate_hz: self.fcc_rate_hz,
                 plant_rate_hz: self.plant_rate_hz,
                 fdd: None,
+                fcc: self.fcc,
                 initial: Initial {
                     altitude_m: fl.altitude_m[end],
                     airspeed_mps: fl.airspeed_mps[end],

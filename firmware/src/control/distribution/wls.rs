@@ -17,8 +17,9 @@ use crate::control::effectiveness::{Effectiveness, AXES};
 use crate::control::VirtualCommands;
 use crate::inputs::PerInput;
 
-/// Which allocator distributes the moments.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Which allocator distributes the moments (`redistributed` or `wls` in files).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Allocator {
     /// The redistributed weighted pseudo-inverse with its priority round (the parent module).
     #[default]
