@@ -3,7 +3,8 @@
 //! ```toml
 //! [fcc]
 //! allocation = "wls"          # redistributed (default) | wls
-//! inner_loop = "ndi"          # ndi (default)
+//! inner_loop = "ndi"          # ndi (default) | direct
+//! autothrottle = false        # default true; false: the throttles follow the levers
 //! ```
 //!
 //! The names are the firmware's own ([`fcc::control::distribution::Allocator`],
@@ -18,7 +19,7 @@ use serde::de::IntoDeserializer;
 use serde::{Deserialize, Serialize};
 
 /// The FCC architecture a file asks for.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FccArchitecture {
     /// The control allocation.
@@ -27,6 +28,25 @@ pub struct FccArchitecture {
     /// The inner loop.
     #[serde(default)]
     pub inner_loop: InnerLoop,
+    /// The autothrottle holds the mission's airspeed in the normal laws (the direct law has
+    /// none); false: the throttles follow the levers.
+    #[serde(default = "on")]
+    pub autothrottle: bool,
+}
+
+fn on() -> bool {
+    true
+}
+
+impl Default for FccArchitecture {
+    /// The redistributed pseudo-inverse, NDI, the autothrottle on.
+    fn default() -> FccArchitecture {
+        FccArchitecture {
+            allocation: Allocator::default(),
+            inner_loop: InnerLoop::default(),
+            autothrottle: true,
+        }
+    }
 }
 
 impl FccArchitecture {
@@ -40,15 +60,24 @@ impl FccArchitecture {
     pub fn apply(&self, config: &mut FccConfig) {
         config.allocation = self.allocation;
         config.inner_loop = self.inner_loop;
+        config.autothrottle = self.autothrottle;
     }
 
-    /// A short label for reports: `redistributed+ndi`, `wls+ndi`.
+    /// A short label for reports: `redistributed+ndi`, `wls+ndi`, `direct`, with
+    /// `+manual-thrust` when the autothrottle is off.
     pub fn label(&self) -> String {
-        format!(
-            "{}+{}",
-            name_of(&self.allocation),
-            name_of(&self.inner_loop)
-        )
+        let mut label = match self.inner_loop {
+            InnerLoop::Direct => name_of(&self.inner_loop),
+            _ => format!(
+                "{}+{}",
+                name_of(&self.allocation),
+                name_of(&self.inner_loop)
+            ),
+        };
+        if !self.autothrottle && self.inner_loop != InnerLoop::Direct {
+            label.push_str("+manual-thrust");
+        }
+        label
     }
 }
 
@@ -100,7 +129,7 @@ mod tests {
             parse("[fcc]\nallocation = \"wls\"\n"),
             Ok(FccArchitecture {
                 allocation: Allocator::Wls,
-                inner_loop: InnerLoop::Ndi,
+                ..FccArchitecture::default()
             })
         );
         let default = FccArchitecture::default();
@@ -111,6 +140,16 @@ mod tests {
             .unwrap_or_default()
             .apply(&mut config);
         assert_eq!(config.allocation, Allocator::Wls);
+        let direct =
+            parse("[fcc]\ninner_loop = \"direct\"\nautothrottle = false").unwrap_or_default();
+        assert_eq!(direct.label(), "direct");
+        direct.apply(&mut config);
+        assert_eq!(
+            (config.inner_loop, config.autothrottle),
+            (InnerLoop::Direct, false)
+        );
+        let manual = parse("[fcc]\nautothrottle = false").unwrap_or_default();
+        assert_eq!(manual.label(), "redistributed+ndi+manual-thrust");
     }
 
     #[test]
@@ -119,7 +158,10 @@ mod tests {
             panic!("accepted a misspelt key");
         };
         assert!(e.contains("unknown field `alocation`"), "{e}");
-        assert!(e.contains("expected `allocation` or `inner_loop`"), "{e}");
+        assert!(
+            e.contains("expected one of `allocation`, `inner_loop`, `autothrottle`"),
+            "{e}"
+        );
         let Err(e) = parse("[fcc]\nallocation = \"qp\"\n") else {
             panic!("accepted an unknown allocation");
         };

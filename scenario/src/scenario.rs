@@ -11,7 +11,8 @@
 //!
 //! # [fcc]                        # the FCC architecture (crate::architecture); default:
 //! # allocation = "wls"           # redistributed | wls
-//! # inner_loop = "ndi"           # ndi
+//! # inner_loop = "ndi"           # ndi | direct
+//! # autothrottle = true          # false: the throttles follow the levers
 //!
 //! [initial]
 //! altitude_m = 10000.0

@@ -1,6 +1,7 @@
 //! The FCC's configuration: its rate and every part's tuning in one value, validated once by
 //! [`super::FlightControlComputer::new`] (the rate, and the FDD's sample time against it).
 
+use crate::control::direct::DirectGains;
 use crate::control::distribution::{Allocator, DistributionConfig, DistributionConfigError};
 use crate::control::ndi::{NdiConfig, NdiConfigError};
 use crate::control::reconfiguration::{ReconfigurationConfig, ReconfigurationConfigError};
@@ -26,6 +27,8 @@ pub enum FccConfigError {
     Distribution(DistributionConfigError),
     /// The re-admission timing was refused.
     Reconfiguration(ReconfigurationConfigError),
+    /// A direct-law gain is not in (0, 1] rad.
+    DirectGains,
 }
 
 /// The inner loop: what turns the outer loops' rate commands into the moments the
@@ -36,6 +39,9 @@ pub enum InnerLoop {
     /// Nonlinear dynamic inversion of the on-board model ([`crate::control::ndi`]).
     #[default]
     Ndi,
+    /// No inner loop: the direct law ([`crate::control::direct`]), stick and pedals to the
+    /// surfaces, no autopilot, no autothrottle, no distribution.
+    Direct,
 }
 
 /// The whole FCC configuration.
@@ -55,6 +61,11 @@ pub struct FccConfig {
     pub allocation: Allocator,
     /// The inner loop.
     pub inner_loop: InnerLoop,
+    /// The direct law's gains (read only when it flies).
+    pub direct: DirectGains,
+    /// The autothrottle may hold an airspeed when the modes ask for it; false: the throttles
+    /// follow the levers in every law.
+    pub autothrottle: bool,
     /// Re-admission timing.
     pub reconfiguration: ReconfigurationConfig,
 }
@@ -72,6 +83,8 @@ impl FccConfig {
             distribution: DistributionConfig::default_for(ts_s),
             allocation: Allocator::default(),
             inner_loop: InnerLoop::default(),
+            direct: DirectGains::default(),
+            autothrottle: true,
             reconfiguration: ReconfigurationConfig::default(),
         }
     }

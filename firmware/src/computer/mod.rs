@@ -21,7 +21,10 @@
 pub mod config;
 mod validation;
 
-use crate::control::autopilot::{AircraftState, FlightLoops, PilotInputs, StabilizerTrim};
+use crate::control::autopilot::{
+    AircraftState, FlightLoops, PilotInputs, StabilizerTrim, ThrustMode,
+};
+use crate::control::direct::DirectLaw;
 use crate::control::distribution::{
     Allocation, ControlDistribution, DistributionConfig, InputRole,
 };
@@ -60,6 +63,9 @@ pub struct FlightControlComputer {
     distribution: ControlDistribution,
     reconfiguration: Reconfiguration,
     loops: FlightLoops,
+    inner_loop: InnerLoop,
+    direct: DirectLaw,
+    autothrottle: bool,
     trim: StabilizerTrim,
     inputs: InputValidation,
     output: FccOutputs,
@@ -122,6 +128,9 @@ impl FlightControlComputer {
         .with_allocator(config.allocation);
         let reconfiguration = Reconfiguration::new(config.reconfiguration)
             .map_err(FccConfigError::Reconfiguration)?;
+        if !config.direct.is_valid() {
+            return Err(FccConfigError::DirectGains);
+        }
         let status = FccStatus {
             now: Instant::ZERO,
             cycle: 0,
@@ -149,6 +158,9 @@ impl FlightControlComputer {
             distribution,
             reconfiguration,
             loops: FlightLoops::default(),
+            inner_loop: config.inner_loop,
+            direct: DirectLaw::new(config.direct),
+            autothrottle: config.autothrottle,
             trim: StabilizerTrim::default(),
             inputs: InputValidation::new(neutral),
             output: FccOutputs {
@@ -317,6 +329,9 @@ impl FlightControlComputer {
             self.distribution.start_from(&self.inputs.good.positions);
             self.engaged = true;
         }
+        if self.inner_loop == InnerLoop::Direct {
+            return self.fly_direct(now, pilot);
+        }
         let previous = *self.distribution.previous();
         let trim = self.stabilizer_trim(condition, &previous);
         let roles = self
@@ -338,6 +353,25 @@ impl FlightControlComputer {
             passes,
             saturated,
             degraded: !solved,
+        }
+    }
+
+    /// The direct law: the pilot's inputs through its gains, the excluded inputs fixed; no
+    /// demand is made, so none is unmet.
+    fn fly_direct(&mut self, now: Instant, pilot: &PilotInputs) -> Control {
+        let positions = self.inputs.good.positions;
+        let stabilizer = self.direct.stabilizer_trim(&positions);
+        let roles = self.reconfiguration.roles(now, &positions, stabilizer);
+        let commands = self.direct.commands(pilot, &positions, &roles);
+        // The distribution is not run; its memory follows, for the rate box if the law changes.
+        self.distribution.start_from(&commands);
+        Control {
+            commands,
+            demand: VirtualCommands::default(),
+            unmet: VirtualCommands::default(),
+            passes: 0,
+            saturated: PerInput::splat(false),
+            degraded: false,
         }
     }
 
@@ -411,9 +445,13 @@ impl FlightControlComputer {
             mean_over(previous, &[Input::Throttle1, Input::Throttle2]),
             mean_over(previous, &[Input::Throttle3, Input::Throttle4]),
         ];
+        let mut modes = self.inputs.modes;
+        if !self.autothrottle {
+            modes.thrust = ThrustMode::Manual;
+        }
         let loops = self
             .loops
-            .step(self.ts_s, &state, pilot, &self.inputs.modes, throttle_now);
+            .step(self.ts_s, &state, pilot, &modes, throttle_now);
         let last_unmet = self.output.status.unmet;
         let [roll_nm, pitch_nm, yaw_nm] = self.ndi.moments(
             condition,
@@ -515,159 +553,4 @@ impl FlightControlComputer {
 
 #[cfg(test)]
 #[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)] // tests may index
-mod tests {
-    use super::*;
-    use crate::control::autopilot::{ModeSelection, PilotInputs};
-    use crate::inputs::ACTUATORS;
-    use crate::io::Measurements;
-
-    fn cruise_inputs() -> FccInputs {
-        // The throttles at 0.6, every surface at zero.
-        let positions = crate::control::distribution::tests::trimmed_start();
-        FccInputs {
-            measurements: Measurements {
-                body_rates_rad_s: [0.0; 3],
-                specific_force_mps2: [0.0, 0.0, -9.81],
-                attitude_rad: [0.0, 0.04, 1.0],
-                true_airspeed_mps: 205.0,
-                calibrated_airspeed_mps: 150.0,
-                mach: 0.65,
-                altitude_m: 6_096.0,
-                vertical_speed_mps: 0.0,
-                alpha_rad: 0.04,
-                beta_rad: 0.0,
-                actuator_positions: positions,
-            },
-            pilot: PilotInputs {
-                throttle_levers: [0.6, 0.6],
-                ..PilotInputs::default()
-            },
-            modes: ModeSelection::default(),
-        }
-    }
-
-    #[test]
-    fn the_rate_is_validated_from_50_to_400_hz() {
-        for rate in [50, 100, 400] {
-            assert!(
-                FlightControlComputer::new(&FccConfig::standard(rate)).is_ok(),
-                "{rate}"
-            );
-        }
-        for rate in [0, 49, 401] {
-            let result = FlightControlComputer::new(&FccConfig::standard(rate)).map(|_| ());
-            assert!(result.is_err(), "{rate}");
-        }
-        let mut config = FccConfig::standard(100);
-        config.rate_hz = 200;
-        assert_eq!(
-            FlightControlComputer::new(&config).map(|_| ()),
-            Err(FccConfigError::FddSampleTime)
-        );
-    }
-
-    #[test]
-    fn stale_data_is_held_then_degrades_and_garbage_never_panics() {
-        let Ok(mut fcc) = FlightControlComputer::new(&FccConfig::default()) else {
-            return;
-        };
-        let good = cruise_inputs();
-        let mut k = 0_u64;
-        let mut step = |fcc: &mut FlightControlComputer, inputs: &FccInputs| {
-            k += 1;
-            *fcc.step(Instant::of_step(k, 10_000), inputs)
-        };
-        for _ in 0..50 {
-            assert!(!step(&mut fcc, &good).status.degraded);
-        }
-        // Rates lost: flown on their estimate from the attitude, never degraded.
-        let mut lost = good;
-        lost.measurements.body_rates_rad_s = [f32::NAN; 3];
-        for _ in 1..=25_u32 {
-            let out = step(&mut fcc, &lost);
-            assert_eq!(out.status.quality.rates.stale_cycles, 0);
-            assert_eq!(out.status.quality.synthetic, 0b111);
-            assert!(!out.status.degraded);
-        }
-        assert!(!step(&mut fcc, &good).status.degraded);
-        // Rates and attitude lost: no source of either is left; held for max_stale_cycles (20
-        // at 100 Hz), then degraded.
-        lost.measurements.attitude_rad = [f32::NAN; 3];
-        for n in 1..=25_u32 {
-            let out = step(&mut fcc, &lost);
-            assert_eq!(out.status.quality.rates.stale_cycles, n);
-            assert_eq!(out.status.degraded, n > 20, "{n}");
-            assert!(out.commands.iter().all(|u| u.is_finite()));
-        }
-        assert!(!step(&mut fcc, &good).status.degraded);
-        // Random bit patterns in every field, a xorshift so the test is reproducible.
-        let mut seed = 0x9e37_79b9_u32;
-        let mut random = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            f32::from_bits(seed)
-        };
-        for _ in 0..2_000 {
-            let mut garbage = good;
-            let m = &mut garbage.measurements;
-            for v in m
-                .body_rates_rad_s
-                .iter_mut()
-                .chain(m.attitude_rad.iter_mut())
-            {
-                *v = random();
-            }
-            for v in m.actuator_positions.iter_mut() {
-                *v = random();
-            }
-            m.mach = random();
-            m.true_airspeed_mps = random();
-            garbage.pilot.stick_roll = random();
-            garbage.pilot.throttle_levers = [random(), random()];
-            let out = step(&mut fcc, &garbage);
-            for (u, spec) in out.commands.iter().zip(ACTUATORS.iter()) {
-                assert!(u.is_finite() && *u >= spec.min && *u <= spec.max);
-            }
-        }
-    }
-
-    #[test]
-    fn the_default_architecture_is_the_pseudo_inverse_and_ndi_and_wls_flies_the_same_cruise() {
-        use crate::control::distribution::Allocator;
-        let standard = FccConfig::default();
-        assert_eq!(standard.allocation, Allocator::Redistributed);
-        assert_eq!(standard.inner_loop, InnerLoop::Ndi);
-        let wls = FccConfig {
-            allocation: Allocator::Wls,
-            ..FccConfig::default()
-        };
-        let (Ok(mut a), Ok(mut b)) = (
-            FlightControlComputer::new(&standard),
-            FlightControlComputer::new(&wls),
-        ) else {
-            panic!("refused");
-        };
-        let inputs = cruise_inputs();
-        for k in 1..=100_u64 {
-            let now = Instant::of_step(k, 10_000);
-            let (x, y) = (*a.step(now, &inputs), *b.step(now, &inputs));
-            assert!(!y.status.degraded && y.status.passes >= 1);
-            // The open-loop inputs drive the pitch demand past the elevators (the integrator
-            // grows while the rate never follows): both leave the same roll and pitch unmet to
-            // 1e-3 of the demand, or WLS less (in the first cycles it takes some pitch from the
-            // engines below the centre of gravity while the elevators are at their rate limit).
-            let scale = y.status.demand.pitch_nm.abs().max(1e5);
-            for (wls, pseudo) in [
-                (y.status.unmet.roll_nm, x.status.unmet.roll_nm),
-                (y.status.unmet.pitch_nm, x.status.unmet.pitch_nm),
-            ] {
-                assert!(
-                    wls.abs() <= pseudo.abs() + 1e-3 * scale,
-                    "cycle {k}: {wls} vs {pseudo}"
-                );
-            }
-            assert!(x.commands.iter().all(|u| u.is_finite()));
-        }
-    }
-}
+mod tests;

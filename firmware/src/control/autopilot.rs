@@ -61,7 +61,8 @@ const TRIM_TIME_CONSTANT_S: f32 = 5.0;
 const K_SIDESLIP: f32 = 0.8;
 const K_SPEED: f32 = 0.04; // throttle per m/s
 const KI_SPEED: f32 = 0.01;
-const SPEED_BRAKE_FULL_RAD: f32 = 0.7; // flight detent, 40°
+/// Symmetric spoiler deflection of the speed brake lever's flight detent (rad, 40°).
+pub const SPEED_BRAKE_FULL_RAD: f32 = 0.7;
 const MAX_PITCH_INTEGRAL: f32 = 0.05;
 
 /// The pilot's controls, each normalised.

@@ -1,6 +1,7 @@
 //! The fault tolerant controller of the source document's section 3.1.2.
 //!
 //! - [`effectiveness`]: the on-board model (inertia, airframe moments, control effectiveness B);
+//! - [`direct`]: the direct law, stick and pedals to surfaces through gains (the bare aircraft);
 //! - [`ndi`]: nonlinear dynamic inversion of the rotational dynamics, rate commands in, moment
 //!   demands out;
 //! - [`structural_filter`]: the notch that keeps the fuselage bending mode out of the rate
@@ -14,6 +15,7 @@
 //! All of it is fixed-size and allocation-free, with bounded loops.
 
 pub mod autopilot;
+pub mod direct;
 pub mod distribution;
 pub mod effectiveness;
 mod linalg;
