@@ -35,6 +35,8 @@ fn each_architecture_flies_the_stuck_aileron() {
         "",
         "[fcc]\nallocation = \"wls\"\n",
         "[fcc]\nautothrottle = false\n",
+        "[fcc]\ninner_loop = \"indi\"\n",
+        "[fcc]\nallocation = \"wls\"\ninner_loop = \"indi\"\n",
     ] {
         let s = fly(table, STUCK_CURRENT);
         let label = s.fcc.label();

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! fcc-hil --scenario S.toml --can vcan0 --mode lockstep [--rate-hz N] [--fdd F.toml] [--report R.json]
-//!         [--allocation redistributed|wls] [--inner-loop ndi|direct]
+//!         [--allocation redistributed|wls] [--inner-loop ndi|indi|direct]
 //! fcc-hil --scenario S.toml --udp 127.0.0.1:47002 127.0.0.1:47001 --mode realtime
 //! ```
 //!
@@ -56,7 +56,7 @@ struct Args {
     /// The control allocation, `redistributed` or `wls` (default: the scenario's `[fcc]`).
     #[arg(long, value_parser = ftc_scenario::architecture::parse_allocation)]
     allocation: Option<fcc::control::distribution::Allocator>,
-    /// The inner loop, `ndi` or `direct` (default: the scenario's `[fcc]`).
+    /// The inner loop, `ndi`, `indi` or `direct` (default: the scenario's `[fcc]`).
     #[arg(long, value_parser = ftc_scenario::architecture::parse_inner_loop)]
     inner_loop: Option<fcc::InnerLoop>,
     /// Where to write the report (JSON).

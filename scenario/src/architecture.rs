@@ -3,7 +3,7 @@
 //! ```toml
 //! [fcc]
 //! allocation = "wls"          # redistributed (default) | wls
-//! inner_loop = "ndi"          # ndi (default) | direct
+//! inner_loop = "ndi"          # ndi (default) | indi | direct
 //! autothrottle = false        # default true; false: the throttles follow the levers
 //! ```
 //!

@@ -11,7 +11,7 @@
 //!
 //! # [fcc]                        # the FCC architecture (crate::architecture); default:
 //! # allocation = "wls"           # redistributed | wls
-//! # inner_loop = "ndi"           # ndi | direct
+//! # inner_loop = "ndi"           # ndi | indi | direct
 //! # autothrottle = true          # false: the throttles follow the levers
 //!
 //! [initial]

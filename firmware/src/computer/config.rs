@@ -3,6 +3,7 @@
 
 use crate::control::direct::DirectGains;
 use crate::control::distribution::{Allocator, DistributionConfig, DistributionConfigError};
+use crate::control::indi::{IndiConfig, IndiConfigError};
 use crate::control::ndi::{NdiConfig, NdiConfigError};
 use crate::control::reconfiguration::{ReconfigurationConfig, ReconfigurationConfigError};
 use crate::fdd::{self, FddConfig};
@@ -23,6 +24,8 @@ pub enum FccConfigError {
     Fdd(fdd::ConfigError),
     /// The NDI design was refused.
     Ndi(NdiConfigError),
+    /// The INDI design was refused.
+    Indi(IndiConfigError),
     /// The distribution tuning was refused.
     Distribution(DistributionConfigError),
     /// The re-admission timing was refused.
@@ -39,6 +42,9 @@ pub enum InnerLoop {
     /// Nonlinear dynamic inversion of the on-board model ([`crate::control::ndi`]).
     #[default]
     Ndi,
+    /// Incremental NDI: the moment increment from the measured angular acceleration and
+    /// actuator positions ([`crate::control::indi`]).
+    Indi,
     /// No inner loop: the direct law ([`crate::control::direct`]), stick and pedals to the
     /// surfaces, no autopilot, no autothrottle, no distribution.
     Direct,
@@ -53,8 +59,10 @@ pub struct FccConfig {
     pub max_stale_cycles: u32,
     /// The fault monitoring bank (its `ts_s` must be 1 / `rate_hz`).
     pub fdd: FddConfig,
-    /// The inner loop.
+    /// The NDI inner loop's design.
     pub ndi: NdiConfig,
+    /// The INDI inner loop's design (read only when it flies).
+    pub indi: IndiConfig,
     /// The distribution's weights and passes (its sample time is set from `rate_hz`).
     pub distribution: DistributionConfig,
     /// The allocator the distribution solves with.
@@ -80,6 +88,7 @@ impl FccConfig {
             max_stale_cycles: (rate_hz / 5).max(1),
             fdd: FddConfig::standard(ts_s),
             ndi: NdiConfig::default(),
+            indi: IndiConfig::default(),
             distribution: DistributionConfig::default_for(ts_s),
             allocation: Allocator::default(),
             inner_loop: InnerLoop::default(),

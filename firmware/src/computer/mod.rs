@@ -29,6 +29,7 @@ use crate::control::distribution::{
     Allocation, ControlDistribution, DistributionConfig, InputRole,
 };
 use crate::control::effectiveness::{Derivatives, Effectiveness, FlightCondition};
+use crate::control::indi::IncrementalController;
 use crate::control::ndi::RateController;
 use crate::control::reconfiguration::{self, ChannelHealth, FaultEstimate, Reconfiguration, Stage};
 use crate::control::VirtualCommands;
@@ -60,6 +61,7 @@ pub struct FlightControlComputer {
     sensors: FlightSensorMonitor,
     damage: DamageMonitor,
     ndi: RateController,
+    indi: IncrementalController,
     distribution: ControlDistribution,
     reconfiguration: Reconfiguration,
     loops: FlightLoops,
@@ -116,6 +118,7 @@ impl FlightControlComputer {
         let damage = DamageMonitor::new(&config.fdd.damage, ts_s)
             .map_err(|e| FccConfigError::Fdd(fdd::ConfigError::Damage(e)))?;
         let ndi = RateController::new(config.ndi, ts_s).map_err(FccConfigError::Ndi)?;
+        let indi = IncrementalController::new(config.indi, ts_s).map_err(FccConfigError::Indi)?;
         let neutral = PerInput::from_fn(reconfiguration::neutral);
         let distribution = ControlDistribution::new(
             DistributionConfig {
@@ -155,6 +158,7 @@ impl FlightControlComputer {
             sensors,
             damage,
             ndi,
+            indi,
             distribution,
             reconfiguration,
             loops: FlightLoops::default(),
@@ -338,7 +342,7 @@ impl FlightControlComputer {
             .reconfiguration
             .roles(now, &self.inputs.good.positions, trim);
         self.hand_over_integral(now, b, &roles, &previous);
-        let demand = self.demand(condition, pilot, &previous);
+        let demand = self.demand(condition, b, &roles, pilot, &previous);
         let Allocation {
             commands,
             unmet,
@@ -429,6 +433,8 @@ impl FlightControlComputer {
     fn demand(
         &mut self,
         condition: &FlightCondition,
+        b: &Effectiveness,
+        roles: &PerInput<InputRole>,
         pilot: &PilotInputs,
         previous: &PerInput<f32>,
     ) -> VirtualCommands {
@@ -452,15 +458,8 @@ impl FlightControlComputer {
         let loops = self
             .loops
             .step(self.ts_s, &state, pilot, &modes, throttle_now);
-        let last_unmet = self.output.status.unmet;
-        let [roll_nm, pitch_nm, yaw_nm] = self.ndi.moments(
-            condition,
-            good.air.alpha,
-            good.air.beta,
-            good.rates,
-            loops.rate_command_rad_s,
-            [last_unmet.roll_nm, last_unmet.pitch_nm, last_unmet.yaw_nm],
-        );
+        let [roll_nm, pitch_nm, yaw_nm] =
+            self.moment_demand(condition, b, roles, loops.rate_command_rad_s);
         let [throttle_left, throttle_right] = loops.throttle;
         VirtualCommands {
             roll_nm,
@@ -470,6 +469,42 @@ impl FlightControlComputer {
             throttle_right,
             speed_brake_rad: loops.speed_brake_rad,
         }
+    }
+
+    /// The inner loop's roll, pitch and yaw moments for `rate_command`: NDI's from the model
+    /// (less last cycle's unmet moments for its integrators), or INDI's from the moment of the
+    /// inputs where they are: measured for an allocated one, else where the reconfiguration
+    /// puts it (its known position, or its fixed command).
+    fn moment_demand(
+        &mut self,
+        condition: &FlightCondition,
+        b: &Effectiveness,
+        roles: &PerInput<InputRole>,
+        rate_command: [f32; 3],
+    ) -> [f32; 3] {
+        let good = &self.inputs.good;
+        if self.inner_loop == InnerLoop::Indi {
+            let where_they_are = PerInput::from_fn(|input| match roles[input] {
+                InputRole::Allocated { .. } => good.positions[input],
+                InputRole::Fixed {
+                    position: Some(p), ..
+                } => p,
+                InputRole::Fixed { command, .. } => command,
+            });
+            let [roll, pitch, yaw, _] = b.to_physical(b.apply(&where_they_are));
+            return self
+                .indi
+                .moments(good.rates, rate_command, [roll, pitch, yaw]);
+        }
+        let last_unmet = self.output.status.unmet;
+        self.ndi.moments(
+            condition,
+            good.air.alpha,
+            good.air.beta,
+            good.rates,
+            rate_command,
+            [last_unmet.roll_nm, last_unmet.pitch_nm, last_unmet.yaw_nm],
+        )
     }
 
     /// The stabilizer's command: the slow trim off the elevators while the stabilizer is in

@@ -4,6 +4,8 @@
 //! - [`direct`]: the direct law, stick and pedals to surfaces through gains (the bare aircraft);
 //! - [`ndi`]: nonlinear dynamic inversion of the rotational dynamics, rate commands in, moment
 //!   demands out;
+//! - [`indi`]: incremental NDI, the moment increment from the measured angular acceleration and
+//!   actuator positions;
 //! - [`structural_filter`]: the notch that keeps the fuselage bending mode out of the rate
 //!   feedback;
 //! - [`autopilot`]: the loops around it that pilots and the autopilot use, and the paper's six
@@ -18,6 +20,7 @@ pub mod autopilot;
 pub mod direct;
 pub mod distribution;
 pub mod effectiveness;
+pub mod indi;
 mod linalg;
 pub mod ndi;
 pub mod reconfiguration;
