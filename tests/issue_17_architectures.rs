@@ -89,3 +89,69 @@ fn the_direct_law_flies_the_bare_aircraft_which_the_stuck_aileron_rolls_away() {
         direct.max_deviation
     );
 }
+
+#[test]
+fn a_campaign_flies_every_draw_with_each_architecture_and_compares_them() {
+    use ftc_host::campaign::{compare, draw::Campaign, Plan};
+    let text = r#"
+name = "arch-compare"
+seed = 17
+runs = 24
+duration_s = 3.0
+fault_free_fraction = 0.25
+
+[flight]
+altitude_m = [4000.0, 11000.0]
+airspeed_mps = [200.0, 250.0]
+weight_kg = [262000.0, 282000.0]
+heading_deg = [0.0, 360.0]
+turbulence = ["none", "light"]
+
+[fault]
+kinds = ["stuck_at", "runaway", "loss_of_efficiency"]
+onset_s = [0.3, 1.0]
+[fault.size]
+stuck_at = [0.01, 0.05]
+runaway = [0.01, 0.05]
+loss_of_efficiency = [0.1, 0.5]
+
+[[compare]]
+allocation = "redistributed"
+
+[[compare]]
+allocation = "wls"
+inner_loop = "indi"
+"#;
+    let campaign = Campaign::parse(text, "compare.toml", std::path::Path::new(".")).unwrap();
+    let dir = std::env::temp_dir().join(format!("ftc-arch-compare-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let flown = compare::fly(&campaign, &dir, &Plan::default()).unwrap();
+    assert_eq!(flown.len(), 2);
+    for f in &flown {
+        let metrics = f.outcome.metrics.as_ref().unwrap();
+        assert_eq!((metrics.runs, metrics.failed_runs), (24, 0));
+    }
+    // The same draws: run k's scenario differs between the two only by its [fcc] table.
+    for k in [0, 7, 23] {
+        let file = |label: &str| {
+            let text = std::fs::read_to_string(dir.join(label).join(format!("runs/{k:05}.toml")));
+            let text = text.unwrap();
+            let mut scenario = ftc_scenario::Scenario::parse(&text, label).unwrap();
+            scenario.fcc = ftc_scenario::FccArchitecture::default();
+            scenario.origin.clear();
+            scenario
+        };
+        assert_eq!(file("redistributed+ndi"), file("wls+indi"), "run {k}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("comparison.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["architectures"].as_array().map(Vec::len), Some(2));
+    assert_eq!(json["paired"][0]["runs"], 24);
+    assert_eq!(json["paired"][0]["label"], "wls+indi");
+    let md = std::fs::read_to_string(dir.join("comparison.md")).unwrap();
+    assert!(md.contains("| | redistributed+ndi | wls+indi |"), "{md}");
+    assert!(md.contains("## wls+indi against redistributed+ndi (24 runs flown by both)"));
+    eprintln!("{md}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

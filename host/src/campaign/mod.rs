@@ -6,6 +6,7 @@
 //! - [`metrics`], [`report`]: the figures and the report (Markdown table, PNG and SVG plots).
 //! - [`tune`]: multi-objective tuning of each FDD channel by replaying recorded flights.
 //! - [`clear`]: worst-case search over the uncertainty box for each fault.
+//! - [`compare`]: one campaign flown with several FCC architectures, side by side.
 //!
 //! A campaign directory holds `campaign.toml` (the campaign as run), `fdd.toml` (its FDD file,
 //! if it names one), `runs/NNNNN.toml` (every run's scenario, replayable with `ftc run`),
@@ -16,6 +17,7 @@
 //! number of threads or shards.
 
 pub mod clear;
+pub mod compare;
 pub mod draw;
 pub mod metrics;
 pub mod record;

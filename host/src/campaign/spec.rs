@@ -12,6 +12,11 @@
 //!
 //! # [fcc]                        # the FCC architecture of every run, as in a scenario file
 //! # allocation = "wls"           # default: redistributed, with inner_loop = "ndi"
+//! # [[compare]]                  # or: fly every draw with each of 2..8 architectures, into
+//! # allocation = "redistributed" # DIR/<label>/, with DIR/comparison.md and .json
+//! # [[compare]]
+//! # allocation = "wls"
+//! # inner_loop = "indi"
 //!
 //! [flight]                       # every range is [low, high], drawn uniformly
 //! altitude_m = [3000.0, 11000.0]
@@ -313,6 +318,10 @@ pub struct CampaignFile {
     /// The FCC architecture every run flies (`[fcc]`, as in a scenario file).
     #[serde(default, skip_serializing_if = "FccArchitecture::is_default")]
     pub fcc: FccArchitecture,
+    /// Architectures to compare (`[[compare]]`, each an `[fcc]` table): every draw is flown
+    /// with each ([`super::compare`]); empty: the one of `fcc`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub compare: Vec<FccArchitecture>,
     /// Share of runs without a fault.
     #[serde(default)]
     pub fault_free_fraction: f64,
@@ -520,6 +529,6 @@ impl CampaignFile {
             };
             probe.check(&format!("{origin}: [flight] at its {at} end"))?;
         }
-        Ok(())
+        super::compare::check(&self.compare, origin)
     }
 }

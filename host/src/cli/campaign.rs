@@ -136,6 +136,9 @@ fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
         max_runs: args.max_runs,
         progress: !args.quiet,
     };
+    if !campaign.file.compare.is_empty() {
+        return compare(&campaign, out, &plan);
+    }
     let outcome = campaign::run(&campaign, out, &plan)?;
     let finished = outcome.kept + outcome.flown;
     println!(
@@ -166,6 +169,28 @@ fn fly(args: &CampaignRunArgs) -> anyhow::Result<()> {
             "{finished} of {} runs finished; run the same command again to resume",
             outcome.shard_runs
         ),
+    }
+    Ok(())
+}
+
+/// A campaign that compares architectures: each flown into its directory, then compared.
+fn compare(campaign: &Campaign, out: &std::path::Path, plan: &Plan) -> anyhow::Result<()> {
+    let flown = campaign::compare::fly(campaign, out, plan)?;
+    let mut complete = true;
+    for f in &flown {
+        print!("{}: ", f.architecture.label());
+        match &f.outcome.metrics {
+            Some(metrics) => print_metrics(metrics),
+            None => {
+                complete = false;
+                println!("unfinished in {}", f.dir.display());
+            }
+        }
+    }
+    if complete {
+        println!("comparison: {}", out.join("comparison.md").display());
+    } else {
+        println!("run the same command again to resume");
     }
     Ok(())
 }
