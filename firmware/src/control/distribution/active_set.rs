@@ -175,7 +175,7 @@ fn initial<const N: usize>(
 /// μ of the subproblem with the held and pinned inputs where they are and the free ones
 /// unbounded (the module doc's equation).
 ///
-/// In f64: outside the attainable set μ = C (v − B u) is large (C is 10⁸ in roll), and a free
+/// In f64: outside the attainable set μ = C (v − B u) is large (C is 10¹⁰ in roll), and a free
 /// input's u_p + w b_iᵀ μ is the small difference of large terms, which in f32 would move the
 /// commands by 10⁻⁴ rad. The data and the commands stay f32.
 fn free_optimum<const N: usize>(

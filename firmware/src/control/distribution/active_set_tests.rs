@@ -295,9 +295,11 @@ fn a_pinned_input_keeps_its_start_and_a_bad_value_is_refused() {
     assert_eq!(solve(&c.problem(), &c.start, &[Bound::Free; N], 50), None);
 }
 
-/// A KKT certificate over all 24 inputs, in f64: the free inputs at the optimum of the
-/// problem with the held ones fixed (a dense solve, not the solver's small system), every
-/// held input's gradient pointing out of its box. For a convex problem that is optimality.
+/// A KKT certificate over all 24 inputs, in f64: with the solver's working set, the optimum
+/// of the problem with the held inputs at their bounds (a dense solve, not the solver's small
+/// system) lies inside the free ones' boxes and has every held input's gradient pointing out
+/// of its box (for a convex problem: it is the optimum), and the solver's commands are within
+/// 1e-5 of it.
 fn certify<const M: usize>(p: &WlsProblem<M>, s: &WlsSolution<M>, label: &str) {
     let u: [f64; M] = s.commands.map(f64::from);
     let free: std::vec::Vec<usize> = (0..M)
@@ -310,7 +312,6 @@ fn certify<const M: usize>(p: &WlsProblem<M>, s: &WlsSolution<M>, label: &str) {
         h[i][i] = 1.0 / f64::from(p.weight[*k]);
         g[i] = f64::from(p.preferred[*k]) / f64::from(p.weight[*k]);
     }
-    let mut residual = [0.0_f64; AXES];
     for axis in 0..AXES {
         let held: f64 = (0..M)
             .filter(|k| !free.contains(k))
@@ -324,22 +325,35 @@ fn certify<const M: usize>(p: &WlsProblem<M>, s: &WlsSolution<M>, label: &str) {
                 h[i][j] += cost * bi * f64::from(p.columns[*kj][axis]);
             }
         }
-        residual[axis] = (0..M)
-            .map(|k| f64::from(p.columns[k][axis]) * u[k])
-            .sum::<f64>()
-            - f64::from(p.target[axis]);
     }
     let Some(x) = gauss(&mut h, &mut g, n) else {
         panic!("{label}: reference solve failed");
     };
+    // The reference point: the held inputs at their bounds (exact), the free ones at the f64
+    // optimum. Its multipliers are judged there, not at the f32 commands: with row costs of
+    // 10¹⁰ the commands' rounding alone would move a gradient by 10².
+    let mut exact = u;
     for (i, k) in free.iter().enumerate() {
         let error = (x[i] - u[*k]).abs();
         assert!(error <= 1e-5, "{label}: input {k} at {} vs {}", u[*k], x[i]);
+        let (lo, hi) = (f64::from(p.lower[*k]), f64::from(p.upper[*k]));
+        assert!(
+            x[i] >= lo - 1e-9 && x[i] <= hi + 1e-9,
+            "{label}: reference {k} outside"
+        );
+        exact[*k] = x[i];
+    }
+    let mut residual = [0.0_f64; AXES];
+    for (axis, r) in residual.iter_mut().enumerate() {
+        *r = (0..M)
+            .map(|k| f64::from(p.columns[k][axis]) * exact[k])
+            .sum::<f64>()
+            - f64::from(p.target[axis]);
     }
     for k in 0..M {
         let w = f64::from(p.weight[k]);
         // w times the gradient: the move the input would make, in input units.
-        let wish = -(u[k] - f64::from(p.preferred[k]))
+        let wish = -(exact[k] - f64::from(p.preferred[k]))
             - w * (0..AXES)
                 .map(|a| f64::from(p.row_cost[a]) * f64::from(p.columns[k][a]) * residual[a])
                 .sum::<f64>();

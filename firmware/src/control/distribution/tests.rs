@@ -451,3 +451,74 @@ fn wls_meets_a_feasible_demand_within_limits_and_warm_starts_in_one_iteration() 
         1e-5,
     );
 }
+
+/// Share of `demands` random demands inside the attainable moment set that each allocator
+/// meets to 1e-5 in every moment row (coefficients), from a cold start with boxes of one
+/// second of rate limit (the whole travel of every surface), with `failed` inputs stuck at 0.
+fn coverage(failed: &[Input], demands: usize) -> (f32, f32) {
+    let b = Effectiveness::at(&cruise());
+    let mut roles = nominal_roles();
+    for input in failed {
+        roles[*input] = InputRole::Fixed {
+            command: 0.0,
+            position: Some(0.0),
+        };
+    }
+    let config = DistributionConfig {
+        sample_time_s: 1.0,
+        ..DistributionConfig::default_for(TS)
+    };
+    let mut noise = Noise(41);
+    let mut met = [0_usize; 2];
+    for _ in 0..demands {
+        // A command inside every box (throttles at their demand), and the moments it makes.
+        let mut u = trimmed_start();
+        for input in Input::ALL {
+            let spec = input.actuator();
+            if matches!(roles[input], InputRole::Allocated { .. })
+                && !matches!(input.kind(), InputKind::Throttle)
+            {
+                u[input] = spec.min + (spec.max - spec.min) * noise.unit();
+            }
+            if !matches!(roles[input], InputRole::Allocated { .. }) {
+                u[input] = 0.0;
+            }
+        }
+        let [cl, cm, cn, _] = b.apply(&u);
+        let d = demand(&b, cl, cm, cn);
+        for (k, allocator) in [Allocator::Redistributed, Allocator::Wls]
+            .iter()
+            .enumerate()
+        {
+            let Ok(dist) = ControlDistribution::new(config, &trimmed_start()) else {
+                return (f32::NAN, f32::NAN);
+            };
+            let mut dist = dist.with_allocator(*allocator);
+            let out = dist.allocate(&d, &b, &roles);
+            let rows = b.to_rows([out.unmet.roll_nm, out.unmet.pitch_nm, out.unmet.yaw_nm, 0.0]);
+            if out.solved && rows.iter().take(3).all(|r| r.abs() <= 1e-5) {
+                met[k] += 1;
+            }
+        }
+    }
+    let share = |n: usize| n as f32 / demands as f32;
+    (share(met[0]), share(met[1]))
+}
+
+/// With γ = 10⁸ WLS met only 64.5 % of these with the rudder failed: its yaw row's γ⁻¹W_v⁻²
+/// was 1.4 % of what the spoilers and engines give (B W Bᵀ ≈ 8·10⁻⁶), and that share of the
+/// demand went unmet. γ = 10¹⁰ makes it 10⁻⁴.
+#[test]
+fn both_allocators_meet_every_attainable_demand_nominal_and_with_a_surface_failed() {
+    let cases: [(&str, &[Input]); 4] = [
+        ("nominal", &[]),
+        ("inner left aileron", &[Input::AileronInnerLeft]),
+        ("rudder", &[Input::Rudder]),
+        ("left elevator", &[Input::ElevatorLeft]),
+    ];
+    for (name, failed) in cases {
+        let (pseudo, wls) = coverage(failed, 200);
+        std::println!("attainable demands met, {name}: pseudo-inverse {pseudo:.3}, WLS {wls:.3}");
+        assert!(wls >= 0.99 && pseudo >= 0.99, "{name}: {pseudo} {wls}");
+    }
+}

@@ -6,8 +6,11 @@
 //! The axes' priorities are the row weights W_v: a shortfall in roll or pitch costs more than
 //! one in yaw, which costs more than one in thrust, each in row units (moment coefficients,
 //! and the thrust row of [`crate::control::effectiveness`]). γ is large, so a demand inside
-//! the attainable set is met to the rounding of the solve (γ⁻¹W_v⁻² is 10⁻⁸ of a row unit²
-//! against B W Bᵀ's ≈ 2·10⁻³ in roll), and outside it the shortfall is shared by those costs.
+//! the attainable set is met to about 10⁻⁴ of itself even on an axis that has lost its main
+//! device (γ⁻¹W_v⁻² is 10⁻¹⁰ of a row unit² in roll against B W Bᵀ's ≈ 2·10⁻³, 1.1·10⁻⁹ in yaw
+//! against the 8·10⁻⁶ the spoilers and engines give without the rudder), and outside it the
+//! shortfall is shared by those costs. The small system is solved in f64, which such a γ
+//! needs ([`super::active_set`]).
 //! The preferred position u_p and the weights are the pseudo-inverse's, so within the
 //! attainable set both allocators agree.
 
@@ -29,7 +32,7 @@ pub enum Allocator {
 }
 
 /// γ of the default tuning.
-pub const DEFAULT_GAMMA: f32 = 1e8;
+pub const DEFAULT_GAMMA: f32 = 1e10;
 /// W_v of the default tuning: roll and pitch 1, yaw 0.3, thrust 0.1.
 pub const DEFAULT_AXIS_WEIGHTS: [f32; AXES] = [1.0, 1.0, 0.3, 0.1];
 /// γ W_v² of the default tuning.
@@ -56,7 +59,7 @@ pub struct WlsConfig {
 }
 
 impl Default for WlsConfig {
-    /// γ = 10⁸, W_v = (1, 1, 0.3, 0.1), at most 64 iterations: a cold start over the 23
+    /// γ = 10¹⁰, W_v = (1, 1, 0.3, 0.1), at most 64 iterations: a cold start over the 23
     /// allocated inputs from random commands takes up to 51 in the tests; warm-started
     /// cycles take one to three.
     fn default() -> WlsConfig {
