@@ -1,8 +1,11 @@
 //! The fault tolerant controller of the source document's section 3.1.2.
 //!
 //! - [`effectiveness`]: the on-board model (inertia, airframe moments, control effectiveness B);
+//! - [`direct`]: the direct law, stick and pedals to surfaces through gains (the bare aircraft);
 //! - [`ndi`]: nonlinear dynamic inversion of the rotational dynamics, rate commands in, moment
 //!   demands out;
+//! - [`indi`]: incremental NDI, the moment increment from the measured angular acceleration and
+//!   actuator positions;
 //! - [`structural_filter`]: the notch that keeps the fuselage bending mode out of the rate
 //!   feedback;
 //! - [`autopilot`]: the loops around it that pilots and the autopilot use, and the paper's six
@@ -14,8 +17,10 @@
 //! All of it is fixed-size and allocation-free, with bounded loops.
 
 pub mod autopilot;
+pub mod direct;
 pub mod distribution;
 pub mod effectiveness;
+pub mod indi;
 mod linalg;
 pub mod ndi;
 pub mod reconfiguration;
