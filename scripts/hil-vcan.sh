@@ -3,9 +3,15 @@
 # where the kernel has vcan):
 #   1. hil-bridge's vcan tests;
 #   2. a lockstep session of scenarios/fig7-stuck-aileron.toml, fcc-hil and ftc hil both on
-#      vcan0, with unknown-identifier and malformed frames injected by cansend during it (the
-#      replay and flood of issue 20 are not flown here, see below): the state hash and the fault times must equal `ftc run`'s (computed here, before
-#      the guest), the FCC must isolate no healthy surface and count the refused frames;
+#      vcan0 under one session key (the FCC from --link-key-file, the aircraft from
+#      FTC_LINK_KEY: each cycle closed by an authenticator frame), with unknown-identifier and
+#      malformed frames injected by cansend during it, one second of the bus (both ways)
+#      recorded by candump and replayed by canplayer 2.55 s after the recording began, and
+#      floods (cangen, 500 random frames on an identifier no node takes and 500 on a position
+#      identifier): with no cycle lost to the authentication, the state hash and the fault
+#      times must equal `ftc run`'s (computed here, before the guest); with some (a copy
+#      interleaved past the gate's search, counted), the real fault must still be isolated;
+#      either way the FCC must isolate no healthy surface and refuse the replay and floods;
 #   3. a real-time session at 100 Hz for 60 s held to a budget, with cansend injecting a
 #      malformed frame, an unknown identifier and a replayed (repeated, hence old) measurement
 #      frame at t = 20 s: each must be counted and rejected by the FCC and cause no isolation.
@@ -71,31 +77,50 @@ echo "== hil-bridge vcan tests"
 
 echo "== lockstep over vcan0, with injected unknown-id and malformed frames"
 t0=\$(date +%s)
-"$fcc_hil" --scenario $scenario --can vcan0 --mode lockstep --report \$w/fcc-lockstep.json > \$w/fcc-lockstep.txt 2>&1 &
+head -c 32 /dev/urandom | od -An -tx1 | tr -d ' \\n' > \$w/link.key
+"$fcc_hil" --scenario $scenario --can vcan0 --mode lockstep --link-key-file \$w/link.key --report \$w/fcc-lockstep.json > \$w/fcc-lockstep.txt 2>&1 &
 fcc=\$!
 ( sleep 3; cansend vcan0 7FF#0011223344556677; cansend vcan0 136#0102; sleep 2; cansend vcan0 1F4#00 ) &
 inject=\$!
-# The replay and flood of issue 20 are not flown in this session: whether a replayed frame lands
-# between the FCC's commands and the aircraft's answer is a race the lockstep schedule does not
-# fix, and one that lands is taken as genuine (CAN frames carry no MAC); two of three runs of
-# this guest passed. The real-time session below still replays a measurement frame.
-"$ftc" hil $scenario --can vcan0 --mode lockstep --fcc-report \$w/fcc-lockstep.json --out \$w/lockstep || fail=1
+# Replay (issue 20): one second of every frame on the bus, sent again 2.55 s after the
+# recording began at its recorded pace, so that some of it carries the running cycle's code;
+# then floods of random frames. Without the key a replayed frame that lands between the FCC's
+# commands and the aircraft's answer is taken as genuine (CAN frames carry no MAC); with it,
+# only the frames an authenticator verifies reach either end.
+( sleep 7; timeout 1 candump -L vcan0 > \$w/recorded.log; sleep 1.55
+  canplayer -I \$w/recorded.log vcan0=vcan0
+  cangen vcan0 -I 7F0 -L 8 -D r -g 1 -n 500
+  cangen vcan0 -I 136 -L 8 -D r -g 1 -n 500
+  echo "replayed \$(wc -l < \$w/recorded.log) frames, flooded 2 x 500" ) &
+replay=\$!
+FTC_LINK_KEY=\$(cat \$w/link.key) "$ftc" hil $scenario --can vcan0 --mode lockstep --fcc-report \$w/fcc-lockstep.json --out \$w/lockstep || fail=1
 wait \$fcc || fail=1
-wait \$inject
+wait \$inject; wait \$replay
 cat \$w/fcc-lockstep.txt
 echo "HIL-TIME lockstep \$((\$(date +%s) - t0)) s"
 jq '{timing, state_hash, faults, plant_state_hash}' \$w/lockstep/summary.json > \$w/lockstep.json
 emit lockstep \$w/lockstep.json
 emit fcc-lockstep \$w/fcc-lockstep.json
-check "lockstep state_hash" "\$(jq -r .state_hash \$w/lockstep/summary.json)" "$(jq -r .state_hash "$out/reference.json")"
-check "lockstep fault times" "\$(jq -c .faults \$w/lockstep/summary.json)" '$(jq -c .faults "$out/reference.json")'
-check "lockstep incomplete cycles" "\$(jq .timing.incomplete_cycles \$w/lockstep/summary.json)" 0
-check "lockstep FCC unknown ids (2 injected)" "\$(jq .timing.frames.unknown_id \$w/fcc-lockstep.json)" 2
-# One injected by cansend (and any the receive
+# A cycle whose genuine frames a replayed copy interleaved past the gate's search is lost whole
+# (counted, docs/bus.md): with none lost the session must be `ftc run`'s to the bit; with some,
+# it must still isolate the real fault and nothing else.
+lost=\$(( \$(jq .timing.frames.unverified_cycles \$w/fcc-lockstep.json) + \$(jq .timing.frames.unverified_cycles \$w/lockstep/summary.json) ))
+echo "HIL-FIGURE lockstep cycles lost to authentication: \$lost"
+if [ "\$lost" = 0 ]; then
+  check "lockstep state_hash" "\$(jq -r .state_hash \$w/lockstep/summary.json)" "$(jq -r .state_hash "$out/reference.json")"
+  check "lockstep fault times" "\$(jq -c .faults \$w/lockstep/summary.json)" '$(jq -c .faults "$out/reference.json")'
+  check "lockstep incomplete cycles" "\$(jq .timing.incomplete_cycles \$w/lockstep/summary.json)" 0
+else
+  check "lockstep real fault isolated" "\$(jq '.faults[0].t_isolate != null' \$w/lockstep/summary.json)" true
+fi
+check "lockstep FCC unknown ids (2 injected, and the flood)" "\$(jq '.timing.frames.unknown_id >= 2' \$w/fcc-lockstep.json)" true
+# One injected by cansend, the rest the floods' random payloads (those queued: the receive
 # thread drops an unreadable frame while its queue is half full).
-check "lockstep FCC malformed (1 injected)" "\$(jq '.timing.frames.malformed + .timing.frames.filtered >= 1' \$w/fcc-lockstep.json)" true
-check "lockstep FCC false alarms" "\$(jq '.false_alarms | length' \$w/fcc-lockstep.json)" 0
-echo "HIL-FIGURE lockstep FCC refused: \$(jq -c '.timing.frames | {wrong_cycle, early, filtered, repeated, out_of_order, link_fault_cycles, queue_overflows}' \$w/fcc-lockstep.json)"
+check "lockstep FCC malformed (1 injected, and the floods)" "\$(jq '.timing.frames.malformed + .timing.frames.filtered >= 1' \$w/fcc-lockstep.json)" true
+check "lockstep FCC false alarms under replay and floods" "\$(jq '.false_alarms | length' \$w/fcc-lockstep.json)" 0
+check "lockstep FCC refused the replay unverified" "\$(jq '.timing.frames.unauthenticated > 0' \$w/fcc-lockstep.json)" true
+echo "HIL-FIGURE lockstep FCC refused: \$(jq -c '.timing.frames | {unauthenticated, unverified_cycles, wrong_cycle, early, filtered, repeated, out_of_order, malformed, link_fault_cycles, queue_overflows}' \$w/fcc-lockstep.json)"
+echo "HIL-FIGURE lockstep aircraft refused: \$(jq -c '.timing.frames | {unauthenticated, unverified_cycles, wrong_cycle, early, filtered}' \$w/lockstep/summary.json)"
 
 echo "== real time at 100 Hz for 60 s, cansend injections at t = 20 s"
 # QEMU's threads at a real-time priority for this session only (run.sh --rt-priority).

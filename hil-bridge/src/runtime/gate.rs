@@ -42,7 +42,7 @@ use hmac::Mac;
 use super::session::Role;
 use super::timing::BusLoadMeter;
 use crate::wire::sealed::{LinkKey, Sender};
-use crate::wire::{Frame, Message, Node, Repr};
+use crate::wire::{Body, Frame, Message, Node, NodeState, Repr};
 
 /// The authenticator's identifier from the FCC (node service range, after the heartbeats).
 pub const AUTH_ID_FCC: u16 = 2016;
@@ -206,7 +206,12 @@ impl CycleGate {
         if !self.is_partner_frame(frame) || k == self.first_cycle {
             return Decision::Pass;
         }
-        let own_cycle = Repr::parse(frame).is_ok_and(|r| r.counter == k as u8);
+        let parsed = Repr::parse(frame);
+        // A node's announcement before its first cycle is its presence, no cycle's data.
+        if parsed.is_ok_and(|r| r.body == Body::Heartbeat(NodeState::Initialising)) {
+            return Decision::Pass;
+        }
+        let own_cycle = parsed.is_ok_and(|r| r.counter == k as u8);
         // A byte-identical copy of a held frame is a repeat: it can change nothing.
         let repeat = self.held.contains(frame);
         if !own_cycle || repeat || self.released || self.held.len() >= MAX_HELD {

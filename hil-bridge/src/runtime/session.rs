@@ -20,7 +20,9 @@
 //! cycle answers went out cannot be the partner's (in lockstep the partner sends cycle k + 1
 //! only after it has them; in real time it sends it a period after cycle k's): the FCC drops
 //! those queued just before its commands of cycle k go out, the aircraft those queued when it
-//! releases cycle k + 1, each through [`SessionSide::refuse_early`]. A recording replayed
+//! releases cycle k + 1, each through [`SessionSide::refuse_early`]. Not in lockstep after a
+//! wait that timed out: the partner may have timed out too and moved on, and refusing what it
+//! sent would keep the two a cycle apart for good. A recording replayed
 //! 255 cycles late carries cycle k + 1's code and arrives right after cycle k's frames: it is
 //! refused here, where the message code alone would take it.
 //!
@@ -274,6 +276,11 @@ pub fn run<S: SessionSide, P: BusPort>(
     let mut ended_early = false;
     let mut interrupted = false;
     let mut j = 0u64;
+    // Lockstep: whether the last cycle's wait ended with the partner's frames in. After a
+    // wait that timed out the partner may have timed out too and moved on, so what it sent
+    // meanwhile is not early: refusing it would leave the two a cycle apart for good, each
+    // waiting out its timeout every cycle.
+    let mut in_step = true;
     while start.first_cycle.saturating_add(j) < config.cycles {
         if side.stop_requested() {
             interrupted = true;
@@ -292,7 +299,7 @@ pub fn run<S: SessionSide, P: BusPort>(
                     continue;
                 }
             };
-        if S::ROLE == Role::Aircraft {
+        if S::ROLE == Role::Aircraft && (in_step || config.mode == Mode::Realtime) {
             refuse_early(&link, side, k, &mut progress);
         }
         let frames = side.transmit();
@@ -308,6 +315,7 @@ pub fn run<S: SessionSide, P: BusPort>(
                 collect(&mut link, side, k, &mut progress, until)
             }
         };
+        in_step = progress.have.covers(side.awaited());
         if !progress.have.covers(side.required()) {
             figures.incomplete += 1;
         }
@@ -320,7 +328,7 @@ pub fn run<S: SessionSide, P: BusPort>(
             follow_partner(&link, side, &mut schedule, j, k);
         }
         let frames = side.step(k);
-        if S::ROLE == Role::Fcc {
+        if S::ROLE == Role::Fcc && (in_step || config.mode == Mode::Realtime) {
             // Before the commands go out: nothing queued now can answer them.
             refuse_early(&link, side, k + 1, &mut progress);
         }
