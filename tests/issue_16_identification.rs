@@ -114,6 +114,17 @@ fn slow_liquid_elevator_oscillation_has_its_amplitude_and_frequency() {
     });
 }
 
+/// The bottom of the identification's band, 0.3 Hz, in closed loop: the Goertzel bank names
+/// amplitude and frequency about two of its 3.3 s periods after onset (22 s of flight leave it
+/// 18 s, five periods).
+#[test]
+fn elevator_oscillation_at_three_tenths_of_a_hertz_has_its_amplitude_and_frequency() {
+    let fault = "kind = \"oscillatory\"\nmode = \"liquid\"\namplitude = 0.02\nfrequency_hz = 0.3";
+    at_every_condition(Input::ElevatorLeft, fault, 22.0, |f| {
+        oscillation(f, 0.02, 0.3, false)
+    });
+}
+
 /// A solid oscillation at 5 Hz on an aileron: the surface shakes about neutral whatever its
 /// command.
 #[test]
