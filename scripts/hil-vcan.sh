@@ -14,7 +14,9 @@
 #      either way the FCC must isolate no healthy surface and refuse the replay and floods;
 #   3. a real-time session at 100 Hz for 60 s held to a budget, with cansend injecting a
 #      malformed frame, an unknown identifier and a replayed (repeated, hence old) measurement
-#      frame at t = 20 s: each must be counted and rejected by the FCC and cause no isolation.
+#      frame at t = 20 s: each must be counted and rejected by the FCC and cause no isolation;
+#   4. canplayer replaying two seconds of `ftc run --candump`'s bus log onto vcan0: candump
+#      must see every frame, in order.
 # Every figure is printed; the guest's summaries come back on the serial console between
 # HIL-JSON markers and are saved in $HIL_VCAN_OUT (default target/hil-vcan).
 #
@@ -61,6 +63,9 @@ fcc_hil="$target/release/fcc-hil"
 echo "hil-vcan: the in-process reference (ftc run)" >&2
 "$ftc" run "$scenario" --out "$out/run" >/dev/null
 jq '{state_hash, faults}' "$out/run/summary.json" > "$out/reference.json"
+# Two seconds of the same flight with its bus log, for canplayer in the guest.
+sed 's/^duration_s = .*/duration_s = 2.0/' "$scenario" > "$out/short.toml"
+"$ftc" run "$out/short.toml" --out "$out/short" --candump "$out/short/bus.log" >/dev/null
 
 guest="$out/guest.sh"
 cat > "$guest" <<GUEST
@@ -161,6 +166,16 @@ check "realtime FCC malformed (1 injected)" "\$(jq .timing.frames.malformed \$w/
 # too early, or before the queue; a late straggler of the session itself may add to them.
 check "realtime FCC replay rejected" "\$(jq '.timing.frames | (.repeated + .out_of_order + .wrong_cycle + .early + .filtered) >= 1' \$w/fcc-realtime.json)" true
 echo "HIL-FIGURE realtime false alarms \$(jq '.false_alarms | length' \$w/fcc-realtime.json)"
+
+echo "== canplayer replays ftc run's bus log onto vcan0"
+candump -L vcan0 > \$w/played.log &
+listener=\$!
+sleep 1
+canplayer -g 1 -I $out/short/bus.log vcan0=ftc0
+sleep 1
+kill \$listener
+check "canplayer: frames of the bus log on vcan0" "\$(wc -l < \$w/played.log)" "\$(wc -l < $out/short/bus.log)"
+check "canplayer: the same frames in order" "\$(cut -d' ' -f3 \$w/played.log | md5sum | cut -c1-32)" "\$(cut -d' ' -f3 $out/short/bus.log | md5sum | cut -c1-32)"
 exit \$fail
 GUEST
 chmod +x "$guest"
