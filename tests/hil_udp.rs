@@ -21,7 +21,7 @@ use fcc::replay::OutputDigest;
 use fcc_hil::cli::EXIT_BUDGET_EXCEEDED;
 use fcc_hil::{FccReport, FccSessionConfig};
 use ftc_host::assessment::{fnv1a, Assessment};
-use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
+use ftc_host::hil::host_side::{HilSummary, HostSessionConfig};
 use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
@@ -112,23 +112,13 @@ fn session<P: BusPort>(
     fcc_port: P,
     host_port: UdpTransport,
 ) -> (HilSummary, FccReport) {
-    // Each side gets a main thread's stack, as in its own process.
-    let stack = 16 << 20;
-    std::thread::scope(|scope| {
-        let fcc = std::thread::Builder::new()
-            .stack_size(stack)
-            .spawn_scoped(scope, || {
-                fcc_hil::run(fcc_port, loaded, &lockstep_fcc(), "udp".into(), None).unwrap()
-            })
-            .unwrap();
-        let host = std::thread::Builder::new()
-            .stack_size(stack)
-            .spawn_scoped(scope, || {
-                host_side::run(host_port, loaded, &lockstep_host(), "udp".into(), None).unwrap()
-            })
-            .unwrap();
-        (host.join().unwrap(), fcc.join().unwrap())
-    })
+    ftc_tests::both_ends(
+        loaded,
+        fcc_port,
+        &lockstep_fcc(),
+        host_port,
+        &lockstep_host(),
+    )
 }
 
 struct InProcess {

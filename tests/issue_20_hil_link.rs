@@ -23,7 +23,7 @@ use embedded_can::nb::Can;
 use fcc::replay::OutputDigest;
 use fcc_hil::{FccReport, FccSessionConfig};
 use ftc_host::assessment::Assessment;
-use ftc_host::hil::host_side::{self, HilSummary, HostSessionConfig};
+use ftc_host::hil::host_side::{HilSummary, HostSessionConfig};
 use ftc_host::sim::Simulation;
 use ftc_scenario::scenario::{self, LoadedScenario};
 use ftc_scenario::FaultSummary;
@@ -284,22 +284,7 @@ fn run_ends<F: BusPort, H: BusPort>(
     fcc_port: F,
     host_port: H,
 ) -> (HilSummary, FccReport) {
-    let stack = 16 << 20;
-    std::thread::scope(|scope| {
-        let fcc = std::thread::Builder::new()
-            .stack_size(stack)
-            .spawn_scoped(scope, || {
-                fcc_hil::run(fcc_port, loaded, &fcc_config(), "udp".into(), None).unwrap()
-            })
-            .unwrap();
-        let host = std::thread::Builder::new()
-            .stack_size(stack)
-            .spawn_scoped(scope, || {
-                host_side::run(host_port, loaded, &host_config(), "udp".into(), None).unwrap()
-            })
-            .unwrap();
-        (host.join().unwrap(), fcc.join().unwrap())
-    })
+    ftc_tests::both_ends(loaded, fcc_port, &fcc_config(), host_port, &host_config())
 }
 
 struct Reference {

@@ -104,3 +104,35 @@ pub fn fig7_16s_with_gyro_bias() -> String {
     include_str!("../scenarios/fig7-stuck-aileron.toml").replace("duration_s = 70.0", "duration_s = 16.0")
         + "\n[[sensor_fault]]\nsensor = \"pitch_rate\"\nkind = \"bias\"\nbias = 0.01\nt_on_s = 3.0\n"
 }
+
+/// Both ends of a HIL session in this process, the FCC's and the aircraft's, each on its own
+/// thread with a main thread's stack (as in its own process), on `fcc_port` and `host_port`.
+pub fn both_ends<F, H>(
+    loaded: &ftc_scenario::scenario::LoadedScenario,
+    fcc_port: F,
+    fcc_config: &fcc_hil::FccSessionConfig,
+    host_port: H,
+    host_config: &ftc_host::hil::host_side::HostSessionConfig,
+) -> (ftc_host::hil::host_side::HilSummary, fcc_hil::FccReport)
+where
+    F: hil_bridge::runtime::link::BusPort,
+    H: hil_bridge::runtime::link::BusPort,
+{
+    let stack = 16 << 20;
+    std::thread::scope(|scope| {
+        let fcc = std::thread::Builder::new()
+            .stack_size(stack)
+            .spawn_scoped(scope, || {
+                fcc_hil::run(fcc_port, loaded, fcc_config, "udp".into(), None).unwrap()
+            })
+            .unwrap();
+        let host = std::thread::Builder::new()
+            .stack_size(stack)
+            .spawn_scoped(scope, || {
+                ftc_host::hil::host_side::run(host_port, loaded, host_config, "udp".into(), None)
+                    .unwrap()
+            })
+            .unwrap();
+        (host.join().unwrap(), fcc.join().unwrap())
+    })
+}

@@ -332,6 +332,25 @@ mod tests {
     use crate::transport::udp::tests::pair;
     use std::vec::Vec;
 
+    /// The frames `link` queues within two seconds that `keep` keeps, until there are `n`.
+    fn receive<P: BusPort>(
+        link: &mut Link<P>,
+        n: usize,
+        keep: impl Fn(&Frame) -> bool,
+    ) -> Vec<Frame> {
+        let mut got = Vec::new();
+        let until = now_ns() + 2_000_000_000;
+        while got.len() < n && now_ns() < until {
+            link.wait_until(until);
+            while let Some(frame) = link.pop() {
+                if keep(&frame) {
+                    got.push(frame);
+                }
+            }
+        }
+        got
+    }
+
     #[test]
     fn a_cycle_crosses_a_link_in_order() {
         let (a, b) = pair();
@@ -339,14 +358,7 @@ mod tests {
         let mut b = Link::start(b).unwrap();
         let frames = encode_commands(&[0.02; 24], 5);
         assert_eq!(a.send(&frames).sent, 8);
-        let mut got = Vec::new();
-        let until = now_ns() + 2_000_000_000;
-        while got.len() < 8 && now_ns() < until {
-            b.wait_until(until);
-            while let Some(frame) = b.pop() {
-                got.push(frame);
-            }
-        }
+        let got = receive(&mut b, 8, |_| true);
         assert_eq!(got.as_slice(), &frames);
         assert_eq!(b.overflows(), 0);
     }
@@ -358,7 +370,7 @@ mod tests {
         let mut b = Link::start(b).unwrap();
         b.expect_cycle(300);
         // Ten cycles of old commands (codes 200..210), 80 frames, ahead of cycle 300's 8
-        // (code 44): more than the queue would hold beside them if they were queued.
+        // (code 44); the filtered count shows they went no further than the receive thread.
         for code in 200..210u8 {
             assert_eq!(a.send(&encode_commands(&[0.0; 24], code)).sent, 8);
         }
@@ -368,16 +380,7 @@ mod tests {
         }
         let frames = encode_commands(&[0.02; 24], 300u64 as u8);
         assert_eq!(a.send(&frames).sent, 8);
-        let mut got = Vec::new();
-        let until = now_ns() + 2_000_000_000;
-        while got.len() < 8 && now_ns() < until {
-            b.wait_until(until);
-            while let Some(frame) = b.pop() {
-                if frame != garbage {
-                    got.push(frame);
-                }
-            }
-        }
+        let got = receive(&mut b, 8, |frame| *frame != garbage);
         assert_eq!(got.as_slice(), &frames);
         assert_eq!(b.overflows(), 0);
         assert!(b.filtered() >= 80, "{}", b.filtered());

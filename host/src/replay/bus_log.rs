@@ -126,17 +126,11 @@ pub fn replay_candump(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcc::inputs::{Input, INPUT_COUNT};
+    use fcc::inputs::INPUT_COUNT;
     use hil_bridge::candump::CandumpWriter;
     use hil_bridge::{encode_commands, encode_positions, Frame};
 
-    fn config() -> FddConfig {
-        let mut config = FddConfig::standard(0.01);
-        config
-            .channels
-            .retain(|c| matches!(c.input, Input::AileronInnerLeft | Input::Rudder));
-        config
-    }
+    use crate::replay::tests::config;
 
     /// The frames of cycle k: every surface held at 0.05 rad, where it is commanded.
     fn cycle_frames(k: u64) -> Vec<Frame> {

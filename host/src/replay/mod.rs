@@ -254,12 +254,13 @@ pub fn report(outcome: &ReplayOutcome, t_start: f64) -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use fcc::health::FaultType;
     use fcc::inputs::Input;
 
-    fn config() -> FddConfig {
+    /// The aileron's and the rudder's channels of the standard bank.
+    pub(super) fn config() -> FddConfig {
         let mut config = FddConfig::standard(0.01);
         config
             .channels

@@ -422,21 +422,9 @@ fn is_optimal_over_all_inputs_with_zero_one_and_two_surfaces_failed() {
             let out = dist.allocate(&d, &b, &roles);
             assert!(out.solved);
             most = most.max(out.passes);
-            let preferred = PerInput::from_fn(|input| match roles[input] {
-                crate::control::distribution::InputRole::Allocated { .. } => {
-                    crate::control::distribution::preferred(input, &d)
-                }
-                _ => first.commands[input],
-            });
-            let problem = WlsProblem {
-                columns: &boxes.columns.0,
-                weight: &boxes.weight.0,
-                preferred: &preferred.0,
-                lower: &boxes.lower.0,
-                upper: &boxes.upper.0,
-                target: boxes.target,
-                row_cost: ROW_COST,
-            };
+            let preferred = crate::control::distribution::wls::wls_preferred(&d, &roles, &first);
+            let problem =
+                crate::control::distribution::wls::wls_problem(&boxes, &preferred, ROW_COST);
             let solution = WlsSolution {
                 commands: out.commands.0,
                 working_set: dist.working_set.0,

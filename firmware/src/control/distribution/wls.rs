@@ -15,10 +15,11 @@
 //! attainable set both allocators agree.
 
 use super::active_set::{self, Bound, WlsProblem};
+use super::passes::{Boxes, Candidate};
 use super::{unmet, Allocation, ControlDistribution, InputRole};
 use crate::control::effectiveness::{Effectiveness, AXES};
 use crate::control::VirtualCommands;
-use crate::inputs::PerInput;
+use crate::inputs::{PerInput, INPUT_COUNT};
 
 /// Which allocator distributes the moments (`redistributed` or `wls` in files).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -104,12 +105,7 @@ impl ControlDistribution {
             return held;
         }
         let (boxes, start) = self.boxes(demand, b, roles);
-        let preferred = PerInput::from_fn(|input| match roles[input] {
-            InputRole::Allocated { weight_scale, .. } => {
-                weight_scale.clamp(0.0, 1.0) * super::preferred(input, demand)
-            }
-            InputRole::Fixed { .. } => start.commands[input],
-        });
+        let preferred = wls_preferred(demand, roles, &start);
         // Free inputs start where they were (inside this cycle's rate box by construction);
         // pinned ones where the pseudo-inverse would put them.
         let initial = PerInput::from_fn(|input| {
@@ -119,15 +115,7 @@ impl ControlDistribution {
                 start.commands[input]
             }
         });
-        let problem = WlsProblem {
-            columns: &boxes.columns.0,
-            weight: &boxes.weight.0,
-            preferred: &preferred.0,
-            lower: &boxes.lower.0,
-            upper: &boxes.upper.0,
-            target: boxes.target,
-            row_cost: self.config.wls.row_cost(),
-        };
+        let problem = wls_problem(&boxes, &preferred, self.config.wls.row_cost());
         let solution = active_set::solve(
             &problem,
             &initial.0,
@@ -149,5 +137,37 @@ impl ControlDistribution {
             passes: solution.iterations,
             solved: true,
         }
+    }
+}
+
+/// The preferred position of each input: an allocated one's (scaled by its weight), a fixed
+/// one where it is held.
+pub(super) fn wls_preferred(
+    demand: &VirtualCommands,
+    roles: &PerInput<InputRole>,
+    start: &Candidate,
+) -> PerInput<f32> {
+    PerInput::from_fn(|input| match roles[input] {
+        InputRole::Allocated { weight_scale, .. } => {
+            weight_scale.clamp(0.0, 1.0) * super::preferred(input, demand)
+        }
+        InputRole::Fixed { .. } => start.commands[input],
+    })
+}
+
+/// The problem the allocator solves within this cycle's `boxes`.
+pub(super) fn wls_problem<'a>(
+    boxes: &'a Boxes<'_>,
+    preferred: &'a PerInput<f32>,
+    row_cost: [f32; AXES],
+) -> WlsProblem<'a, INPUT_COUNT> {
+    WlsProblem {
+        columns: &boxes.columns.0,
+        weight: &boxes.weight.0,
+        preferred: &preferred.0,
+        lower: &boxes.lower.0,
+        upper: &boxes.upper.0,
+        target: boxes.target,
+        row_cost,
     }
 }
